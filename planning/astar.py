@@ -9,8 +9,11 @@ returned cost is optimal (up to float rounding, ~1e-12 relative).
 Two kernels share the heap and the rules: plain A* (any non-negative entry costs) and, for
 uniform costs, jump point search (Harabor & Grastien's no-corner-cutting variant: forced
 neighbours arise only after straight moves), which expands only jump points and is the default
-without a cost map. Ties in f = g + h are broken towards the larger g (closer to the goal), then
-the smaller flat cell index: results are deterministic and independent of insertion order.
+without a cost map. The open list is a 4-ary heap of int64 keys made from f's bit pattern, so
+that it orders with integer compares: f values equal up to float rounding (2^-44 relative) tie,
+and ties go to the larger g (closer to the goal). Results are deterministic. A thread's g, parent
+and state arrays are kept between searches and stamped per search rather than cleared, so a
+search costs what it visits, not the grid's size.
 The kernels are cached by numba on disk (compiled once per installation); :func:`warm_up` loads
 them before a timed first call.
 
@@ -22,10 +25,14 @@ provides both masks): with ``allow_unknown=True`` they are passable like free ce
 from __future__ import annotations
 
 import logging
+import threading
 from dataclasses import dataclass
 
 import numba
 import numpy as np
+from llvmlite import ir
+from numba import types
+from numba.extending import intrinsic
 
 from stereo.errors import PlanningError
 
@@ -65,44 +72,63 @@ def octile(a: tuple[int, int], b: tuple[int, int]) -> float:
     return max(dr, dc) + (SQRT2 - 1.0) * min(dr, dc)
 
 
-@numba.njit(cache=True, inline="always")
-def _before(fa, ga, na, fb, gb, nb):  # pragma: no cover - compiled
-    """Heap order: smaller f, then larger g, then smaller node index."""
-    if fa != fb:
-        return fa < fb
-    if ga != gb:
-        return ga > gb
-    return na < nb
+TIE_BITS = 8  # low mantissa bits of f that rank ties (f equal to ~2^-44 relative)
+_TIE_MASK = (1 << TIE_BITS) - 1
+
+
+@intrinsic
+def _float_bits(typingctx, x):  # pragma: no cover - compiled
+    """The IEEE-754 bit pattern of a float64 as an int64 (monotone in x for x >= 0)."""
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.IntType(64))
+    return types.int64(types.float64), codegen
 
 
 @numba.njit(cache=True, inline="always")
-def _sift_up(hf, hg, hn, i, f, g, node):  # pragma: no cover - compiled
-    """Place (f, g, node) at heap slot i (the new last slot) and move it up."""
+def _key(f, g):  # pragma: no cover - compiled
+    """Heap key of an entry with f = g + h >= 0: f's bits with the low TIE_BITS replaced by a rank
+    that puts the larger g/f first. Keys order as f does, except that f values closer than
+    2^-44 relative (equal up to float rounding) tie and are ranked by g, deeper first."""
+    rank = 0
+    if f > 0.0:
+        rank = _TIE_MASK - min(int(g / f * (_TIE_MASK + 1)), _TIE_MASK)
+    return (_float_bits(f) & ~_TIE_MASK) | rank
+
+
+@numba.njit(cache=True, inline="always")
+def _push(hk, hn, size, key, node):  # pragma: no cover - compiled
+    """Insert into the 4-ary min-heap (hk, hn)[:size] (capacity checked by the caller)."""
+    i = size
     while i > 0:
-        p = (i - 1) >> 1
-        if not _before(f, g, node, hf[p], hg[p], hn[p]):
+        p = (i - 1) >> 2
+        if hk[p] <= key:
             break
-        hf[i], hg[i], hn[i] = hf[p], hg[p], hn[p]
+        hk[i], hn[i] = hk[p], hn[p]
         i = p
-    hf[i], hg[i], hn[i] = f, g, node
+    hk[i], hn[i] = key, node
 
 
 @numba.njit(cache=True, inline="always")
-def _sift_down(hf, hg, hn, size):  # pragma: no cover - compiled
-    """After removing the root of a heap of ``size`` (the old last entry is at ``size``)."""
-    lf, lg, ln = hf[size], hg[size], hn[size]
+def _pop(hk, hn, size):  # pragma: no cover - compiled
+    """Remove and return the node at the root of the heap (hk, hn)[:size]; size - 1 remain."""
+    top = hn[0]
+    size -= 1
+    key, node = hk[size], hn[size]
     i = 0
     while True:
-        c = 2 * i + 1
+        c = 4 * i + 1
         if c >= size:
             break
-        if c + 1 < size and _before(hf[c + 1], hg[c + 1], hn[c + 1], hf[c], hg[c], hn[c]):
-            c += 1
-        if not _before(hf[c], hg[c], hn[c], lf, lg, ln):
+        m, mk = c, hk[c]
+        for j in range(c + 1, min(c + 4, size)):
+            if hk[j] < mk:
+                m, mk = j, hk[j]
+        if mk >= key:
             break
-        hf[i], hg[i], hn[i] = hf[c], hg[c], hn[c]
-        i = c
-    hf[i], hg[i], hn[i] = lf, lg, ln
+        hk[i], hn[i] = mk, hn[m]
+        i = m
+    hk[i], hn[i] = key, node
+    return top
 
 
 @numba.njit(cache=True)
@@ -122,58 +148,59 @@ def _octile(u, goal, width):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
-def _search(b, extra, start, goal, width, jps):  # pragma: no cover - compiled
+def _search(b, extra, start, goal, width, jps, g, parent, mark, stamp):  # pragma: no cover
     """A* (``jps`` False; extra: (n,) entry costs or (0,)) or jump point search (``jps`` True,
     uniform costs) over the padded flat grid. b: (n,) bool blocked (border blocked); start, goal:
-    flat indices. Returns (parent, g at goal or inf, nodes expanded).
+    flat indices. g, parent, mark: (n,) workspace reused across searches; a cell's g and parent
+    are valid when mark == stamp (open) or stamp + 1 (closed), so no O(n) reset is needed.
+    Returns (g at goal or inf, nodes expanded); parent holds the tree.
 
     The search runs in ``_astar_steps`` / ``_jps_steps``, which get the heap as arguments and hand
     back when it may overflow: a heap array reassigned inside the hot loop would cost numba
     reference counting on every push."""
-    n = b.shape[0]
-    g = np.full(n, np.inf)
-    parent = np.empty(n, np.int64)
-    closed = np.zeros(n, np.bool_)
-    hf, hg, hn = np.empty(1 << 8), np.empty(1 << 8), np.empty(1 << 8, np.int64)
+    hk, hn = np.empty(1 << 8, np.int64), np.empty(1 << 8, np.int64)
     g[start] = 0.0
     parent[start] = start
-    hf[0], hg[0], hn[0], size = _octile(start, goal, width), 0.0, start, 1
+    mark[start] = stamp
+    size = 1
+    hk[0], hn[0] = _key(_octile(start, goal, width), 0.0), start
     expanded = 0
     while True:
         if jps:
-            size, expanded, g_goal, full = _jps_steps(b, start, goal, width, g, parent, closed,
-                                                      hf, hg, hn, size, expanded)
+            size, expanded, g_goal, full = _jps_steps(b, start, goal, width, g, parent, mark,
+                                                      stamp, hk, hn, size, expanded)
         else:
-            size, expanded, g_goal, full = _astar_steps(b, extra, goal, width, g, parent, closed,
-                                                        hf, hg, hn, size, expanded)
+            size, expanded, g_goal, full = _astar_steps(b, extra, goal, width, g, parent, mark,
+                                                        stamp, hk, hn, size, expanded)
         if not full:
-            return parent, g_goal, expanded
-        hf, hg, hn = _grown(hf, size), _grown(hg, size), _grown(hn, size)
+            return g_goal, expanded
+        hk, hn = _grown(hk, size), _grown(hn, size)
 
 
 @numba.njit(cache=True)
-def _astar_steps(b, extra, goal, width, g, parent, closed, hf, hg, hn, size,
+def _astar_steps(b, extra, goal, width, g, parent, mark, stamp, hk, hn, size,
                  expanded):  # pragma: no cover - compiled
-    """Plain A* from the heap (hf, hg, hn)[:size] until the goal is closed or the open list is
+    """Plain A* from the heap (hk, hn)[:size] until the goal is closed or the open list is
     empty (returns (size, expanded, g at goal or inf, False)), or until the heap has fewer free
     slots than one expansion may push (returns (size, expanded, inf, True))."""
     use_extra = extra.shape[0] > 0
+    closed = stamp + 1
     offs = np.array([-width, width, -1, 1, -width - 1, -width + 1, width - 1, width + 1])
     while size > 0:
-        if size + 8 > hf.shape[0]:
+        if size + 8 > hk.shape[0]:
             return size, expanded, np.inf, True
-        g0, u = hg[0], hn[0]
+        u = _pop(hk, hn, size)
         size -= 1
-        _sift_down(hf, hg, hn, size)
-        if closed[u]:
+        if mark[u] == closed:
             continue
-        closed[u] = True
+        mark[u] = closed
         expanded += 1
+        g0 = g[u]
         if u == goal:
             return size, expanded, g0, False
         for k in range(8):
             v = u + offs[k]
-            if b[v] or closed[v]:
+            if b[v] or mark[v] == closed:
                 continue
             if k >= 4:  # diagonal: both orthogonal neighbours must be free
                 if b[u + (-width if k < 6 else width)] or b[u + (-1 if k % 2 == 0 else 1)]:
@@ -183,10 +210,11 @@ def _astar_steps(b, extra, goal, width, g, parent, closed, hf, hg, hn, size,
                 ng = g0 + 1.0
             if use_extra:
                 ng += extra[v]
-            if ng < g[v]:
+            if mark[v] != stamp or ng < g[v]:
+                mark[v] = stamp
                 g[v] = ng
                 parent[v] = u
-                _sift_up(hf, hg, hn, size, ng + _octile(v, goal, width), ng, v)
+                _push(hk, hn, size, _key(ng + _octile(v, goal, width), ng), v)
                 size += 1
     return size, expanded, np.inf, False
 
@@ -230,21 +258,22 @@ def _jump_diagonal(b, x, vstep, hstep, goal):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
-def _jps_steps(b, start, goal, width, g, parent, closed, hf, hg, hn, size,
+def _jps_steps(b, start, goal, width, g, parent, mark, stamp, hk, hn, size,
                expanded):  # pragma: no cover - compiled
     """Jump point search (Harabor & Grastien, no-corner-cutting rules) from the heap, uniform
     costs; parent is set for jump points only. Returns as :func:`_astar_steps`."""
     dirs = np.empty((8, 2), np.int64)  # (vertical offset, horizontal offset), flat
+    closed = stamp + 1
     while size > 0:
-        if size + 8 > hf.shape[0]:
+        if size + 8 > hk.shape[0]:
             return size, expanded, np.inf, True
-        g0, u = hg[0], hn[0]
+        u = _pop(hk, hn, size)
         size -= 1
-        _sift_down(hf, hg, hn, size)
-        if closed[u]:
+        if mark[u] == closed:
             continue
-        closed[u] = True
+        mark[u] = closed
         expanded += 1
+        g0 = g[u]
         if u == goal:
             return size, expanded, g0, False
         nd = 0
@@ -284,13 +313,14 @@ def _jps_steps(b, start, goal, width, g, parent, closed, hf, hg, hn, size,
                 step = dv + dh
                 v, k = _jump_straight(b, u, step, width if dh != 0 else 1, goal)
                 cost = float(k)
-            if v < 0 or closed[v]:
+            if v < 0 or mark[v] == closed:
                 continue
             ng = g0 + cost
-            if ng < g[v]:
+            if mark[v] != stamp or ng < g[v]:
+                mark[v] = stamp
                 g[v] = ng
                 parent[v] = u
-                _sift_up(hf, hg, hn, size, ng + _octile(v, goal, width), ng, v)
+                _push(hk, hn, size, _key(ng + _octile(v, goal, width), ng), v)
                 size += 1
     return size, expanded, np.inf, False
 
@@ -320,6 +350,20 @@ def _trace(parent, start, goal, width):  # pragma: no cover - compiled
             out[i, 0], out[i, 1] = ur - 1, uc - 1
         u = p
     return out
+
+
+_WORKSPACE = threading.local()
+
+
+def _workspace(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """This thread's (g, parent, mark) arrays of at least n cells and a fresh stamp: reused
+    across searches, so that a search costs what it visits rather than the grid's size."""
+    ws = _WORKSPACE
+    if getattr(ws, "mark", None) is None or ws.mark.shape[0] < n or ws.stamp > 2**31 - 4:
+        ws.g, ws.parent = np.empty(n), np.empty(n, np.int64)
+        ws.mark, ws.stamp = np.zeros(n, np.int32), 0
+    ws.stamp += 2
+    return ws.g, ws.parent, ws.mark, ws.stamp
 
 
 def passable_mask(occupied: np.ndarray, *, cost: np.ndarray | None = None,
@@ -396,7 +440,8 @@ def astar(occupied: np.ndarray, start: tuple[int, int], goal: tuple[int, int], *
     jps = cost is None and algorithm != "astar"
     extra = (np.zeros(0) if cost is None else
              np.pad(np.where(passable, np.asarray(cost, np.float64), 0.0), 1).ravel())
-    parent, g_goal, expanded = _search(blocked.ravel(), extra, s, t, width, jps)
+    g, parent, mark, stamp = _workspace(blocked.size)
+    g_goal, expanded = _search(blocked.ravel(), extra, s, t, width, jps, g, parent, mark, stamp)
     if not np.isfinite(g_goal):
         logger.debug("astar %s -> %s: unreachable after %d expansions", start, goal, expanded)
         return None

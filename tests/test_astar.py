@@ -171,3 +171,20 @@ def test_cost_map_detours_around_expensive_cells():
     assert astar(occ, (1, 0), (1, 4), cost=cost).cost == pytest.approx(4 + 30)
     with pytest.raises(ValueError, match="uniform"):
         astar(occ, (1, 0), (1, 4), cost=cost, algorithm="jps")
+
+
+def test_reused_workspace_gives_the_results_of_a_fresh_one(monkeypatch):
+    """Searches share a per-thread workspace stamped per search: a big search, a small one and
+    a stamp that wraps around must leave no trace in the next result."""
+    from planning import astar as astar_module
+
+    big = random_grid(120, 90, 0.25, seed=3)
+    small = random_grid(15, 20, 0.2, seed=4)
+    for occ in (big, small):
+        occ[0, 0] = occ[-1, -1] = False
+    first = [astar(occ, (0, 0), (occ.shape[0] - 1, occ.shape[1] - 1)) for occ in (big, small)]
+    monkeypatch.setattr(astar_module._WORKSPACE, "stamp", 2**31 - 4)
+    again = [astar(occ, (0, 0), (occ.shape[0] - 1, occ.shape[1] - 1)) for occ in (small, big)]
+    for a, b in zip(first, again[::-1], strict=True):
+        assert a.cost == b.cost and a.expanded == b.expanded
+        np.testing.assert_array_equal(a.cells, b.cells)
