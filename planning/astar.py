@@ -32,7 +32,7 @@ import numba
 import numpy as np
 from llvmlite import ir
 from numba import types
-from numba.extending import intrinsic
+from numba.extending import intrinsic, overload
 
 from stereo.errors import PlanningError
 
@@ -76,12 +76,21 @@ TIE_BITS = 8  # low mantissa bits of f that rank ties (f equal to ~2^-44 relativ
 _TIE_MASK = (1 << TIE_BITS) - 1
 
 
-@intrinsic
-def _float_bits(typingctx, x):  # pragma: no cover - compiled
+def _float_bits(x: float) -> int:
     """The IEEE-754 bit pattern of a float64 as an int64 (monotone in x for x >= 0)."""
+    return int(np.float64(x).view(np.int64))
+
+
+@intrinsic
+def _bitcast_int64(typingctx, x):  # pragma: no cover - compiled
     def codegen(context, builder, signature, args):
         return builder.bitcast(args[0], ir.IntType(64))
     return types.int64(types.float64), codegen
+
+
+@overload(_float_bits)
+def _float_bits_compiled(x):  # pragma: no cover - compiled
+    return lambda x: _bitcast_int64(x)
 
 
 @numba.njit(cache=True, inline="always")
@@ -261,14 +270,29 @@ def _jump_diagonal(b, x, vstep, hstep, goal):  # pragma: no cover - compiled
 def _jps_steps(b, start, goal, width, g, parent, mark, stamp, hk, hn, size,
                expanded):  # pragma: no cover - compiled
     """Jump point search (Harabor & Grastien, no-corner-cutting rules) from the heap, uniform
-    costs; parent is set for jump points only. Returns as :func:`_astar_steps`."""
+    costs; parent is set for jump points only. Returns as :func:`_astar_steps`.
+
+    Jump points whose key ties with the heap minimum last popped (level) would be popped next:
+    they go on a stack, taken before the heap, instead (a third of the jump points on random
+    grids). The stack lives in this call; it is pushed back onto the heap before handing back."""
     dirs = np.empty((8, 2), np.int64)  # (vertical offset, horizontal offset), flat
     closed = stamp + 1
-    while size > 0:
-        if size + 8 > hk.shape[0]:
+    stack = np.empty(hk.shape[0], np.int64)
+    ns = level = 0
+    while size > 0 or ns > 0:
+        if size + ns + 8 > hk.shape[0]:
+            for i in range(ns):
+                v = stack[i]
+                _push(hk, hn, size, _key(g[v] + _octile(v, goal, width), g[v]), v)
+                size += 1
             return size, expanded, np.inf, True
-        u = _pop(hk, hn, size)
-        size -= 1
+        if ns > 0:
+            ns -= 1
+            u = stack[ns]
+        else:
+            level = hk[0] >> TIE_BITS
+            u = _pop(hk, hn, size)
+            size -= 1
         if mark[u] == closed:
             continue
         mark[u] = closed
@@ -286,8 +310,8 @@ def _jps_steps(b, start, goal, width, g, parent, mark, stamp, hk, hn, size,
         else:
             p = parent[u]
             pr, ur = p // width, u // width
-            dv = width * ((ur > pr) - (ur < pr))
-            dh = ((u - ur * width) > (p - pr * width)) - ((u - ur * width) < (p - pr * width))
+            dv = width * (int(ur > pr) - int(ur < pr))
+            dh = int((u - ur * width) > (p - pr * width)) - int((u - ur * width) < (p - pr * width))
             if dv != 0 and dh != 0:  # diagonal arrival: natural successors only
                 dirs[0, 0], dirs[0, 1] = dv, dh
                 dirs[1, 0], dirs[1, 1] = dv, 0
@@ -320,8 +344,13 @@ def _jps_steps(b, start, goal, width, g, parent, mark, stamp, hk, hn, size,
                 mark[v] = stamp
                 g[v] = ng
                 parent[v] = u
-                _push(hk, hn, size, _key(ng + _octile(v, goal, width), ng), v)
-                size += 1
+                key = _key(ng + _octile(v, goal, width), ng)
+                if key >> TIE_BITS <= level:
+                    stack[ns] = v
+                    ns += 1
+                else:
+                    _push(hk, hn, size, key, v)
+                    size += 1
     return size, expanded, np.inf, False
 
 
@@ -342,7 +371,7 @@ def _trace(parent, start, goal, width):  # pragma: no cover - compiled
     while u != start:
         p = parent[u]
         ur, uc, pr, pc = u // width, u % width, p // width, p % width
-        sr, sc = (pr > ur) - (pr < ur), (pc > uc) - (pc < uc)
+        sr, sc = int(pr > ur) - int(pr < ur), int(pc > uc) - int(pc < uc)
         for _ in range(max(abs(ur - pr), abs(uc - pc))):
             ur += sr
             uc += sc
