@@ -14,7 +14,7 @@ import pydantic
 
 from planning.drive import DriveLimits
 from planning.follow import FollowerConfig
-from planning.navigator import NavigatorConfig
+from planning.settings import NavigatorConfig
 from stereo.chessboard import check_pattern
 from stereo.config import Config, load_config
 from stereo.errors import ConfigError

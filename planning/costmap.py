@@ -10,35 +10,16 @@ the robot's inscribed radius of one (the robot's centre there means a collision)
 from __future__ import annotations
 
 import numpy as np
-from pydantic import Field, model_validator
 from scipy import ndimage
 
 from planning.grid import GridSpec
-from stereo.config import Config
+from planning.settings import InflationConfig
 
 FREE = 0
 INSCRIBED = 253
 LETHAL = 254
 NO_INFORMATION = 255
 _EPS = 1e-9  # m: a distance equal to a radius up to rounding counts as within it
-
-
-class InflationConfig(Config):
-    """inscribed_radius: the robot's radius, m; inflation_radius: where the decaying cost ends,
-    m; cost_scaling_factor: 1/m; cost_weight: A* cost (in cells) of entering a cell of cost
-    INSCRIBED - 1, scaled linearly below it."""
-
-    inscribed_radius: float = Field(0.18, gt=0)
-    inflation_radius: float = Field(0.5, gt=0)
-    cost_scaling_factor: float = Field(10.0, ge=0)
-    cost_weight: float = Field(1.0, ge=0)
-
-    @model_validator(mode="after")
-    def _check(self) -> InflationConfig:
-        if self.inflation_radius < self.inscribed_radius:
-            raise ValueError(f"inflation_radius {self.inflation_radius} is below "
-                             f"inscribed_radius {self.inscribed_radius}")
-        return self
 
 
 def obstacle_distance(occupied: np.ndarray, grid: GridSpec) -> np.ndarray:

@@ -31,33 +31,18 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from pydantic import Field
 
 from planning.astar import astar
 from planning.astar import warm_up as warm_up_astar
-from planning.costmap import InflationConfig, cost_map, obstacle_distance, planning_cost
+from planning.costmap import cost_map, obstacle_distance, planning_cost
 from planning.grid import GridSpec, OccupancyMap
-from planning.occupancy import LogOddsMap, OccupancyConfig, UpdateStats
+from planning.occupancy import LogOddsMap, UpdateStats
+from planning.settings import NavigatorConfig
 from planning.smoothing import polyline_free, shortcut
 from planning.transforms import pose_matrix
-from stereo.config import Config
 from stereo.errors import PlanningError
 
 logger = logging.getLogger(__name__)
-
-
-class NavigatorConfig(Config):
-    """occupancy, inflation: the map and cost settings; allow_unknown: plan through unknown
-    cells; use_cost: add the decaying inflation cost (else uniform costs, JPS); max_deviation:
-    replan when the robot is farther than this from its path, m; clear_footprint: mark the
-    cells under the robot (within the inscribed radius) free on every pose update."""
-
-    occupancy: OccupancyConfig = OccupancyConfig()
-    inflation: InflationConfig = InflationConfig()
-    allow_unknown: bool = True
-    use_cost: bool = True
-    max_deviation: float = Field(0.3, gt=0)
-    clear_footprint: bool = True
 
 
 @dataclass(frozen=True)

@@ -32,46 +32,12 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
-from pydantic import Field, model_validator
 
 from planning.grid import GridSpec, OccupancyMap
+from planning.settings import OccupancyConfig
 from planning.transforms import transform_points
-from stereo.config import Config
-from stereo.geometry import DEFAULT_Z_RANGE
 
 logger = logging.getLogger(__name__)
-
-
-class OccupancyConfig(Config):
-    """Point filtering and log-odds fusion (m; log-odds are natural logs of p/(1-p))."""
-
-    min_depth: float = Field(DEFAULT_Z_RANGE[0], ge=0)
-    max_depth: float = Field(DEFAULT_Z_RANGE[1], gt=0)
-    floor_height: float = Field(0.05, ge=0)
-    robot_height: float = Field(0.5, gt=0)
-    fit_floor: bool = False
-    floor_fit_band: float = Field(0.15, gt=0)
-    min_points: int = Field(2, ge=1)
-    log_odds_hit: float = Field(0.9, gt=0)
-    log_odds_miss: float = Field(-0.7, lt=0)
-    log_odds_min: float = Field(-1.2, lt=0)
-    log_odds_max: float = Field(2.0, gt=0)
-    occupied_threshold: float = 0.5
-    free_threshold: float = -0.5
-
-    @model_validator(mode="after")
-    def _check(self) -> OccupancyConfig:
-        if self.min_depth >= self.max_depth:
-            raise ValueError(f"min_depth {self.min_depth} must be below max_depth "
-                             f"{self.max_depth}")
-        if self.floor_height >= self.robot_height:
-            raise ValueError(f"floor_height {self.floor_height} must be below robot_height "
-                             f"{self.robot_height}")
-        if not self.log_odds_min < self.free_threshold < self.occupied_threshold \
-                < self.log_odds_max:
-            raise ValueError("need log_odds_min < free_threshold < occupied_threshold < "
-                             "log_odds_max")
-        return self
 
 
 @dataclass(frozen=True)

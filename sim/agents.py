@@ -26,10 +26,10 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from planning.costmap import InflationConfig
 from planning.follow import Command, FollowerConfig, PurePursuit
 from planning.grid import OccupancyMap
-from planning.navigator import Navigator, NavigatorConfig, Plan
+from planning.navigator import Navigator, Plan
+from planning.settings import InflationConfig, NavigatorConfig
 from planning.transforms import homogeneous, pose_matrix
 from sim.env import Task, velocity_action
 from sim.registry import SCENARIOS_DIR

@@ -6,6 +6,8 @@ imports hardware, except the CLI inside a command handler (lazily). Platform-onl
 """
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -42,3 +44,13 @@ def test_package_imports_respect_the_layering(package):
             if top in LAZY_ONLY and at_module_level:
                 offences.append(f"{path.relative_to(ROOT)} imports {top} at module level")
     assert not offences, offences
+
+
+def test_loading_a_pi_config_does_not_import_the_compiled_planner():
+    """``stereonav pi stream`` / ``pi calib`` read the live config but never plan: its models
+    come from planning.settings, so numba (seconds to import on a Pi) and scipy stay unloaded."""
+    code = ("import sys, hardware.camera_config; "
+            "print(sorted({'numba', 'scipy.ndimage'} & set(sys.modules)))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == "[]"

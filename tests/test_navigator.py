@@ -8,7 +8,8 @@ from planning.costmap import inflate
 from planning.drive import DriveLimits
 from planning.follow import PurePursuit
 from planning.grid import GridSpec
-from planning.navigator import Navigator, NavigatorConfig
+from planning.navigator import Navigator
+from planning.settings import NavigatorConfig
 from planning.smoothing import polyline_free
 from planning.synthetic_worlds import footprint, pinhole, render_points
 from planning.transforms import camera_mount, pose_matrix

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from planning.grid import GridSpec
-from planning.occupancy import LogOddsMap, OccupancyConfig
+from planning.occupancy import LogOddsMap
+from planning.settings import OccupancyConfig
 from planning.synthetic_worlds import footprint, pinhole, render_points
 from planning.transforms import camera_mount, pose_matrix
 from stereo.config import parse_config

@@ -10,8 +10,9 @@ import pyastar2d
 
 from planning.astar import astar, warm_up
 from planning.grid import GridSpec
-from planning.navigator import Navigator, NavigatorConfig
+from planning.navigator import Navigator
 from planning.occupancy import LogOddsMap
+from planning.settings import NavigatorConfig
 from planning.synthetic_worlds import pinhole, random_grid, render_points, room
 from planning.transforms import camera_mount, pose_matrix
 
