@@ -1,5 +1,11 @@
 """A* / JPS against an independent Dijkstra (scipy.sparse.csgraph) on the same graph."""
 
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -188,3 +194,21 @@ def test_reused_workspace_gives_the_results_of_a_fresh_one(monkeypatch):
     for a, b in zip(first, again[::-1], strict=True):
         assert a.cost == b.cost and a.expanded == b.expanded
         np.testing.assert_array_equal(a.cells, b.cells)
+
+
+def test_kernels_run_as_plain_python_with_the_same_results():
+    """NUMBA_DISABLE_JIT=1 (how the kernels are debugged) runs the same code as Python, the heap
+    keys' bit cast included: same costs, cells and expansion counts."""
+    code = ("import json; from planning.astar import astar; "
+            "from planning.synthetic_worlds import random_grid; "
+            "occ = random_grid(30, 40, 0.25, seed=5); occ[0, 0] = occ[-1, -1] = False; "
+            "paths = [astar(occ, (0, 0), (29, 39), algorithm=a) for a in ('jps', 'astar')]; "
+            "print(json.dumps([[p.cost, p.expanded, p.cells.tolist()] for p in paths]))")
+    env = {**os.environ, "NUMBA_DISABLE_JIT": "1"}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         check=True, cwd=Path(__file__).resolve().parents[1]).stdout
+    occ = random_grid(30, 40, 0.25, seed=5)
+    occ[0, 0] = occ[-1, -1] = False
+    for (cost, expanded, cells), algorithm in zip(json.loads(out), ("jps", "astar"), strict=True):
+        path = astar(occ, (0, 0), (29, 39), algorithm=algorithm)
+        assert (cost, expanded, cells) == (path.cost, path.expanded, path.cells.tolist())
