@@ -5,18 +5,23 @@ The simulated AGV and the gpiozero motors implement it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
+from typing import Annotated, Protocol, runtime_checkable
+
+from pydantic import Field
+
+from stereo.config import Config
+
+PositiveFloat = Annotated[float, Field(gt=0)]
 
 
-@dataclass(frozen=True)
-class DriveLimits:
-    """Velocity and acceleration limits of a differential drive (m/s, rad/s, m/s², rad/s²)."""
+class DriveLimits(Config):
+    """Velocity and acceleration limits of a differential drive (m/s, rad/s, m/s², rad/s²):
+    the scenario's ``agv.limits`` and the Pi's ``motors.limits``."""
 
-    max_v: float = 0.5
-    max_omega: float = 1.5
-    max_accel: float = 1.0
-    max_alpha: float = 3.0
+    max_v: PositiveFloat = 0.5
+    max_omega: PositiveFloat = 1.5
+    max_accel: PositiveFloat = 1.0
+    max_alpha: PositiveFloat = 3.0
 
 
 @runtime_checkable

@@ -22,7 +22,7 @@ calibration_session:
   distance_m: [0.4, 1.3]
   tilt_rad: 0.75
 # What a regression run (the harness's calibration check) holds the recovered calibration to:
-# sim.calib_session.TOLERANCES, worst of both cameras.
+# sim.world.calib_session.TOLERANCES, worst of both cameras.
 thresholds:
   focal_err_rel: 0.005
   principal_point_err_px: 2.0

@@ -244,7 +244,7 @@ def calibrate_stereo_folder(
 
     pattern: INNER corners (cols, rows), e.g. (9, 6) for a board of 10 x 7 squares.
     square: side of one square, m. progress: wraps the iterable of detections with its length,
-    e.g. ``functools.partial(sim.cli.common.progress, desc="chessboards")``.
+    e.g. ``functools.partial(stereo.cli.common.progress, desc="chessboards")``.
     Raises InputFileError (missing folder, unreadable image), ImageSizeError (sizes differ) and
     CalibrationError (board found in no pair, or in fewer than MIN_PAIRS, listing every file).
     """

@@ -20,7 +20,8 @@ from stereo.geometry import (
     depth_from_points,
     reproject,
 )
-from stereo.matching import Matcher, MatcherConfig
+from stereo.matcher_config import MatcherConfig
+from stereo.matching import Matcher
 from stereo.rectify import Rectifier
 from stereo.stereo_calibration import StereoCalibration
 

@@ -1,9 +1,9 @@
 """A calibration session: render the chessboard views, calibrate them, compare with the true rig.
 
-:func:`sim.calib_session.render_session` writes the session of the job's scenario into a
-temporary folder; :func:`sim.calib_session.run_calibration_check` calibrates it with the
+:func:`sim.world.calib_session.render_session` writes the session of the job's scenario into a
+temporary folder; :func:`sim.world.calib_session.run_calibration_check` calibrates it with the
 project's calibration and compares recovered with true. Metrics are the worst case over both
-cameras of each compared quantity (the names follow ``sim.calib_session.TOLERANCES``), the
+cameras of each compared quantity (the names follow ``sim.world.calib_session.TOLERANCES``), the
 calibration's own RMS and corner epipolar error, and the share of views it used. A trimmed run
 (``max_frames``) keeps every view: a calibration from fewer is a different calibration.
 """
@@ -28,9 +28,9 @@ _ROWS = {"fx": "focal_err_rel", "fy": "focal_err_rel", "cx": "principal_point_er
 
 
 def run(job: Job) -> CheckResult:
-    from sim.calib_session import render_session, run_calibration_check
     from sim.harness.world import job_scenario
-    from sim.rig import SimStereoRig
+    from sim.world.calib_session import render_session, run_calibration_check
+    from sim.world.rig import SimStereoRig
 
     check: CalibrationCheck = job.check  # type: ignore[assignment]
     spec = job_scenario(job)

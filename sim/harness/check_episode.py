@@ -1,10 +1,11 @@
-"""Closed-loop episodes: an agent drives the job's scenario to its goal (:mod:`sim.episodes`).
+"""Closed-loop episodes: an agent drives the job's scenario to its goal
+(:mod:`sim.episodes.runner`).
 
 ``episodes`` episodes run with seeds ``job.seed, job.seed + 1, ...`` on the job's scenario
 variant (already sampled: the episode does not re-randomise it). In a sweep the stereo agent
 believes the stack's calibration (:func:`sim.harness.world.stack_calibration`), so a rig error
 it was not told about becomes driving failures. Metrics are means over the episodes of
-:func:`sim.episodes.run_episode`'s scores, outcomes as rates (``success_rate``,
+:func:`sim.episodes.runner.run_episode`'s scores, outcomes as rates (``success_rate``,
 ``collision_rate``, ...); its per-step latencies become this check's timings per stage
 (seconds over all episodes), since wall-clock figures are never compared.
 """
@@ -39,7 +40,7 @@ def _believed_calibration(job: Job, spec):
     if job.sweep is None:
         return None
     from sim.harness.world import stack_calibration
-    from sim.lens import LensModel
+    from sim.world.lens import LensModel
 
     K = spec.rig.camera_matrix()
     truth = LensModel.build(spec.lens, K, spec.rig.baseline, spec.rig.resolution).calibration
@@ -47,7 +48,7 @@ def _believed_calibration(job: Job, spec):
 
 
 def run(job: Job) -> CheckResult:
-    from sim.episodes import run_episode
+    from sim.episodes.runner import run_episode
     from sim.harness.check_stereo import matcher_config
     from sim.harness.world import job_scenario
 
@@ -80,8 +81,8 @@ def run(job: Job) -> CheckResult:
 def _paths(spec, results) -> dict:
     """The driven paths over the true map inflated by the robot's radius."""
     from planning.costmap import inflate
-    from sim.env import robot_radius
-    from sim.truth_map import truth_occupancy
+    from sim.envs.env import robot_radius
+    from sim.world.truth_map import truth_occupancy
 
     occupied, grid = truth_occupancy(spec, 0.05)
     goal = (spec.goal.x, spec.goal.y) if spec.goal is not None else (math.nan, math.nan)

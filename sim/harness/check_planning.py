@@ -1,6 +1,6 @@
 """Planning on the true map: A* against OMPL's planners from the scenario's start to its goal.
 
-The scenario's true obstacle map (:func:`sim.truth_map.truth_occupancy`, from the geoms) is
+The scenario's true obstacle map (:func:`sim.world.truth_map.truth_occupancy`, from the geoms) is
 inflated by the robot's radius and handed to :func:`planning.ompl_check.cross_check`. A*'s
 lengths are deterministic and held to the baseline; OMPL's are random and time-budgeted, so
 they are reported (``ompl_*``) but never compared; ``agrees`` (1 or 0) says whether the smoothed
@@ -26,9 +26,9 @@ DIRECTIONS = {
 def run(job: Job) -> CheckResult:
     from planning.costmap import inflate
     from planning.ompl_check import PLANNERS, cross_check
-    from sim.env import robot_radius
+    from sim.envs.env import robot_radius
     from sim.harness.world import job_scenario
-    from sim.truth_map import truth_occupancy
+    from sim.world.truth_map import truth_occupancy
 
     check: PlanningCheck = job.check  # type: ignore[assignment]
     spec = job_scenario(job)

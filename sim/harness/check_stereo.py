@@ -10,7 +10,7 @@ also per true-depth bin (``name[lo-hi m]``); and, with a confidence map, the AUC
 as a predictor of pixels within 2 px (0.5 = no better than chance). The frames' point clouds,
 fused into a log-odds grid (:mod:`planning.occupancy`) at the true camera poses, are scored
 against the scenario's true obstacle map within the cameras' field of view (IoU, precision,
-recall: :func:`sim.episode_metrics.occupancy_scores`).
+recall: :func:`sim.episodes.metrics.occupancy_scores`).
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ def matcher_config(check: StereoCheck, base_dir: str):
     """The check's MatcherConfig: a YAML file (relative to the suite), inline fields, or the
     defaults; ``backend`` always from the check."""
     from stereo.config import load_config, parse_config
-    from stereo.matching import MatcherConfig
+    from stereo.matcher_config import MatcherConfig
 
     if isinstance(check.matcher, str):
         path = Path(check.matcher)
@@ -53,7 +53,7 @@ def render_frames(job: Job, n: int, drive: tuple[float, float]):
     """``n`` frames of the job's rig (truth attached) and (truth calibration, stack
     calibration); the renders' time in s as the third value."""
     from sim.harness.world import job_scenario, stack_calibration
-    from sim.rig import SimStereoRig
+    from sim.world.rig import SimStereoRig
 
     spec = job_scenario(job)
     frames = []
@@ -114,7 +114,7 @@ class _OccupancyScore:
 
     def __init__(self, spec, resolution: float):
         from planning.occupancy import LogOddsMap
-        from sim.truth_map import truth_occupancy
+        from sim.world.truth_map import truth_occupancy
 
         self.truth, grid = truth_occupancy(spec, resolution)
         self.map = LogOddsMap(grid)
@@ -122,13 +122,13 @@ class _OccupancyScore:
 
     def add(self, points_cam: np.ndarray, T_world_cam: np.ndarray, K: np.ndarray,
             image_size: tuple[int, int], truth_depth: np.ndarray) -> None:
-        from sim.episode_metrics import fov_mask
+        from sim.episodes.metrics import fov_mask
 
         self.map.update(points_cam, T_world_cam)
         self.seen |= fov_mask(self.map.grid, K, image_size, T_world_cam, depth=truth_depth)
 
     def metrics(self) -> dict[str, float]:
-        from sim.episode_metrics import occupancy_scores
+        from sim.episodes.metrics import occupancy_scores
 
         return occupancy_scores(self.map.occupied, self.truth, self.seen)
 

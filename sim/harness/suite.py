@@ -262,7 +262,7 @@ def expand_jobs(suite: SuiteSpec, suite_path: Path, *, max_frames: int | None = 
 
     Loads each scenario once (a missing or invalid one is an error before anything runs).
     """
-    from sim.scenario import load_scenario
+    from sim.scenario.loading import load_scenario
 
     base = suite_path.resolve().parent
     jobs: list[Job] = []

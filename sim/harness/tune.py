@@ -197,7 +197,7 @@ def tune(frames: list[TuneFrame], *, trials: int = 24, seed: int = 0, objective:
     base: MatcherConfig supplying the fields not searched (default: the defaults, sgbm+wls);
     with a backend other than sgbm+wls the WLS parameters are not searched.
     """
-    from stereo.matching import MatcherConfig
+    from stereo.matcher_config import MatcherConfig
 
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")

@@ -2,7 +2,7 @@
 stack believes.
 
 - Variant 0 is the scenario file as written (with the job's seed); variant k >= 1 is
-  :func:`sim.scenario.sample_variant` with a seed derived from (job seed, k).
+  :func:`sim.scenario.schema.sample_variant` with a seed derived from (job seed, k).
 - A sweep realises one rig error in the simulated world while the stack keeps the calibration of
   the rig *without* it (what a user who never re-calibrated would run):
 
@@ -28,7 +28,8 @@ import cv2
 import numpy as np
 
 from sim.harness.suite import Job
-from sim.scenario import ScenarioSpec, load_scenario, sample_variant
+from sim.scenario.loading import load_scenario, sample_variant
+from sim.scenario.schema import ScenarioSpec
 from stereo.stereo_calibration import StereoCalibration
 
 
@@ -81,7 +82,7 @@ def stack_calibration(job: Job, truth: StereoCalibration, K_ideal: np.ndarray
         return StereoCalibration.from_rig(truth.image_size, truth.K1, truth.D1, truth.K2,
                                           truth.D2, truth.R, truth.T * (1.0 + value))
     if axis in ("camera_yaw", "principal_point"):
-        from sim.lens import LensModel
+        from sim.world.lens import LensModel
 
         nominal = nominal_scenario(job)
         return LensModel.build(nominal.lens, K_ideal, nominal.rig.baseline,

@@ -19,8 +19,8 @@ import time
 import cv2
 import numpy as np
 
-from sim.agents import StereoAgent
-from sim.env import StereoNavEnv
+from sim.envs.env import StereoNavEnv
+from sim.episodes.agents import StereoAgent
 from stereo.matching import create_sgbm
 
 STEREO_FLOOR_S = 1 / 5

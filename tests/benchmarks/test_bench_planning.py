@@ -13,7 +13,7 @@ from planning.grid import GridSpec
 from planning.navigator import Navigator
 from planning.occupancy import LogOddsMap
 from planning.settings import NavigatorConfig
-from planning.synthetic_worlds import pinhole, random_grid, render_points, room
+from planning.testing import pinhole, random_grid, render_points, room
 from planning.transforms import camera_mount, pose_matrix
 
 OCCUPANCY_BUDGET_S = 0.010

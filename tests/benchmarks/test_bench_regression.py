@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import time
 
+from sim.harness.regression import run_regression
 from sim.harness.summary import timing_rows
-from sim.regression import run_regression
 
 SMOKE_BUDGET_S = 300.0
 RANDOM = ("ompl_best_length_m",)

@@ -16,9 +16,9 @@
 import os
 import time
 
-from sim.mj import load_mujoco
-from sim.rig import SimStereoRig
-from sim.scenario import load_scenario
+from sim.scenario.loading import load_scenario
+from sim.world.mj import load_mujoco
+from sim.world.rig import SimStereoRig
 
 SIZE = (640, 480)
 QUALITY = {

@@ -7,10 +7,11 @@ import statistics
 import cv2
 import numpy as np
 
-from stereo.matching import MatcherConfig, create_sgbm
+from stereo.matcher_config import MatcherConfig
+from stereo.matching import create_sgbm
 from stereo.metrics import disparity_metrics
 from stereo.pipeline import StereoPipeline
-from stereo.synthetic import example_rig, raw_pair, slanted_plane_pair
+from stereo.testing import example_rig, raw_pair, slanted_plane_pair
 
 TARGETS = {"sgbm": 1.3, "sgbm+wls": 2.4, "sgbm+wls-half-right": 2.4}
 FIELDS = {"sgbm": {"backend": "sgbm"}, "sgbm+wls": {"backend": "sgbm+wls"},

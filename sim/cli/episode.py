@@ -1,0 +1,108 @@
+"""``stereonav episode``: closed-loop episodes with the stereo or the oracle agent."""
+
+from __future__ import annotations
+
+import argparse
+
+from stereo.cli.common import format_table, progress
+
+#: Columns of the per-episode table: (header, metric key).
+COLUMNS = (
+    ("seed", "seed"), ("result", None), ("steps", "steps"), ("time s", "sim_time_s"),
+    ("path m", "path_length_m"), ("SPL", "spl"), ("clear m", "min_clearance_m"),
+    ("replans", "replans"), ("occ recall", "occ_recall_mean"), ("EPE px", "epe_px_mean"),
+    ("step ms", "latency_total_ms"),
+)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "episode",
+        description="Run N episodes of a scenario with the stereo stack (or the oracle on the "
+                    "true map) driving, print a table per episode and a summary.")
+    p.add_argument("scenario", help="registry id (stereonav scenarios) or scenario YAML file")
+    p.add_argument("--agent", choices=("stereo", "oracle"), default="stereo",
+                   help="stereo: the real stack; oracle: the same planner on the true map")
+    p.add_argument("--seed", type=int, default=None,
+                   help="seed of the first episode (default: the scenario's); episode i uses "
+                        "seed + i")
+    p.add_argument("--episodes", type=int, default=1, metavar="N", help="episodes to run")
+    p.add_argument("--max-steps", type=int, default=None, metavar="N",
+                   help="stop each episode after N steps (default: the scenario's time limit)")
+    p.add_argument("--no-variants", action="store_true",
+                   help="run the scenario file as written instead of sampling its variants")
+    p.add_argument("--calibration", metavar="YAML", default=None,
+                   help="calibration the stereo agent uses (default: the scenario's, else the "
+                        "true one)")
+    p.add_argument("--matcher", metavar="YAML", default=None,
+                   help="matcher configuration (stereo.matching.MatcherConfig) for the agent")
+    p.add_argument("--record", metavar="OUT.rrd", default=None,
+                   help="write a Rerun recording (open it with `rerun OUT.rrd`)")
+    p.add_argument("--video", metavar="OUT.mp4", default=None,
+                   help="write a top-down video of the episodes")
+    p.add_argument("--json", metavar="OUT.json", default=None,
+                   help="write every episode's metrics as JSON")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import json
+
+    import numpy as np
+
+    from sim.episodes.runner import EpisodeRecording, run_episode
+    from sim.scenario.loading import load_scenario
+    from stereo.atomic import write_text_atomic
+    from stereo.config import load_config
+    from stereo.errors import ConfigError
+    from stereo.matcher_config import MatcherConfig
+
+    if args.episodes < 1:
+        raise ConfigError(f"--episodes must be at least 1, got {args.episodes}")
+    spec = load_scenario(args.scenario)
+    first = spec.seed if args.seed is None else args.seed
+    matcher = load_config(MatcherConfig, args.matcher) if args.matcher else None
+    results = []
+    with EpisodeRecording(record=args.record, video=args.video, episodes=args.episodes,
+                          fps=1.0 / spec.episode.control_dt) as recording:
+        for i in progress(range(args.episodes), total=args.episodes,
+                          desc=f"{spec.name} ({args.agent})"):
+            results.append(run_episode(
+                spec, agent=args.agent, seed=first + i, max_steps=args.max_steps,
+                randomize=not args.no_variants, calibration=args.calibration,
+                matcher=matcher, recording=recording))
+    rows = []
+    for r in results:
+        m = r.metrics
+        rows.append([r.termination if key is None else m.get(key, float("nan"))
+                     for _, key in COLUMNS])
+        rows[-1][0] = r.seed
+    print(format_table([h for h, _ in COLUMNS], rows))
+    for r in results:
+        if r.collision is not None:
+            c = r.collision
+            print(f"seed {r.seed}: collided with {c.what} at ({c.where[0]:.2f}, "
+                  f"{c.where[1]:.2f}) m, t = {c.t:.1f} s")
+        if r.diagnosis:
+            print(f"seed {r.seed}: {r.diagnosis}")
+    ms = [r.metrics for r in results]
+    success = float(np.mean([m["success"] for m in ms]))
+    summary = {
+        "episodes": len(ms), "success rate": success,
+        "collision rate": float(np.mean([m["collision"] for m in ms])),
+        "mean SPL": float(np.mean([m["spl"] for m in ms])),
+        "mean path m": float(np.mean([m["path_length_m"] for m in ms])),
+        "mean step ms": float(np.nanmean([m.get("latency_total_ms", np.nan) for m in ms]))
+        if any("latency_total_ms" in m for m in ms) else float("nan"),
+    }
+    print()
+    print(format_table(list(summary), [list(summary.values())]))
+    if args.record:
+        print(f"recording: {args.record} (open with: rerun {args.record})")
+    if args.video:
+        print(f"video: {args.video}")
+    if args.json:
+        write_text_atomic(args.json, json.dumps(
+            [{"scenario": r.scenario, "agent": r.agent, "seed": r.seed, **r.metrics}
+             for r in results], indent=2))
+    return 0

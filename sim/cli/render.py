@@ -1,0 +1,127 @@
+"""``stereonav render`` (stereo frames with exact truth) and ``stereonav scenarios``."""
+
+from __future__ import annotations
+
+import argparse
+
+from stereo.cli.common import float_pair, format_table, progress
+
+RENDER_HELP = """\
+Render N stereo frames of SCENARIO (registry id or YAML file) with their exact truth into DIR:
+  left/NNNNNN.png, right/NNNNNN.png   images as the rig's lens model delivers them (RGB)
+  depth/NNNNNN.pfm                    z-depth of the rectified left camera, m (inf = no surface)
+  disparity/NNNNNN.pfm                f·B/Z in the rectified left image, px (inf = no surface)
+  calibration.yaml                    the true calibration (OpenCV FileStorage)
+  map.png, map.yaml                   the true obstacle map (ROS map_server)
+  poses.jsonl                         per frame: index, t_left, t_right, x, y, yaw, T_world_cam
+  scenario.yaml                       the scenario as rendered (variant and seed applied)
+The robot stands still unless --drive V,OMEGA is given: then it drives that command (m/s, rad/s;
+clipped to the AGV's limits, reached under its acceleration limits), frames --dt seconds apart.
+DIR must be empty or not exist (nothing is overwritten)."""
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("render",
+                       description=RENDER_HELP,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("scenario", metavar="SCENARIO",
+                   help="registry id (see `stereonav scenarios`) or scenario YAML file")
+    p.add_argument("--frames", type=int, default=1, metavar="N", help="frames to render (1)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder (empty or new)")
+    p.add_argument("--seed", type=int, metavar="S",
+                   help="seed: draws the scenario's variants and seeds textures and noise "
+                        "(default: the file as written, its own seed)")
+    p.add_argument("--drive", type=float_pair, metavar="V,OMEGA",
+                   help="drive this (v, ω) command while rendering (default: stand still)")
+    p.add_argument("--dt", type=float, default=0.1, metavar="S",
+                   help="simulated time between frames, s (0.1)")
+    p.add_argument("--size", metavar="WxH", help="image size (default: the rig's resolution)")
+    p.add_argument("--map-resolution", type=float, default=0.05, metavar="M",
+                   help="cell size of the obstacle map, m (0.05)")
+    p.set_defaults(func=run_render)
+
+    s = sub.add_parser("scenarios",
+                       description="List registered scenario ids with their tags and files.")
+    s.add_argument("--tag", help="only scenarios with this tag (smoke, regression, slow, ...)")
+    s.set_defaults(func=run_scenarios)
+
+
+def _parse_size(text: str | None) -> tuple[int | None, int | None]:
+    from stereo.errors import ConfigError
+
+    if text is None:
+        return None, None
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise ConfigError(f"--size: expected WIDTHxHEIGHT such as 640x480, got {text!r}") from None
+    if not (16 <= w <= 4096 and 16 <= h <= 4096):
+        raise ConfigError(f"--size: {w}x{h} is outside 16..4096 px")
+    return w, h
+
+
+def run_render(args: argparse.Namespace) -> int:
+    import json
+    from pathlib import Path
+
+    import numpy as np
+
+    from planning.grid import OccupancyMap
+    from planning.map_io import save_map
+    from sim.scenario.loading import load_scenario, sample_variant
+    from sim.world.rig import SimStereoRig
+    from sim.world.truth_map import truth_occupancy
+    from stereo.atomic import write_text_atomic
+    from stereo.config import dump_config
+    from stereo.errors import ConfigError, InputFileError
+    from stereo.io import write_image, write_pfm
+    from stereo.stereo_calibration import save_calibration
+
+    if args.frames < 1:
+        raise ConfigError(f"--frames: expected at least 1, got {args.frames}")
+    if not args.dt > 0:
+        raise ConfigError(f"--dt: expected a positive time step in s, got {args.dt}")
+    if not args.map_resolution > 0:
+        raise ConfigError(f"--map-resolution: expected a positive cell size in m, got "
+                          f"{args.map_resolution}")
+    width, height = _parse_size(args.size)
+    out = Path(args.out)
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        raise InputFileError(f"{out}: exists and is not an empty folder (choose a new --out)")
+    spec = load_scenario(args.scenario)
+    if args.seed is not None:
+        spec = sample_variant(spec, args.seed)
+
+    occupied, grid = truth_occupancy(spec, args.map_resolution)
+    poses = []
+    with SimStereoRig(spec, width=width, height=height) as rig:
+        save_calibration(rig.calibration, out / "calibration.yaml")
+        save_map(out / "map.yaml", OccupancyMap(grid, occupied, np.zeros_like(occupied)))
+        write_text_atomic(out / "scenario.yaml", dump_config(spec))
+        if args.drive is not None:
+            rig.agv.command(*args.drive)
+        for i in progress(range(args.frames), total=args.frames, desc="render"):
+            if i:
+                rig.step(args.dt)
+            frame = rig.read()
+            name = f"{i:06d}"
+            write_image(out / "left" / f"{name}.png", frame.left)
+            write_image(out / "right" / f"{name}.png", frame.right)
+            write_pfm(out / "depth" / f"{name}.pfm", frame.truth.depth)
+            write_pfm(out / "disparity" / f"{name}.pfm", frame.truth.disparity)
+            x, y, yaw = (float(v) for v in frame.truth.pose)
+            poses.append(json.dumps({
+                "index": frame.index, "t_left": frame.t_left, "t_right": frame.t_right,
+                "x": x, "y": y, "yaw": yaw, "T_world_cam": frame.truth.T_world_cam.tolist()}))
+    write_text_atomic(out / "poses.jsonl", "\n".join(poses) + "\n")
+    print(f"rendered {args.frames} frame(s) of {spec.name or args.scenario} "
+          f"({rig.image_size[0]}x{rig.image_size[1]}) into {out}")
+    return 0
+
+
+def run_scenarios(args: argparse.Namespace) -> int:
+    from sim.scenario.loading import list_scenarios
+
+    rows = [(e.id, ",".join(sorted(e.tags)), e.path.name) for e in list_scenarios(args.tag)]
+    print(format_table(["id", "tags", "file"], rows))
+    return 0

@@ -1,0 +1,131 @@
+"""Regression runs: a suite's jobs on an executor, judged against thresholds and a baseline.
+
+The harness itself lives in :mod:`sim.harness` (suite files, checks, executors, baselines,
+reports); this module composes it into the one call the CLI (``stereonav run``) and tests make::
+
+    outcome = run_regression("smoke", jobs=2, report_dir="out/smoke")
+    if not outcome.ok:
+        print("\\n".join(outcome.evaluation.problems()))
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TypeVar
+
+from sim.harness import checks
+from sim.harness.baseline import Baseline, default_baseline_path, load_baseline, write_baseline
+from sim.harness.executors import make_executor
+from sim.harness.report import write_report
+from sim.harness.runner import SuiteRun, run_suite_jobs
+from sim.harness.suite import Job, SuiteSpec, expand_jobs, load_suite
+from sim.harness.verdicts import Evaluation, evaluate
+from stereo.errors import ConfigError
+
+T = TypeVar("T")
+Progress = Callable[[Iterable[T], int, str], Iterator[T]]
+
+
+@dataclass(frozen=True)
+class RegressionOutcome:
+    suite: SuiteSpec
+    suite_path: Path
+    run: SuiteRun
+    evaluation: Evaluation
+    baseline: Baseline | None
+    baseline_path: Path
+    baseline_written: bool
+    baseline_kept: list[str]   # job keys whose old baseline entries were kept (job failed)
+    report_path: Path | None
+    results_path: Path
+
+    @property
+    def ok(self) -> bool:
+        """Complete, no failed job, every threshold met, nothing regressed."""
+        return self.run.complete and self.evaluation.ok
+
+
+@functools.lru_cache(maxsize=256)
+def _thresholds(scenario: str) -> dict[str, float]:
+    from sim.scenario.loading import load_scenario
+
+    return dict(load_scenario(scenario).thresholds)
+
+
+def thresholds_for(job: Job) -> dict[str, float]:
+    """The thresholds the job's scenario file sets; none for sweep jobs, which inject errors on
+    purpose (they are measurements, held to the baseline only)."""
+    return {} if job.sweep is not None else _thresholds(job.scenario)
+
+
+def check_threshold_names(jobs: list[Job]) -> None:
+    """A threshold must name a metric some check of its scenario produces (typos are errors)."""
+    for scenario in dict.fromkeys(job.scenario for job in jobs):
+        unknown = [m for m in _thresholds(scenario)
+                   if not any(checks.direction_of(k, m) for k in checks.CHECKS)]
+        if unknown:
+            raise ConfigError(f"{scenario}: thresholds: no check produces "
+                              f"{', '.join(sorted(unknown))}")
+
+
+def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local", jobs: int = 2,
+                   address: str | None = None, report_dir: str | os.PathLike[str] | None = None,
+                   results_path: str | os.PathLike[str] | None = None,
+                   baseline_path: str | os.PathLike[str] | None = None,
+                   update_baseline: bool = False, max_frames: int | None = None,
+                   progress: Progress | None = None) -> RegressionOutcome:
+    """Run a suite (name or path) and judge it.
+
+    results_path: where results.json is kept current (default: ``<report_dir>/results.json``,
+        else ``out/runs/<suite>/results.json``).
+    baseline_path: default ``scenarios/baselines/<suite>.json``; ``update_baseline`` rewrites it
+        with this run's metrics (atomically, after the run).
+    max_frames: cap on frames/steps per job (trimmed runs; not for baselines of full runs).
+    progress: wraps the stream of results, e.g. ``stereo.cli.common.progress``.
+    On Ctrl-C the results so far are kept (results.json, and the report when asked for), then
+    KeyboardInterrupt propagates.
+    """
+    suite, suite_path = load_suite(suite_ref)
+    job_list = expand_jobs(suite, suite_path, max_frames=max_frames,
+                           figures=report_dir is not None)
+    check_threshold_names(job_list)
+    base_path = Path(baseline_path) if baseline_path else default_baseline_path(suite.name)
+    baseline = load_baseline(base_path)
+    if results_path is None:
+        results_path = (Path(report_dir) if report_dir else Path("out/runs") / suite.name
+                        ) / "results.json"
+    results_path = Path(results_path)
+    run = SuiteRun(suite.name, job_list, executor,
+                   meta={"suite_file": str(suite_path), "workers": jobs,
+                         "max_frames": max_frames})
+
+    def judge() -> Evaluation:
+        return evaluate(suite, run.pairs(), thresholds_for, checks.direction_of,
+                        None if update_baseline else baseline)
+
+    with make_executor(executor, jobs=jobs, address=address) as ex:
+        results = run_suite_jobs(run, ex, results_path=results_path)
+        stream = progress(results, len(job_list), f"suite {suite.name}") if progress else results
+        try:
+            for _ in stream:
+                pass
+        except KeyboardInterrupt:
+            results.close()
+            if report_dir is not None:
+                write_report(report_dir, suite, run, judge())
+            raise
+        finally:
+            results.close()
+    evaluation = judge()
+    kept: list[str] = []
+    written = False
+    if update_baseline:
+        kept = write_baseline(run, base_path, previous=baseline)
+        written = True
+    report_path = write_report(report_dir, suite, run, evaluation) if report_dir else None
+    return RegressionOutcome(suite, suite_path, run, evaluation, baseline, base_path, written,
+                             kept, report_path, results_path)

@@ -1,0 +1,91 @@
+"""Loading scenario files: ``extends`` chains, registry ids and seeded variants."""
+
+from __future__ import annotations
+
+import copy
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sim.scenario.registry import ScenarioEntry, entries, resolve
+from sim.scenario.schema import ScenarioSpec, VariantChoices, assign_path
+from stereo.config import parse_config, read_yaml
+from stereo.errors import ConfigError
+
+
+def sample_variant(spec: ScenarioSpec, seed: int) -> ScenarioSpec:
+    """One concrete scenario drawn from ``spec.variants`` with ``numpy.random.default_rng(seed)``.
+
+    Paths are drawn in the order the file lists them. The result has ``seed = seed`` (so the
+    textures and the sensor noise follow it too) and no variants.
+    """
+    rng = np.random.default_rng(seed)
+    data = spec.model_dump(mode="json", exclude={"variants"})
+    for path, variant in spec.variants.items():
+        if isinstance(variant, VariantChoices):
+            value = variant.choices[int(rng.integers(len(variant.choices)))]
+        else:
+            low, high = variant
+            if isinstance(low, int) and isinstance(high, int):
+                value = int(rng.integers(low, high + 1))
+            else:
+                value = float(rng.uniform(low, high))
+        assign_path(data, path, value)
+    data["seed"] = int(seed)
+    return parse_config(ScenarioSpec, data, source=f"{spec.name or 'scenario'} (variant {seed})")
+
+
+# ---------------------------------------------------------------------------- loading
+
+
+def deep_merge(base: Any, override: Any) -> Any:
+    """``override`` onto ``base``: mappings merge recursively, anything else is replaced."""
+    if isinstance(base, dict) and isinstance(override, dict):
+        out = copy.deepcopy(base)
+        for key, value in override.items():
+            out[key] = deep_merge(base[key], value) if key in base else copy.deepcopy(value)
+        return out
+    return copy.deepcopy(override)
+
+
+def _read_merged(path: Path, chain: tuple[Path, ...] = ()) -> tuple[dict[str, Any], str]:
+    """The file's mapping with its ``extends`` chain merged in, and a source label for errors."""
+    path = path.resolve()
+    if path in chain:
+        cycle = " -> ".join(str(p) for p in (*chain, path))
+        raise ConfigError(f"{path}: extends: cycle {cycle}")
+    data = read_yaml(path)
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: expected a mapping of fields, got {type(data).__name__}")
+    base_name = data.pop("extends", None)
+    if base_name is None:
+        return data, str(path)
+    if not isinstance(base_name, str):
+        raise ConfigError(f"{path}: extends: expected a file name, got {base_name!r}")
+    base_path = path.parent / base_name
+    if not base_path.is_file():
+        raise ConfigError(f"{path}: extends: file not found: {base_path}")
+    base, base_source = _read_merged(base_path, (*chain, path))
+    base.pop("name", None)  # a scenario is named by its own file, never by its base
+    return deep_merge(base, data), f"{path} (extends {base_source})"
+
+
+def load_scenario_file(path: str | os.PathLike[str]) -> ScenarioSpec:
+    """Load and validate one scenario file (its ``extends`` chain included)."""
+    data, source = _read_merged(Path(path))
+    data.setdefault("name", Path(path).stem)
+    return parse_config(ScenarioSpec, data, source=source)
+
+
+def load_scenario(path_or_id: str | os.PathLike[str]) -> ScenarioSpec:
+    """A scenario by registry id (``box-2m-v0``) or by path to a YAML file."""
+    return load_scenario_file(resolve(path_or_id))
+
+
+def list_scenarios(tag: str | None = None) -> list[ScenarioEntry]:
+    """Registered scenarios (all, or those with ``tag``), sorted by id."""
+    return entries(tag)

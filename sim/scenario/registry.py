@@ -1,0 +1,85 @@
+"""The scenario registry, in the Gymnasium manner: ids such as ``box-2m-v0`` name files under
+``scenarios/`` (shipped with the package: :data:`scenarios.DIR`); tags (``smoke``,
+``regression``, ``slow``) let suites and CI pick scenarios.
+
+:data:`SCENARIOS` is the one table of released scenarios. Importing :mod:`sim.envs` registers
+each of them as a Gymnasium id too (``stereonav/box-2m-v0``, the scenario passed as a kwarg).
+A released id never changes meaning: a changed scenario gets a new version (``-v1``) and the old
+file stays. Add a scenario by adding a file and one line to :data:`SCENARIOS`.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from scenarios import DIR as SCENARIOS_DIR
+from stereo.errors import ConfigError
+
+_ID = re.compile(r"^[a-z0-9][a-z0-9.]*(-[a-z0-9.]+)*-v\d+$")
+TAGS = frozenset({"smoke", "regression", "slow", "calibration"})
+
+
+@dataclass(frozen=True)
+class ScenarioEntry:
+    """id: registry id; path: the scenario file; tags: CI/suite selectors."""
+
+    id: str
+    path: Path
+    tags: frozenset[str]
+
+
+_REGISTRY: dict[str, ScenarioEntry] = {}
+
+
+def register(scenario_id: str, file: str, tags: tuple[str, ...] = ()) -> None:
+    """Register ``scenarios/<file>`` under ``scenario_id`` (``name-vN``)."""
+    if not _ID.match(scenario_id):
+        raise ValueError(f"scenario id {scenario_id!r} is not of the form name-vN")
+    if scenario_id in _REGISTRY:
+        raise ValueError(f"scenario id {scenario_id!r} is already registered")
+    unknown = set(tags) - TAGS
+    if unknown:
+        raise ValueError(f"scenario {scenario_id}: unknown tags {sorted(unknown)}")
+    _REGISTRY[scenario_id] = ScenarioEntry(scenario_id, SCENARIOS_DIR / file, frozenset(tags))
+
+
+def entries(tag: str | None = None) -> list[ScenarioEntry]:
+    """Registered scenarios (all, or those carrying ``tag``), sorted by id."""
+    return sorted((e for e in _REGISTRY.values() if tag is None or tag in e.tags),
+                  key=lambda e: e.id)
+
+
+def resolve(path_or_id: str | os.PathLike[str]) -> Path:
+    """The file of a registry id, or ``path_or_id`` itself when it names a file."""
+    text = os.fspath(path_or_id)
+    if text in _REGISTRY:
+        return _REGISTRY[text].path
+    path = Path(text)
+    if path.is_file() or path.suffix in (".yaml", ".yml") or os.sep in text:
+        return path
+    close = difflib.get_close_matches(text, list(_REGISTRY), n=3)
+    hint = f"; did you mean {', '.join(close)}?" if close else ""
+    raise ConfigError(f"{text!r} is neither a scenario file nor a registered scenario id{hint} "
+                      f"(stereonav scenarios lists them)")
+
+
+#: The released scenarios: (id, file under scenarios/, tags).
+SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
+    ("empty-room-v0", "empty_room.yaml", ("smoke", "regression")),
+    ("box-0.5m-v0", "box_0.5m.yaml", ("regression",)),
+    ("box-1m-v0", "box_1m.yaml", ("smoke", "regression")),
+    ("box-2m-v0", "box_2m.yaml", ("smoke", "regression")),
+    ("box-4m-v0", "box_4m.yaml", ("regression",)),
+    ("cluttered-room-v0", "cluttered_room.yaml", ("regression",)),
+    ("corridor-gap-v0", "corridor_gap.yaml", ("regression",)),
+    ("textureless-wall-v0", "textureless_wall.yaml", ("regression",)),
+    ("low-light-v0", "low_light.yaml", ("regression",)),
+    ("calib-session-v0", "calib_session.yaml", ("calibration", "regression")),
+)
+
+for _id, _file, _tags in SCENARIOS:
+    register(_id, _file, _tags)

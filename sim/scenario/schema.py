@@ -1,0 +1,512 @@
+"""Scenario files: one YAML file describes a world, an AGV, its stereo rig and how it is scored.
+
+A scenario is a frozen :class:`ScenarioSpec`. Every field has a default, so the smallest valid
+file is ``{}`` (an empty room); unknown keys are errors and every problem is reported with the
+file, the field path and the value (:mod:`stereo.config`). Units are SI (m, rad, s), image
+quantities px; the world frame is REP-103 (x forward, y left, z up, the floor at z = 0).
+
+Two file-level keys are handled before validation:
+
+- ``extends: base.yaml`` (path relative to the file, chains allowed): the base file is loaded
+  first and this file is deep-merged onto it (mappings merge key by key; lists and scalars are
+  replaced as a whole). ``name`` is never inherited: it defaults to the file's stem.
+- ``variants:`` maps a field path (``obstacles.0.pose.x``, ``lighting.ambient``) to ``[low,
+  high]`` (uniform; integers when both bounds are integers) or ``{choices: [a, b, ...]}``.
+  :func:`sample_variant` draws one concrete scenario from a seed; paths and both bounds are
+  checked when the file loads.
+
+Scenarios are named by registry id (``box-2m-v0``; :mod:`sim.scenario.registry`) or by path:
+:func:`load_scenario` accepts either.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+from typing import Annotated, Any, Literal
+
+import numpy as np
+import pydantic
+from pydantic import Field, ValidationInfo, field_validator, model_validator
+
+from planning.drive import DriveLimits
+from stereo.config import Config
+from stereo.matcher_config import MatcherConfig
+
+PositiveFloat = Annotated[float, Field(gt=0)]
+Unit = Annotated[float, Field(ge=0, le=1)]
+Colour = tuple[Unit, Unit, Unit]
+Vec2 = tuple[float, float]
+Vec3 = tuple[float, float, float]
+
+
+class TextureSpec(Config):
+    """A procedural, seeded surface texture (:mod:`sim.world.textures`).
+
+    kind: ``noise`` (multi-scale value noise), ``bricks`` (jittered bricks and mortar),
+        ``checker`` (checkerboard with random marks) or ``textureless`` (flat colour, matte:
+        stereo's known failure case).
+    scale: feature size, m (finest noise grain, brick height, checker square).
+    contrast: 0 (flat) .. 1 (full range) around the surface's colour.
+    tile: side of the world square one texture image covers, m (it repeats beyond).
+    """
+
+    kind: Literal["noise", "bricks", "checker", "textureless"] = "noise"
+    scale: PositiveFloat = 0.02
+    contrast: Unit = 0.6
+    tile: PositiveFloat = 1.0
+
+
+class Pose2D(Config):
+    """A planar pose in the world frame: x, y in m, yaw in rad (about z up, 0 = facing +x)."""
+
+    x: float = 0.0
+    y: float = 0.0
+    yaw: float = 0.0
+
+
+class Point2D(Config):
+    """A point on the floor, world frame, m."""
+
+    x: float
+    y: float
+
+
+class WorldSpec(Config):
+    """bounds: room interior (x_min, x_max, y_min, y_max), m; timestep: physics step, s."""
+
+    bounds: tuple[float, float, float, float] = (-1.0, 5.0, -2.5, 2.5)
+    timestep: PositiveFloat = 0.004
+
+    @field_validator("bounds")
+    @classmethod
+    def _ordered(cls, b: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+        if not (b[0] < b[1] and b[2] < b[3]):
+            raise ValueError(f"bounds must be (x_min, x_max, y_min, y_max) with min < max, "
+                             f"got {list(b)}")
+        return b
+
+
+class FloorSpec(Config):
+    colour: Colour = (0.55, 0.5, 0.45)
+    texture: TextureSpec = TextureSpec(kind="noise", scale=0.01)
+    friction: PositiveFloat = 1.0
+
+
+class WallsSpec(Config):
+    """Four walls whose inner faces are the world bounds (``enabled: false`` for none)."""
+
+    enabled: bool = True
+    height: PositiveFloat = 1.2
+    thickness: PositiveFloat = 0.1
+    colour: Colour = (0.75, 0.7, 0.62)
+    texture: TextureSpec = TextureSpec(kind="bricks", scale=0.07)
+
+
+class BoxObstacle(Config):
+    """A box standing on the floor. size: full lengths (lx, ly, lz) along its own axes, m;
+    pose: centre x, y and yaw; z: height of its bottom above the floor, m."""
+
+    type: Literal["box"]
+    name: str | None = None
+    pose: Pose2D
+    z: Annotated[float, Field(ge=0)] = 0.0
+    size: tuple[PositiveFloat, PositiveFloat, PositiveFloat]
+    colour: Colour = (0.6, 0.35, 0.25)
+    texture: TextureSpec = TextureSpec()
+
+
+class CylinderObstacle(Config):
+    """An upright cylinder: pose (centre, yaw turns its texture), radius and height in m."""
+
+    type: Literal["cylinder"]
+    name: str | None = None
+    pose: Pose2D
+    z: Annotated[float, Field(ge=0)] = 0.0
+    radius: PositiveFloat
+    height: PositiveFloat
+    colour: Colour = (0.3, 0.45, 0.6)
+    texture: TextureSpec = TextureSpec()
+
+
+Obstacle = Annotated[BoxObstacle | CylinderObstacle, Field(discriminator="type")]
+
+
+class LightSpec(Config):
+    """A light. Directional lights use only ``dir``; point and spot lights sit at ``pos``."""
+
+    type: Literal["directional", "point", "spot"] = "directional"
+    pos: Vec3 = (0.0, 0.0, 3.0)
+    dir: Vec3 = (0.3, 0.2, -1.0)
+    diffuse: Unit = 0.5
+
+
+class LightingSpec(Config):
+    """ambient: light reaching every surface (0..1); headlight: diffuse light along the viewing
+    camera's axis (0..1); lights: further lights; specular: surfaces' specular reflectance
+    (0 = matte, photometrically identical in both cameras)."""
+
+    ambient: Unit = 0.35
+    headlight: Unit = 0.35
+    lights: list[LightSpec] = Field(default_factory=lambda: [LightSpec()])
+    specular: Unit = 0.0
+
+
+class AgvSpec(Config):
+    """The differential-drive AGV (see :mod:`sim.world.agv` for the wheel and controller model).
+
+    The robot frame's origin is on the floor below the midpoint of the wheel axle (x forward,
+    y left, z up). footprint: chassis (length, width), m, centred at chassis_x (so that the
+    centre of mass lies between the axle and the caster); wheel_base: distance between the two
+    wheels' mid-planes, m; caster_x: caster position along x, m (behind the axle when < 0);
+    motor_gain: velocity-servo gain, N·m·s/rad; motor_torque: torque limit per wheel, N·m;
+    motor_armature: the gear motor's rotor inertia as seen at the wheel, kg·m².
+    The rig's centre sits at camera_offset (x, y) in the robot frame, camera_mount_height above
+    the floor, pitched down by camera_pitch (rad).
+    """
+
+    footprint: tuple[PositiveFloat, PositiveFloat] = (0.30, 0.22)
+    chassis_x: float = -0.05
+    chassis_height: PositiveFloat = 0.08
+    ground_clearance: PositiveFloat = 0.03
+    mass: PositiveFloat = 3.0
+    wheel_base: PositiveFloat = 0.26
+    wheel_radius: PositiveFloat = 0.04
+    wheel_width: PositiveFloat = 0.025
+    wheel_mass: PositiveFloat = 0.15
+    caster_radius: PositiveFloat = 0.02
+    caster_x: float = -0.16
+    friction: PositiveFloat = 1.0
+    motor_gain: PositiveFloat = 1.0
+    motor_torque: PositiveFloat = 1.5
+    motor_armature: PositiveFloat = 0.003
+    camera_mount_height: PositiveFloat = 0.25
+    camera_pitch: Annotated[float, Field(ge=-math.pi / 2, le=math.pi / 2)] = 0.0
+    camera_offset: Vec2 = (0.08, 0.0)
+    limits: DriveLimits = DriveLimits()
+
+    @model_validator(mode="after")
+    def _geometry(self) -> AgvSpec:
+        if self.wheel_base <= self.wheel_width:
+            raise ValueError(f"wheel_base {self.wheel_base} must exceed wheel_width "
+                             f"{self.wheel_width}")
+        half = self.footprint[0] / 2
+        if not self.chassis_x - half < self.caster_x < self.chassis_x + half:
+            raise ValueError(f"caster_x {self.caster_x} must lie under the chassis "
+                             f"({self.chassis_x - half} .. {self.chassis_x + half})")
+        if self.caster_radius * 2 > self.wheel_radius + self.ground_clearance:
+            raise ValueError(f"caster_radius {self.caster_radius} is too large for "
+                             f"wheel_radius {self.wheel_radius}")
+        return self
+
+
+class RigSpec(Config):
+    """The stereo rig: two identical pinhole cameras, the right one ``baseline`` m to the right.
+
+    resolution: (width, height), px. Intrinsics: ``focal`` (px, square pixels) or ``fovy``
+    (vertical field of view, rad); neither = a 60° horizontal field of view. principal: (cx,
+    cy) px in OpenCV's convention (pixel centres at integers); None = the image centre
+    ((W-1)/2, (H-1)/2). near, far: clipping distances, m (nothing nearer renders; beyond far
+    there is no surface: NaN depth).
+    """
+
+    baseline: PositiveFloat = 0.06
+    resolution: tuple[Annotated[int, Field(ge=16, le=4096)],
+                      Annotated[int, Field(ge=16, le=4096)]] = (640, 480)
+    focal: PositiveFloat | None = None
+    fovy: Annotated[float, Field(gt=0, lt=math.pi)] | None = None
+    principal: Vec2 | None = None
+    near: PositiveFloat = 0.05
+    far: PositiveFloat = 30.0
+
+    @model_validator(mode="after")
+    def _one_intrinsic(self) -> RigSpec:
+        if self.focal is not None and self.fovy is not None:
+            raise ValueError("give focal or fovy, not both")
+        if self.near >= self.far:
+            raise ValueError(f"near {self.near} must be below far {self.far}")
+        return self
+
+    def camera_matrix(self, width: int | None = None, height: int | None = None) -> np.ndarray:
+        """(3, 3) float64 K of each camera for images of width x height px (default: resolution).
+
+        A different size keeps the horizontal field of view and square pixels: the focal length
+        scales with the width, the principal point with width and height.
+        """
+        w0, h0 = self.resolution
+        w, h = width or w0, height or h0
+        if self.focal is not None:
+            f0 = self.focal
+        elif self.fovy is not None:
+            f0 = h0 / 2 / math.tan(self.fovy / 2)
+        else:
+            f0 = w0 / 2 / math.tan(math.radians(30.0))
+        cx0, cy0 = self.principal if self.principal is not None else ((w0 - 1) / 2, (h0 - 1) / 2)
+        sx, sy = w / w0, h / h0
+        return np.array([[f0 * sx, 0.0, (cx0 + 0.5) * sx - 0.5],
+                         [0.0, f0 * sx, (cy0 + 0.5) * sy - 0.5],
+                         [0.0, 0.0, 1.0]])
+
+
+class RenderSpec(Config):
+    """Rendering quality. The defaults are the cheap, exact ones; on a CPU (llvmpipe) shadows
+    and multisampling multiply the cost of a frame (see README, Scenario files)."""
+
+    shadows: bool = False
+    shadow_size: Annotated[int, Field(ge=256, le=8192)] = 1024
+    multisamples: Annotated[int, Field(ge=0, le=16)] = 0
+    texture_size: Annotated[int, Field(ge=16, le=4096)] = 256
+
+
+class EpisodeSpec(Config):
+    """time_limit: s of simulated time; goal_tolerance: m; control_dt: s between frames."""
+
+    time_limit: PositiveFloat = 60.0
+    goal_tolerance: PositiveFloat = 0.25
+    control_dt: PositiveFloat = 0.1
+
+
+class CameraLensConfig(Config):
+    """One camera's lens and sensor. Distortion coefficients follow OpenCV's model."""
+
+    k1: float = 0.0
+    k2: float = 0.0
+    p1: float = 0.0
+    p2: float = 0.0
+    k3: float = 0.0
+    principal_offset_px: tuple[float, float] = (0.0, 0.0)
+    """Shift (dx, dy) of the real principal point from the ideal one, px."""
+    exposure: float = Field(1.0, gt=0.0)
+    """Relative light collected (exposure time × aperture); scales the signal before shot noise."""
+    gain: float = Field(1.0, gt=0.0)
+    """Analogue gain: scales the signal and its shot noise, not the read noise."""
+    blur_sigma_px: float = Field(0.0, ge=0.0)
+    """Gaussian blur (defocus) applied to the distorted image, px; 0 = off."""
+
+    @property
+    def distortion(self) -> np.ndarray:
+        """(5,) float64 (k1, k2, p1, p2, k3)."""
+        return np.array([self.k1, self.k2, self.p1, self.p2, self.k3], np.float64)
+
+
+class NoiseConfig(Config):
+    """Sensor noise shared by both cameras (same sensor model)."""
+
+    read_sigma_dn: float = Field(0.0, ge=0.0)
+    """Gaussian read noise, digital numbers (0..255 scale); 0 = off."""
+    electrons_at_white: float | None = Field(None, gt=0.0)
+    """Photo-electrons that produce DN 255 at exposure 1, gain 1 (shot noise: variance of a
+    signal s DN is s·255/electrons_at_white before gain); None = no shot noise."""
+
+
+class LensConfig(Config):
+    """The lens and sensor axes of a scenario; every axis is off by default.
+
+    Axes: ``left``/``right`` distortion, principal point offset, exposure, gain and blur;
+    ``misalignment_rad`` (yaw, pitch, roll of the right camera, rad); ``noise``;
+    ``jpeg_quality`` (1–100, None = no compression); ``capture_skew_s`` (right after left, s).
+    """
+
+    left: CameraLensConfig = CameraLensConfig()
+    right: CameraLensConfig = CameraLensConfig()
+    misalignment_rad: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    noise: NoiseConfig = NoiseConfig()
+    jpeg_quality: int | None = Field(None, ge=1, le=100)
+    capture_skew_s: float = Field(0.0, ge=0.0)
+
+    @property
+    def geometric(self) -> bool:
+        """True when distortion, principal point offsets or misalignment are on."""
+        cams = (self.left, self.right)
+        return (any(c.distortion.any() or any(c.principal_offset_px) for c in cams)
+                or any(self.misalignment_rad))
+
+
+class CalibSessionConfig(Config):
+    """A calibration session (the scenario's ``calibration_session:`` block).
+
+    board_cols, board_rows: INNER corners of the chessboard (a board of 10 x 7 squares is 9 x 6);
+    square: side of one square, m; border_squares: white margin around the squares, in squares.
+    views: number of poses. distance_m: (near, far) range of the board centre's depth in the left
+    camera, m. tilt_rad: largest tilt of the board out of the image plane; roll_rad: largest
+    rotation in the image plane. margin_px: the whole board (border included) stays this far
+    inside both images. seed: pose seed (None = the scenario's seed).
+    """
+
+    board_cols: Annotated[int, Field(ge=3)] = 9
+    board_rows: Annotated[int, Field(ge=3)] = 6
+    square: Annotated[float, Field(gt=0)] = 0.025
+    border_squares: Annotated[float, Field(ge=0.5)] = 1.0
+    views: Annotated[int, Field(ge=5, le=500)] = 24
+    distance_m: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] = (0.4, 1.3)
+    tilt_rad: Annotated[float, Field(ge=0, le=1.2)] = 0.75
+    roll_rad: Annotated[float, Field(ge=0, le=np.pi)] = 0.3
+    margin_px: Annotated[float, Field(ge=0)] = 3.0
+    seed: int | None = None
+
+    @model_validator(mode="after")
+    def _checks(self) -> CalibSessionConfig:
+        if self.board_cols == self.board_rows:
+            raise ValueError(f"board_cols = board_rows = {self.board_cols}: a square pattern of "
+                             "inner corners is ambiguous; use counts that differ (e.g. 9 x 6)")
+        if not self.distance_m[0] < self.distance_m[1]:
+            raise ValueError(f"distance_m must be (near, far) with near < far, got "
+                             f"{list(self.distance_m)}")
+        return self
+
+    @property
+    def pattern(self) -> tuple[int, int]:
+        """Inner corners (cols, rows), as :func:`stereo.calibration.calibrate_stereo_folder`
+        takes them."""
+        return self.board_cols, self.board_rows
+
+    @property
+    def board_size(self) -> tuple[float, float]:
+        """(width, height) of the printed board including its border, m."""
+        return ((self.board_cols + 1 + 2 * self.border_squares) * self.square,
+                (self.board_rows + 1 + 2 * self.border_squares) * self.square)
+
+
+class RewardConfig(Config):
+    """Weights of the reward terms (see the module docstring)."""
+
+    progress: float = Field(1.0, description="reward per metre of progress toward the goal")
+    time: float = Field(-0.1, le=0.0, description="reward per simulated second (a cost, ≤ 0)")
+    collision: float = Field(-10.0, le=0.0, description="on the step that collides (≤ 0)")
+    goal: float = Field(10.0, ge=0.0, description="on the step that reaches the goal (≥ 0)")
+
+
+class AgentSpec(Config):
+    """The ``agent:`` section: what the stereo agent runs with.
+
+    The ``agent:`` section of a scenario: what the stereo agent runs with.
+
+    calibration: a calibration YAML (``stereonav calibrate`` output, or a calibration session's) the
+        stereo stack uses instead of the rig's true calibration, so calibration error propagates
+        into driving; a relative path is looked up from the working directory, then from
+        ``scenarios/``. None: the true calibration.
+    matcher: the stereo matcher's parameters (:class:`stereo.matching.MatcherConfig`); the default
+        is semi-global matching (3-way) without the WLS post-filter, 128 disparities, the fastest
+        SGBM variant that keeps a step at 640x480 above 5 steps/s on two CPU cores, with blocks
+        that have no texture at all (``min_texture: 0.1`` grey levels/px) invalidated: semi-global
+        smoothing would fill a textureless surface with its surroundings' disparities and put false
+        obstacles behind it.
+    """
+
+    calibration: str | None = Field(None, description="calibration YAML; None = the truth")
+    matcher: MatcherConfig = MatcherConfig(backend="sgbm", confidence=False,
+                                           min_texture=0.1)
+
+
+class VariantChoices(Config):
+    choices: list[Any] = Field(min_length=1)
+
+
+#: ``[low, high]`` (integers stay integers) or ``{choices: [...]}``.
+Variant = tuple[int, int] | tuple[float, float] | VariantChoices
+
+
+class ScenarioSpec(Config):
+    """A complete scenario (every section has defaults; see the module docstring)."""
+
+    name: str = ""
+    description: str = ""
+    seed: int = 0
+    world: WorldSpec = WorldSpec()
+    floor: FloorSpec = FloorSpec()
+    walls: WallsSpec = WallsSpec()
+    obstacles: list[Obstacle] = Field(default_factory=list)
+    lighting: LightingSpec = LightingSpec()
+    agv: AgvSpec = AgvSpec()
+    rig: RigSpec = RigSpec()
+    lens: LensConfig = LensConfig()
+    render: RenderSpec = RenderSpec()
+    start: Pose2D = Pose2D()
+    goal: Point2D | None = None
+    episode: EpisodeSpec = EpisodeSpec()
+    reward: RewardConfig = RewardConfig()
+    agent: AgentSpec = AgentSpec()
+    thresholds: dict[str, float | dict[Literal["min", "max"], float]] = Field(
+        default_factory=dict)
+    """Bounds a regression run holds the scenario to: metric name -> number (an upper or lower
+    bound, whichever way the metric improves) or ``{max: x}`` / ``{min: x}``."""
+    calibration_session: CalibSessionConfig | None = None
+    variants: dict[str, Variant] = Field(default_factory=dict)
+
+    @field_validator("variants", mode="before")
+    @classmethod
+    def _variant_shape(cls, value: Any) -> Any:
+        if isinstance(value, dict):
+            for path, v in value.items():
+                if isinstance(v, list | tuple) and not (
+                        len(v) == 2 and all(isinstance(x, int | float) for x in v)):
+                    raise ValueError(f"{path}: a range is [low, high] (two numbers); write a "
+                                     f"list of choices as {{choices: [...]}}")
+        return value
+
+    @field_validator("variants")
+    @classmethod
+    def _variant_values(cls, variants: dict[str, Variant], info: ValidationInfo
+                        ) -> dict[str, Variant]:
+        """Every path exists and both bounds (or every choice) give a valid scenario."""
+        if not variants or set(info.data) != set(cls.model_fields) - {"variants"}:
+            return variants  # nothing to check, or other fields failed already
+        data = cls.model_construct(**info.data).model_dump(mode="json", exclude={"variants"})
+        for path, variant in variants.items():
+            resolve_path(data, path)
+            if isinstance(variant, VariantChoices):
+                candidates = variant.choices
+            else:
+                low, high = variant
+                if low > high:
+                    raise ValueError(f"{path}: low {low} exceeds high {high}")
+                candidates = [low, high]
+            for value in candidates:
+                trial = copy.deepcopy(data)
+                assign_path(trial, path, value)
+                try:
+                    cls.model_validate(trial)
+                except pydantic.ValidationError as exc:
+                    first = exc.errors(include_url=False)[0]
+                    raise ValueError(f"{path}: value {value!r} is invalid: "
+                                     f"{first['msg']}") from None
+        return variants
+
+
+# ---------------------------------------------------------------------------- field paths
+
+
+def _step(node: Any, key: str, path: str) -> tuple[Any, str | int]:
+    if isinstance(node, dict):
+        if key not in node:
+            close = difflib.get_close_matches(key, [str(k) for k in node], n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise ValueError(f"{path}: no field {key!r}{hint}")
+        return node[key], key
+    if isinstance(node, list):
+        try:
+            index = int(key)
+        except ValueError:
+            raise ValueError(f"{path}: {key!r} is not a list index") from None
+        if not 0 <= index < len(node):
+            raise ValueError(f"{path}: index {index} out of range (the list has "
+                             f"{len(node)} entries)")
+        return node[index], index
+    raise ValueError(f"{path}: {key!r} goes below a value that has no fields")
+
+
+def resolve_path(data: Any, path: str) -> Any:
+    node = data
+    for key in path.split("."):
+        node, _ = _step(node, key, path)
+    return node
+
+
+def assign_path(data: Any, path: str, value: Any) -> None:
+    keys = path.split(".")
+    node = data
+    for key in keys[:-1]:
+        node, _ = _step(node, key, path)
+    _, last = _step(node, keys[-1], path)
+    node[last] = value

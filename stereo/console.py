@@ -1,0 +1,134 @@
+"""The ``stereonav`` command line: one thin dispatcher over the packages' command modules.
+
+Each package owns its commands (``stereo.cli``, ``planning.cli``, ``hardware.cli``,
+``sim.cli``); a command module adds its subcommands through ``register(subparsers)``.
+:data:`COMMANDS` lists them explicitly, and only the module of the command being run is
+imported, so ``stereonav --help`` stays fast and a command never loads what another needs: a
+core install (no simulator) runs ``calibrate``, ``disparity``, ``measure``, ``plan`` and ``pi``.
+
+Errors a user can cause (:class:`stereo.errors.StereonavError`) print one line and exit with
+status 2; ``--debug`` shows the traceback instead. So does a command that needs a package of an
+extra that is not installed (``stereonav render needs mujoco: pip install 'stereonav[sim]'``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import logging
+import sys
+from dataclasses import dataclass
+
+from stereo.errors import StereonavError
+
+EXIT_USER_ERROR = 2
+EXIT_INTERRUPTED = 130
+
+
+@dataclass(frozen=True)
+class Command:
+    """name: the subcommand; module: the module whose ``register`` adds it; help: its line in
+    ``stereonav --help``."""
+
+    name: str
+    module: str
+    help: str
+
+
+#: Every subcommand, in the order ``stereonav --help`` lists them.
+COMMANDS = (
+    Command("calib-session", "sim.cli.calib_session",
+            "render a chessboard calibration session (and check calibration)"),
+    Command("calibrate", "stereo.cli.calibrate",
+            "calibrate a stereo rig from chessboard image pairs"),
+    Command("episode", "sim.cli.episode", "drive closed-loop episodes in a scenario"),
+    Command("pi", "hardware.cli", "Raspberry Pi cameras: capture, pair, run live"),
+    Command("plan", "planning.cli",
+            "shortest path on a saved map (A*, optionally checked against OMPL)"),
+    Command("run", "sim.cli.run", "run a regression suite (default: smoke)"),
+    Command("tune", "sim.cli.run",
+            "search matcher parameters against ground truth on a suite's frames"),
+    Command("render", "sim.cli.render", "render stereo frames with exact ground truth"),
+    Command("scenarios", "sim.cli.render", "list the registered scenarios"),
+    Command("disparity", "stereo.cli.disparity",
+            "disparity, depth and point cloud of one stereo pair"),
+    Command("measure", "stereo.cli.disparity",
+            "3-D distance between two pixels of the left image"),
+)
+
+#: Optional packages -> how to install them (top-level import name -> instruction).
+EXTRAS = {
+    **dict.fromkeys(("mujoco", "gymnasium", "ompl", "rerun", "matplotlib"),
+                    "pip install 'stereonav[sim]'"),
+    "gpiozero": "pip install 'stereonav[pi]'",
+    "ray": "pip install 'stereonav[ray]'",
+    "picamera2": "sudo apt install python3-picamera2 (Raspberry Pi OS)",
+}
+
+
+def _selected(argv: list[str]) -> Command | None:
+    """The command named by the first positional argument, if it is one."""
+    names = {c.name: c for c in COMMANDS}
+    for arg in argv:
+        if not arg.startswith("-"):
+            return names.get(arg)
+    return None
+
+
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The parser: the selected command's module registers its full subcommands; every other
+    command gets a placeholder with its help line."""
+    parser = argparse.ArgumentParser(
+        prog="stereonav",
+        description="Simulation-first test harness for stereo-vision robot navigation.",
+    )
+    parser.add_argument("--debug", action="store_true", help="show tracebacks and debug logs")
+    parser.add_argument("-v", "--verbose", action="store_true", help="show the libraries' logs")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    selected = _selected(sys.argv[1:] if argv is None else argv)
+    for command in COMMANDS:
+        if command.name in sub.choices:
+            continue
+        if selected is not None and command.module == selected.module:
+            importlib.import_module(command.module).register(sub)
+        else:
+            sub.add_parser(command.name, help=command.help)
+    return parser
+
+
+def _missing_extra(exc: ModuleNotFoundError) -> str | None:
+    top = (exc.name or "").split(".")[0]
+    return f"needs {top}: {EXTRAS[top]}" if top in EXTRAS else None
+
+
+def main(argv: list[str] | None = None) -> int:
+    name = "stereonav"
+    try:
+        command = _selected(sys.argv[1:] if argv is None else argv)
+        name = f"stereonav {command.name}" if command else name
+        parser = build_parser(argv)
+        args = parser.parse_args(argv)
+        level = logging.DEBUG if args.debug else logging.INFO if args.verbose else logging.WARNING
+        logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
+        debug = args.debug
+        try:
+            status = args.func(args)
+        except StereonavError as exc:
+            if debug:
+                raise
+            print(f"{name}: error: {exc}", file=sys.stderr)
+            return EXIT_USER_ERROR
+    except ModuleNotFoundError as exc:
+        message = _missing_extra(exc)
+        if message is None or "--debug" in (sys.argv[1:] if argv is None else argv):
+            raise
+        print(f"{name} {message}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    return int(status or 0)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

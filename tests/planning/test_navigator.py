@@ -1,0 +1,119 @@
+"""Navigator: mapping from synthetic clouds, keeping and replanning paths, and a closed loop
+with the pure-pursuit follower on a simulated unicycle."""
+
+import numpy as np
+import pytest
+
+from planning.costmap import inflate
+from planning.drive import DriveLimits
+from planning.follow import PurePursuit
+from planning.grid import GridSpec
+from planning.navigator import Navigator
+from planning.settings import NavigatorConfig
+from planning.smoothing import polyline_free
+from planning.testing import footprint, pinhole, render_points
+from planning.transforms import camera_mount, pose_matrix
+from stereo.errors import PlanningError
+
+K = pinhole(200, 150, np.deg2rad(80))  # small images keep the test fast: 2.6 cm at 3 m
+SIZE = (200, 150)
+MOUNT = camera_mount(0.3, 0.3, (0.08, 0.0))
+GRID = GridSpec(0.05, (-1.0, -2.5), (100, 140))  # x -1..6, y -2.5..2.5
+WALL = np.array([[1.501, 1.799, -0.899, 0.899, 0.0, 0.25]])
+
+
+def look(nav, pose, boxes):
+    pose = np.asarray(pose, float)
+    pts = render_points(K, SIZE, pose_matrix(pose) @ MOUNT, boxes)
+    return nav.update(pts, pose=pose)
+
+
+def nav_with(boxes, pose=(0.0, 0.0, 0.0), **cfg):
+    nav = Navigator(GRID, NavigatorConfig(**cfg), T_robot_cam=MOUNT)
+    look(nav, pose, boxes)
+    return nav
+
+
+def test_plans_around_a_seen_obstacle_and_keeps_the_path():
+    nav = nav_with(WALL)
+    goal = np.array([3.0, 0.0])
+    p = nav.plan(np.zeros(3), goal)
+    assert p.ok and p.replanned and p.reason == "no path yet" and nav.replans == 1
+    truth = inflate(footprint(GRID, WALL), GRID, nav.config.inflation.inscribed_radius)
+    assert polyline_free(truth, GRID.world_to_continuous(p.path_xy))
+    assert p.length > 3.0 + 0.4  # a detour round the wall's end
+    np.testing.assert_allclose(p.path_xy[-1], GRID.cell_to_world(GRID.world_to_cell(goal)))
+    again = nav.plan(np.array([0.02, 0.0, 0.0]), goal)
+    assert not again.replanned and nav.replans == 1
+    np.testing.assert_array_equal(again.path_xy, p.path_xy)
+    moved = nav.plan(np.zeros(3), np.array([3.0, 1.5]))
+    assert moved.replanned and moved.reason == "goal changed" and nav.replans == 2
+
+
+def test_replans_when_a_new_obstacle_blocks_the_path():
+    nav = nav_with(np.zeros((0, 6)))
+    goal = np.array([3.0, 0.0])
+    first = nav.plan(np.zeros(3), goal)
+    assert first.ok and abs(first.length - 3.0) < 0.06  # straight through the unknown/free
+    box = np.array([[1.401, 1.749, -0.399, 0.399, 0.0, 0.25]])
+    look(nav, (0.0, 0.0, 0.0), box)  # log-odds: cells seen free once need two hits
+    assert nav.plan(np.zeros(3), goal).reason == ""
+    look(nav, (0.0, 0.0, 0.0), box)
+    p = nav.plan(np.zeros(3), goal)
+    assert p.replanned and p.reason == "blocked" and nav.replans == 2
+    assert polyline_free(nav.blocked, GRID.world_to_continuous(p.path_xy))
+
+
+def test_replans_when_the_robot_strays():
+    nav = nav_with(np.zeros((0, 6)))
+    nav.plan(np.zeros(3), np.array([3.0, 0.0]))
+    p = nav.plan(np.array([1.0, 0.6, 0.0]), np.array([3.0, 0.0]))
+    assert p.replanned and p.reason == "deviated"
+
+
+def test_goal_in_an_obstacle_unreachable_and_off_map():
+    nav = nav_with(WALL)
+    assert nav.plan(np.zeros(3), np.array([1.65, 0.0])).status == "goal_blocked"
+    nav = Navigator(GRID, NavigatorConfig(allow_unknown=False), T_robot_cam=MOUNT)
+    look(nav, (0.0, 0.0, 0.0), np.zeros((0, 6)))
+    p = nav.plan(np.zeros(3), np.array([0.6, 1.9]))  # outside the view: unknown, not allowed
+    assert p.status == "goal_blocked" and len(p.path_xy) == 0
+    nav.map.log_odds[:] = -1.0  # all free but a wall across the whole map
+    nav.map.log_odds[:, 60:62] = 2.0
+    nav.invalidate()
+    p = nav.plan(np.zeros(3), np.array([3.0, 0.0]))
+    assert p.status == "no_path" and p.replanned and len(p.path_xy) == 0
+    with pytest.raises(PlanningError, match=r"goal at .* outside the map"):
+        nav.plan(np.zeros(3), np.array([9.0, 0.0]))
+
+
+def test_update_needs_a_camera_pose():
+    nav = Navigator(GRID)
+    with pytest.raises(ValueError, match="T_world_cam"):
+        nav.update(np.zeros((1, 3)), pose=np.zeros(3))
+    stats = nav.update(np.zeros((0, 3)), T_world_cam=pose_matrix(np.zeros(3)) @ MOUNT)
+    assert stats.kept == 0
+
+
+def test_closed_loop_reaches_the_goal_without_touching_the_obstacles():
+    boxes = np.concatenate([WALL, [[3.0, 3.3, 0.2, 1.6, 0.0, 0.3]]])
+    truth = footprint(GRID, boxes)
+    robot_radius = 0.12  # physical; the planner inflates by its larger inscribed radius
+    touching = inflate(truth, GRID, robot_radius)
+    nav = Navigator(GRID, NavigatorConfig(), T_robot_cam=MOUNT)
+    follower = PurePursuit(DriveLimits(max_v=0.5, max_omega=1.5))
+    pose, goal, dt = np.array([0.0, 0.0, 0.0]), np.array([4.5, 0.5]), 0.1
+    for _ in range(300):
+        look(nav, pose, boxes)
+        plan = nav.plan(pose, goal)
+        cmd = follower.command(pose, plan.path_xy, dt)
+        if cmd.status == "reached":
+            break
+        pose = pose + dt * np.array([cmd.v * np.cos(pose[2]), cmd.v * np.sin(pose[2]),
+                                     cmd.omega])
+        rc = GRID.world_to_cell(pose[:2])
+        assert not touching[rc[0], rc[1]], f"touched an obstacle at {pose}"
+    else:
+        pytest.fail(f"goal not reached, pose {pose}")
+    assert np.hypot(*(pose[:2] - goal)) < 0.15
+    assert 1 <= nav.replans < 60

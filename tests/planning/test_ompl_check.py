@@ -1,0 +1,62 @@
+"""A* (+ shortcutting) cross-checked against OMPL's RRT*, PRM* and BIT* on mazes and rooms.
+
+A disagreement saves both paths as a picture (under pytest's tmp_path) and fails.
+"""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from planning.costmap import inflate
+from planning.figures import plot_paths
+from planning.grid import GridSpec
+from planning.ompl_check import PLANNERS, cross_check
+from planning.testing import maze, room
+from stereo.errors import PlanningError
+
+CASES = {
+    "maze": maze(4, 5, 4, 1, seed=3),
+    "room": room(50, 70, 6, seed=1),
+    "room-inflated": room(50, 70, 4, seed=2),
+}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_astar_agrees_with_ompl(name, tmp_path):
+    occ = CASES[name]
+    grid = GridSpec(0.05, (-1.0, 0.5), occ.shape)
+    blocked = inflate(occ, grid, 0.06) if name.endswith("inflated") else occ
+    free = np.argwhere(~blocked)
+    start, goal = grid.cell_to_world(free[0]), grid.cell_to_world(free[-1])
+    r = cross_check(blocked, grid, start, goal, time_budget=0.3)
+    if not r.agrees or not r.ompl_solved:
+        png = plot_paths(tmp_path / f"{name}.png", grid, blocked,
+                         {"A* smoothed": r.smoothed_xy,
+                          **{p.name: p.path_xy for p in r.planners}})
+        pytest.fail(f"{name}: A* smoothed {r.smoothed_length:.3f} m vs best OMPL "
+                    f"{r.best_ompl_length:.3f} m (+{r.tolerance:.3f} m); picture {png}")
+    assert [p.name for p in r.planners] == list(PLANNERS)
+    assert all(p.collision_free for p in r.planners) and r.astar_collision_free
+    assert r.smoothed_length <= r.astar_length + 1e-12
+    # OMPL's best is never far shorter than the discrete optimum (any-angle bound: octile
+    # length is at most 8.3 % above the Euclidean one)
+    assert r.best_ompl_length >= r.astar_length / 1.0824 - 2 * grid.resolution
+    assert [row[0] for row in r.rows()][:2] == ["A*", "A* smoothed"]
+
+
+def test_a_too_long_astar_path_is_a_disagreement():
+    occ = room(30, 40, 2, seed=0)
+    grid = GridSpec(0.1, (0.0, 0.0), occ.shape)
+    free = grid.cell_to_world(np.argwhere(~occ))
+    r = cross_check(occ, grid, free[0], free[-1], time_budget=0.2, planners=("RRTstar",))
+    assert r.agrees
+    worse = dataclasses.replace(r, smoothed_length=r.best_ompl_length + r.tolerance + 0.01)
+    assert not worse.agrees
+
+
+def test_unreachable_goal_is_a_planning_error():
+    occ = np.zeros((10, 10), bool)
+    occ[:, 5] = True
+    with pytest.raises(PlanningError, match="no path"):
+        cross_check(occ, GridSpec(0.1, (0, 0), occ.shape), (0.05, 0.05), (0.95, 0.95))

@@ -1,0 +1,104 @@
+"""The agents in closed loop: the oracle everywhere, the stereo stack where stereo can work, and
+its failure where it cannot, reported as perception's."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from planning.transforms import invert
+from sim.envs.env import StereoNavEnv
+from sim.episodes.agents import OracleAgent, StereoAgent, resolve_calibration
+from sim.episodes.runner import run_episode
+from sim.scenario.loading import load_scenario
+from sim.scenario.registry import entries
+from stereo.errors import InputFileError
+from stereo.stereo_calibration import StereoCalibration, save_calibration
+
+NAVIGATION = [e.id for e in entries() if "calibration" not in e.tags]
+
+
+@pytest.mark.parametrize("scenario", NAVIGATION)
+def test_oracle_reaches_the_goal_in_every_starter_scenario(scenario):
+    result = run_episode(scenario, "oracle", seed=0, randomize=False, width=64, height=48)
+    assert result.termination == "goal", result.diagnosis
+    m = result.metrics
+    assert m["success"] == 1.0 and m["collision"] == 0.0
+    assert 0.9 <= m["spl"] <= 1.0
+    assert m["path_length_m"] >= m["optimal_length_m"] - 0.3  # the goal tolerance, no more
+    assert m["min_clearance_m"] > -0.06  # the disc about the axle may graze, the body does not
+
+
+@pytest.mark.parametrize("scenario", ["empty-room-v0", "box-2m-v0"])
+def test_stereo_agent_reaches_the_goal_in_easy_scenarios(scenario):
+    result = run_episode(scenario, "stereo", seed=0, randomize=False, width=320, height=240)
+    assert result.termination == "goal", result.diagnosis
+    m = result.metrics
+    assert m["spl"] > 0.8
+    assert m["occ_recall_final"] > 0.5 and m["occ_precision_final"] > 0.5
+    assert m["epe_px_mean"] < 15 and 0 < m["density_pct_mean"] <= 100
+    # No frame of false matches (a texture repeating within the disparity search gave 64 px).
+    assert m["epe_px_max"] < 2.0
+    for stage in ("render", "rectify", "match", "reproject", "occupancy", "plan", "follow"):
+        assert m[f"latency_{stage}_ms"] > 0
+    assert len(result.frames) == m["steps"]
+    assert result.diagnosis == "" and m["perception_failure"] == 0.0
+
+
+def test_textureless_wall_fails_as_a_perception_failure():
+    spec = load_scenario("textureless-wall-v0")
+    spec = spec.model_copy(update={"episode": spec.episode.model_copy(update={"time_limit": 5.0})})
+    stereo = run_episode(spec, "stereo", seed=0, randomize=False, width=320, height=240)
+    assert not stereo.success
+    m = stereo.metrics
+    assert m["perception_failure"] == 1.0
+    assert m["occ_recall_final"] < 0.5  # the panel is not in the map
+    assert "perception failure" in stereo.diagnosis and "recall" in stereo.diagnosis
+    # The same planner on the true map gets there (in its full time): not a planning failure.
+    oracle = run_episode("textureless-wall-v0", "oracle", seed=0, randomize=False, width=64,
+                         height=48)
+    assert oracle.success
+
+
+def test_stereo_agent_believes_the_calibration_the_scenario_names(tmp_path):
+    env = StereoNavEnv("box-2m-v0", width=160, height=120, randomize=False)
+    obs, _ = env.reset(seed=0)
+    true = env.task.calibration
+    K = true.K1
+    wrong = StereoCalibration.from_rig(true.image_size, K, true.D1, true.K2, true.D2, true.R,
+                                       true.T * 1.5)  # a baseline 50 % too long
+    path = tmp_path / "wrong.yaml"
+    save_calibration(wrong, path)
+    task = env.task
+    named = task.scenario.model_copy(update={"agent": task.scenario.agent.model_copy(
+        update={"calibration": str(path)})})
+    agent = StereoAgent(replace(task, scenario=named))
+    assert agent.calibration.baseline == pytest.approx(1.5 * true.baseline)
+    truthful = StereoAgent(task)
+    assert truthful.calibration is true
+    agent.act(obs)
+    truthful.act(obs)
+    # The same disparities through a 1.5x baseline put every point 1.5x farther away.
+    z_wrong = np.nanmedian(agent.trace.stereo.depth)
+    z_true = np.nanmedian(truthful.trace.stereo.depth)
+    assert z_wrong == pytest.approx(1.5 * z_true, rel=0.02)
+    # The camera the agent believes in is the rectified left camera on the robot.
+    np.testing.assert_allclose(invert(agent.trace.T_world_cam) @ truthful.trace.T_world_cam,
+                               np.eye(4), atol=1e-6)
+    with pytest.raises(InputFileError, match=r"missing\.yaml"):
+        resolve_calibration("missing.yaml", task)
+    env.close()
+
+
+def test_oracle_plans_on_the_true_map():
+    env = StereoNavEnv("cluttered-room-v0", width=64, height=48, randomize=False)
+    obs, _ = env.reset(seed=0)
+    agent = OracleAgent(env.task)
+    action = agent.act(obs)
+    assert env.action_space.contains(action)
+    assert np.array_equal(agent.trace.occupancy.occupied, env.task.truth_map.occupied)
+    assert agent.trace.plan.ok and agent.trace.stereo is None
+    blocked = agent.navigator.blocked
+    cells = env.task.truth_map.grid.world_to_cell(agent.trace.plan.path_xy)
+    assert not blocked[cells[:, 0], cells[:, 1]].any()
+    env.close()

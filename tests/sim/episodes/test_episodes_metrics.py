@@ -1,0 +1,142 @@
+"""Pure episode and perception metrics against hand-computed values."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from planning.grid import GridSpec
+from sim.episodes.metrics import (
+    aggregate_frames,
+    fov_mask,
+    occupancy_scores,
+    optimal_path_length,
+    path_length,
+    spl,
+    summarize_latency,
+)
+from sim.world.truth_map import clearance_along, obstacle_distance
+
+# REP-103 world (x fwd, y left, z up) -> OpenCV camera (x right, y down, z fwd).
+R_WORLD_CAM = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+
+
+def camera_pose(x=0.0, y=0.0, z=0.2, yaw=0.0):
+    c, s = math.cos(yaw), math.sin(yaw)
+    Rz = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+    T = np.eye(4)
+    T[:3, :3] = Rz @ R_WORLD_CAM
+    T[:3, 3] = (x, y, z)
+    return T
+
+
+K = np.array([[160.0, 0, 160], [0, 160.0, 120], [0, 0, 1]])  # 90° horizontal FoV at 320 px
+
+
+def test_path_length_and_spl():
+    assert path_length(np.array([[0, 0], [3, 0], [3, 4]])) == pytest.approx(7.0)
+    assert path_length(np.zeros((1, 2))) == 0.0
+    assert spl(True, 5.0, 10.0) == pytest.approx(0.5)
+    assert spl(True, 5.0, 4.0) == 1.0  # shorter than the optimum (goal tolerance): capped
+    assert spl(False, 5.0, 5.0) == 0.0
+    assert spl(True, 0.0, 0.0) == 1.0
+
+
+@given(st.lists(st.tuples(st.floats(-10, 10), st.floats(-10, 10)), min_size=2, max_size=20))
+def test_path_length_at_least_the_chord(points):
+    xy = np.asarray(points)
+    chord = float(np.hypot(*(xy[-1] - xy[0])))
+    assert path_length(xy) >= chord - 1e-9
+
+
+def test_clearance_to_a_single_obstacle_cell():
+    grid = GridSpec(0.1, (0.0, 0.0), (50, 50))
+    occ = np.zeros(grid.shape, bool)
+    occ[25, 25] = True  # x, y in [2.5, 2.6)
+    dist = obstacle_distance(occ, grid)
+    assert dist[25, 25] == 0.0
+    # 1 m to the left of the cell's left edge: centre of cell (25, 15) is at x = 1.55.
+    assert dist[25, 15] == pytest.approx(2.55 - 1.55 - 0.05, abs=1e-9)
+    c = clearance_along(np.array([[1.55, 2.55], [2.55, 2.55]]), dist, grid, robot_radius=0.2)
+    assert c[0] == pytest.approx(0.95 - 0.2, abs=1e-9)
+    assert c[1] == pytest.approx(-0.2)
+    free = obstacle_distance(np.zeros(grid.shape, bool), grid)
+    assert np.isinf(clearance_along(np.array([[1.0, 1.0]]), free, grid, 0.2)).all()
+
+
+def test_fov_mask_is_the_view_wedge():
+    grid = GridSpec.covering((-3.0, 3.0), (-3.0, 3.0), 0.1)
+    mask = fov_mask(grid, K, (320, 240), camera_pose(), min_range=0.3, max_range=2.5,
+                    heights=(0.2,))
+    xy = grid.cell_to_world(np.indices(grid.shape).transpose(1, 2, 0))
+    x, y = xy[..., 0], xy[..., 1]
+    inside = (x >= 0.3) & (x <= 2.5) & (np.abs(y) < x * 0.999)
+    outside = (x < 0.3) | (x > 2.5) | (np.abs(y) > x * 1.001)
+    assert mask[inside].all()
+    assert not mask[outside].any()
+    # Turning the camera to face +y turns the wedge with it.
+    turned = fov_mask(grid, K, (320, 240), camera_pose(yaw=math.pi / 2), min_range=0.3,
+                      max_range=2.5, heights=(0.2,))
+    on_edge = np.isclose(np.abs(x), np.abs(y))  # exactly on the image border: either way
+    assert np.array_equal(turned[~on_edge], mask.T[~on_edge])
+
+
+def test_fov_mask_hides_cells_behind_a_surface():
+    grid = GridSpec.covering((-3.0, 3.0), (-3.0, 3.0), 0.1)
+    depth = np.full((240, 320), 1.5, np.float32)  # a wall 1.5 m ahead fills the view
+    mask = fov_mask(grid, K, (320, 240), camera_pose(), heights=(0.2,), depth=depth)
+    x = grid.cell_to_world(np.indices(grid.shape).transpose(1, 2, 0))[..., 0]
+    assert mask[(x > 0.35) & (x < 1.4)].any()
+    assert not mask[x > 1.5 + 0.15].any()
+    no_surface = np.full((240, 320), np.nan, np.float32)
+    assert np.array_equal(
+        fov_mask(grid, K, (320, 240), camera_pose(), heights=(0.2,), depth=no_surface),
+        fov_mask(grid, K, (320, 240), camera_pose(), heights=(0.2,)))
+
+
+def test_occupancy_scores_with_tolerance():
+    truth = np.zeros((20, 20), bool)
+    truth[10, 5:15] = True
+    mask = np.ones_like(truth)
+    exact = occupancy_scores(truth, truth, mask)
+    assert exact == {"occ_iou": 1.0, "occ_precision": 1.0, "occ_recall": 1.0}
+    shifted = np.roll(truth, 1, axis=0)  # the wall seen one cell too near
+    s = occupancy_scores(shifted, truth, mask, tolerance_cells=1)
+    assert s["occ_iou"] == 0.0 and s["occ_precision"] == 1.0 and s["occ_recall"] == 1.0
+    strict = occupancy_scores(shifted, truth, mask, tolerance_cells=0)
+    assert strict["occ_precision"] == 0.0 and strict["occ_recall"] == 0.0
+    half = np.zeros_like(truth)
+    half[10, 5:10] = True
+    assert occupancy_scores(half, truth, mask, tolerance_cells=0)["occ_recall"] == 0.5
+    assert occupancy_scores(half, truth, mask, tolerance_cells=1)["occ_recall"] == 0.6
+    nothing = occupancy_scores(np.zeros_like(truth), truth, np.zeros_like(truth))
+    assert all(math.isnan(v) for v in nothing.values())
+
+
+def test_latency_and_frame_aggregation():
+    lat = summarize_latency({"match": [0.010, 0.020, 0.030], "plan": [0.001], "none": []})
+    assert lat["latency_match_ms"] == pytest.approx(20.0)
+    assert lat["latency_match_p95_ms"] == pytest.approx(29.0)
+    assert lat["latency_total_ms"] == pytest.approx(21.0)
+    assert "latency_none_ms" not in lat
+    agg = aggregate_frames([{"epe": 1.0, "occ_recall": float("nan")}, {"epe": 3.0}])
+    assert agg["epe_mean"] == 2.0 and agg["epe_max"] == 3.0 and agg["epe_min"] == 1.0
+    assert math.isnan(agg["occ_recall_mean"])
+
+
+def test_optimal_path_length_goes_around_a_wall():
+    grid = GridSpec(0.05, (-1.0, -3.0), (120, 120))  # x in [-1, 5), y in [-3, 3)
+    occ = np.zeros(grid.shape, bool)
+    assert optimal_path_length(occ, grid, (0.0, 0.0), (4.0, 0.0), 0.2) == pytest.approx(4.0)
+    xy = grid.cell_to_world(np.indices(grid.shape).transpose(1, 2, 0))
+    wall = (np.abs(xy[..., 0] - 2.0) < 0.05) & (np.abs(xy[..., 1]) < 1.0)
+    occ[wall] = True
+    # Around the wall's end: two legs to a point 0.2 m (the radius) beyond its tip.
+    tip = 1.0 + 0.2
+    shortest = 2 * math.hypot(2.0, tip)
+    length = optimal_path_length(occ, grid, (0.0, 0.0), (4.0, 0.0), 0.2)
+    assert shortest - 0.02 <= length <= shortest + 0.1
+    closed = occ | (np.abs(xy[..., 0] - 2.0) < 0.05)
+    assert optimal_path_length(closed, grid, (0.0, 0.0), (4.0, 0.0), 0.2) == math.inf

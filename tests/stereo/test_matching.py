@@ -1,0 +1,161 @@
+"""Stereo matching against exact ground truth (synthetic slanted planes) and its configuration."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from stereo.config import load_config
+from stereo.errors import ConfigError, ImageSizeError
+from stereo.matcher_config import MatcherConfig
+from stereo.matching import Matcher
+from stereo.metrics import disparity_metrics
+from stereo.testing import slanted_plane_pair
+
+SIZE = (320, 240)
+
+
+@pytest.fixture(scope="module")
+def plane():
+    return slanted_plane_pair(SIZE, d0=12.0, du=0.06, dv=0.02, seed=1)
+
+
+def _visible(pair, num_disparities: int) -> np.ndarray:
+    """Pixels a matcher can see: right of the band without candidates, match inside the image."""
+    u = np.arange(pair.disparity.shape[1])[None, :]
+    return (u >= num_disparities + 4) & (u - pair.disparity >= 4)
+
+
+@pytest.mark.parametrize("backend", ["sgbm", "sgbm+wls"])
+def test_sgbm_backends_recover_the_plane(plane, backend):
+    cfg = MatcherConfig(backend=backend, num_disparities=48)
+    result = Matcher(cfg).compute(plane.left, plane.right)
+    assert result.disparity.dtype == np.float32 and result.disparity.shape == (240, 320)
+    m = disparity_metrics(result.disparity, plane.disparity, mask=_visible(plane, 48))
+    assert m.epe < 0.5
+    assert m.density > 95.0 and m.bad_2 < 2.0
+    assert {"prepare", "left", "convert"} <= result.timings.keys()
+    assert all(t >= 0 for t in result.timings.values())
+
+
+def test_wls_with_right_matcher_returns_confidence(plane):
+    result = Matcher(MatcherConfig(num_disparities=48)).compute(plane.left, plane.right)
+    conf = result.confidence
+    assert conf is not None and conf.dtype == np.float32 and conf.shape == (240, 320)
+    assert conf.min() >= 0.0 and conf.max() <= 1.0
+    visible = _visible(plane, 48)
+    assert conf[visible].mean() > 0.8  # a textured plane is left-right consistent
+    assert conf[:, :40].max() == 0.0  # no candidates in the left band
+    assert {"right", "wls"} <= result.timings.keys()
+
+
+def test_half_resolution_right_matcher_keeps_accuracy(plane):
+    full = Matcher(MatcherConfig(num_disparities=48)).compute(plane.left, plane.right)
+    half = Matcher(MatcherConfig(num_disparities=48, right_downscale=2)).compute(plane.left,
+                                                                                plane.right)
+    visible = _visible(plane, 48)
+    m = disparity_metrics(half.disparity, plane.disparity, mask=visible)
+    assert m.epe < 0.5 and m.density > 95.0
+    assert half.confidence[visible].mean() > 0.85  # full resolution: about 0.99
+    assert full.confidence[visible].mean() > 0.95
+
+
+def test_wls_without_right_matcher_fills_from_valid_pixels(plane):
+    cfg = MatcherConfig(num_disparities=48, use_right_matcher=False, confidence=False)
+    result = Matcher(cfg).compute(plane.left, plane.right)
+    assert result.confidence is None
+    m = disparity_metrics(result.disparity, plane.disparity, mask=_visible(plane, 48))
+    assert m.epe < 0.5 and m.density > 99.0
+    assert np.isnan(result.disparity[:, :48]).all()
+
+
+def test_bm_is_the_sad_matcher_of_the_report(plane):
+    cfg = MatcherConfig(backend="bm", num_disparities=48, block_size=11)
+    result = Matcher(cfg).compute(plane.left, plane.right)
+    m = disparity_metrics(result.disparity, plane.disparity, mask=_visible(plane, 48))
+    assert m.epe < 0.5 and m.density > 80.0
+    assert result.confidence is None
+
+
+def test_grey_and_colour_inputs_and_colour_matching(plane):
+    grey = Matcher(MatcherConfig(backend="sgbm", num_disparities=48))
+    a = grey.compute(plane.left, plane.right).disparity
+    b = grey.compute(plane.left[..., 1], plane.right[..., 1]).disparity
+    assert np.isfinite(b).mean() > 0.5 and np.isfinite(a).mean() > 0.5
+    colour = MatcherConfig(backend="sgbm", num_disparities=48, match_color=True)
+    assert (colour.resolved_p1, colour.resolved_p2) == (8 * 3 * 25, 32 * 3 * 25)
+    c = Matcher(colour).compute(plane.left, plane.right).disparity
+    m = disparity_metrics(c, plane.disparity, mask=_visible(plane, 48))
+    assert m.epe < 0.5
+
+
+@settings(max_examples=8)
+@given(min_disparity=st.integers(-8, 24), blocks=st.integers(1, 2),
+       backend=st.sampled_from(["sgbm", "sgbm+wls", "bm"]), seed=st.integers(0, 3))
+def test_disparity_outside_the_searched_range_is_nan(min_disparity, blocks, backend, seed):
+    # The plane spans 2..34 px, wider than every searched range, and each range meets it right of
+    # the band without candidates: whatever the backend (WLS extrapolates at borders), every
+    # finite value must lie in the searched range.
+    pair = slanted_plane_pair((256, 96), d0=2.0, du=0.12, dv=0.02, seed=seed)
+    cfg = MatcherConfig(backend=backend, min_disparity=min_disparity,
+                        num_disparities=16 * blocks, block_size=7)
+    d = Matcher(cfg).compute(pair.left, pair.right).disparity
+    finite = d[np.isfinite(d)]
+    assert finite.size > 0
+    assert finite.min() >= cfg.min_disparity and finite.max() <= cfg.max_disparity
+
+
+def test_size_mismatch_is_an_error(plane):
+    with pytest.raises(ImageSizeError, match=r"320x240 px but right image is 300x240"):
+        Matcher(MatcherConfig(backend="sgbm")).compute(plane.left, plane.right[:, :300])
+
+
+@pytest.mark.parametrize(("fields", "message"), [
+    ({"num_disparities": 100}, "num_disparities: Value error, must be a positive multiple of 16"),
+    ({"num_disparities": 0}, "num_disparities: Value error, must be a positive multiple of 16"),
+    ({"block_size": 4}, "block_size: Value error, must be an odd number"),
+    ({"backend": "bm", "block_size": 3}, "block_size: Value error, must be between 5 and 255"),
+    ({"p1": 100, "p2": 50}, "p2: Value error, must be greater than p1"),
+    ({"mode": "fast"}, "mode: Input should be 'sgbm', 'hh', 'hh4' or '3way'"),
+    ({"backend": "sad"}, "backend: Input should be"),
+    ({"uniqueness_ratio": 101}, "uniqueness_ratio: Input should be less than or equal to 100"),
+    ({"use_right_matcher": False}, "confidence: Value error, the confidence map needs"),
+    ({"backend": "bm", "match_color": True}, "match_color: Value error, the bm backend"),
+    ({"blocksize": 5}, "blocksize: unknown field"),
+])
+def test_config_errors_name_file_and_field(tmp_path, fields, message):
+    import yaml
+
+    path = tmp_path / "stereo.yaml"
+    path.write_text(yaml.safe_dump(fields))
+    with pytest.raises(ConfigError) as err:
+        load_config(MatcherConfig, path)
+    assert str(err.value).startswith(f"{path}: ")
+    assert message in str(err.value)
+
+
+def test_config_loads_from_yaml_with_derived_penalties(tmp_path):
+    path = tmp_path / "stereo.yaml"
+    path.write_text("backend: sgbm\nnum_disparities: 64\nblock_size: 7\nmode: hh4\n")
+    cfg = load_config(MatcherConfig, path)
+    assert (cfg.backend, cfg.num_disparities, cfg.mode, cfg.max_disparity) == ("sgbm", 64, "hh4",
+                                                                              63)
+    assert (cfg.resolved_p1, cfg.resolved_p2) == (8 * 49, 32 * 49)
+    assert MatcherConfig(p1=10, p2=20).resolved_p2 == 20
+
+
+def test_min_texture_invalidates_blocks_with_nothing_to_match(plane):
+    left, right = plane.left.copy(), plane.right.copy()
+    flat = (slice(80, 160), slice(150, 250))  # the same flat patch in both views
+    left[flat] = right[flat] = 128
+    inside = np.zeros(plane.disparity.shape, bool)
+    inside[90:150, 160:240] = True  # a block away from the patch's textured border
+    base = MatcherConfig(backend="sgbm", num_disparities=48)
+    filled = Matcher(base).compute(left, right).disparity
+    assert np.isfinite(filled[inside]).mean() > 0.5  # SGBM fills it from its surroundings
+    kept = Matcher(base.model_copy(update={"min_texture": 0.1})).compute(left, right)
+    assert np.isnan(kept.disparity[inside]).all()
+    textured = _visible(plane, 48) & ~np.pad(np.ones((80, 100), bool), ((80, 80), (150, 70)))
+    m = disparity_metrics(kept.disparity, plane.disparity, mask=textured)
+    assert m.density > 95.0 and m.epe < 0.5  # textured blocks are all kept
+    assert "texture" in kept.timings
