@@ -21,6 +21,8 @@ from typing import Any
 import cv2
 import numpy as np
 
+from stereo.chessboard import board_image
+
 # What the fake's auto algorithms settle on when exposure / white balance are left automatic.
 AUTO_METADATA = {"ExposureTime": 12_345, "AnalogueGain": 3.3, "ColourGains": (1.31, 2.07)}
 
@@ -38,9 +40,8 @@ def textured_image(size: tuple[int, int], seed: int = 0) -> np.ndarray:
 def chessboard_image(size: tuple[int, int], pattern: tuple[int, int]) -> np.ndarray:
     """A flat chessboard of ``pattern`` INNER corners centred in a white image, (H, W, 3) RGB."""
     w, h = size
-    cols, rows = pattern[0] + 1, pattern[1] + 1  # squares
-    cell = max(4, int(0.8 * min(w / cols, h / rows)))
-    board = np.kron(np.indices((rows, cols)).sum(0) % 2, np.ones((cell, cell))) * 255
+    square = max(4, int(0.8 * min(w / (pattern[0] + 1), h / (pattern[1] + 1))))
+    board = board_image(pattern, square, border_squares=0.0)
     img = np.full((h, w), 255, np.uint8)
     y0, x0 = (h - board.shape[0]) // 2, (w - board.shape[1]) // 2
     img[y0:y0 + board.shape[0], x0:x0 + board.shape[1]] = board

@@ -32,6 +32,30 @@ def check_pattern(pattern: tuple[int, int]) -> tuple[int, int]:
     return cols, rows
 
 
+def board_image(pattern: tuple[int, int], square_px: int, border_squares: float = 1.0
+                ) -> np.ndarray:
+    """The printed board of ``pattern`` = (cols, rows) INNER corners ((cols+1) x (rows+1)
+    squares of ``square_px`` px) with a white border ``border_squares`` squares wide, as (H, W)
+    uint8 (0 black, 255 white): the simulator's calibration target texture and the fake
+    camera's board.
+
+    The top-left square is black; inner corner (i, j) (column i, row j) is at pixel position
+    ``(border + (i + 1) * square_px, border + (j + 1) * square_px)`` (x right, y down, pixel
+    edges at integers) with ``border = round(border_squares * square_px)``.
+    """
+    cols, rows = pattern
+    square_texels = int(square_px)
+    border = round(border_squares * square_texels)
+    w = (cols + 1) * square_texels + 2 * border
+    h = (rows + 1) * square_texels + 2 * border
+    yy, xx = np.mgrid[0:h, 0:w]
+    sq_y = (yy - border) // square_texels
+    sq_x = (xx - border) // square_texels
+    inside = (sq_x >= 0) & (sq_x <= cols) & (sq_y >= 0) & (sq_y <= rows)
+    black = inside & ((sq_x + sq_y) % 2 == 0)
+    return np.where(black, 0, 255).astype(np.uint8)
+
+
 def board_points(pattern: tuple[int, int], square: float) -> np.ndarray:
     """Inner corners in the board frame: (cols*rows, 3) float32, m, z = 0, row by row."""
     cols, rows = pattern

@@ -38,7 +38,8 @@ import numpy as np
 from sim.scenario.schema import BoxObstacle, ScenarioSpec, TextureSpec
 from sim.world.meshes import board_mesh, box_mesh, cylinder_mesh
 from sim.world.mj import load_mujoco
-from sim.world.textures import chessboard_image, make_texture
+from sim.world.textures import make_texture
+from stereo.chessboard import board_image
 
 if TYPE_CHECKING:
     import mujoco
@@ -303,7 +304,7 @@ class _Builder:
         if self.target is None:
             return
         mj, t = self.mj, self.target
-        img = chessboard_image(t.cols, t.rows, BOARD_SQUARE_TEXELS, t.border_squares)
+        img = board_image((t.cols, t.rows), BOARD_SQUARE_TEXELS, t.border_squares)
         self.texture("chessboard", img)
         mat = self.ms.add_material(name="chessboard")
         mat.textures[mj.mjtTextureRole.mjTEXROLE_RGB] = "chessboard"

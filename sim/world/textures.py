@@ -15,8 +15,8 @@ across large surfaces), built with vectorised numpy from a ``numpy.random.Genera
 - ``textureless``: no image at all (:func:`make_texture` returns None); the surface is one matte
   colour.
 
-The calibration target is exact instead: :func:`chessboard_image` draws a chessboard whose
-corners fall on texel boundaries.
+The calibration target is exact instead: :func:`stereo.chessboard.board_image` draws a
+chessboard whose corners fall on texel boundaries.
 """
 
 from __future__ import annotations
@@ -106,23 +106,3 @@ def make_texture(tex: TextureSpec, colour: tuple[float, float, float], size: int
         return None
     feature_texels = tex.scale * size / tex.tile
     return _GENERATORS[tex.kind](colour, size, feature_texels, tex.contrast, rng)
-
-
-def chessboard_image(cols: int, rows: int, square_texels: int,
-                     border_squares: float = 1.0) -> np.ndarray:
-    """A chessboard with ``cols`` x ``rows`` *inner* corners ((cols+1) x (rows+1) squares) and a
-    white border ``border_squares`` squares wide, as (H, W) uint8 (0 black, 255 white).
-
-    The top-left square is black; inner corner (i, j) (column i, row j) is at texel position
-    ``(border + (i + 1) * square_texels, border + (j + 1) * square_texels)`` (x right, y down,
-    texel edges at integers) with ``border = round(border_squares * square_texels)``.
-    """
-    border = round(border_squares * square_texels)
-    w = (cols + 1) * square_texels + 2 * border
-    h = (rows + 1) * square_texels + 2 * border
-    yy, xx = np.mgrid[0:h, 0:w]
-    sq_y = (yy - border) // square_texels
-    sq_x = (xx - border) // square_texels
-    inside = (sq_x >= 0) & (sq_x <= cols) & (sq_y >= 0) & (sq_y <= rows)
-    black = inside & ((sq_x + sq_y) % 2 == 0)
-    return np.where(black, 0, 255).astype(np.uint8)

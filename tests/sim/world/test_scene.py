@@ -14,8 +14,9 @@ from sim.world.meshes import box_mesh, cylinder_mesh
 from sim.world.mj import load_mujoco
 from sim.world.rig import SimStereoRig
 from sim.world.scene import calib_target_points, camera_intrinsics
-from sim.world.textures import chessboard_image, make_texture
+from sim.world.textures import make_texture
 from sim.world.truth_map import truth_occupancy
+from stereo.chessboard import board_image
 from stereo.config import parse_config
 
 
@@ -108,8 +109,8 @@ def test_calibration_target_corners_are_where_calib_target_points_says():
             assert np.abs(err).max() < tolerance and np.abs(err.mean(axis=0)).max() < 0.04
 
 
-def test_chessboard_image_has_its_corners_on_texel_edges():
-    img = chessboard_image(4, 3, 10, border_squares=1.0)
+def test_board_image_has_its_corners_on_texel_edges():
+    img = board_image((4, 3), 10, border_squares=1.0)
     assert img.shape == (40 + 20, 50 + 20)
     assert img[0, 0] == 255 and img[10, 10] == 0 and img[10, 20] == 255  # border, black, white
     assert img[29, 29] == img[30, 30] == 0 and img[29, 30] == img[30, 29] == 255  # corner (1, 1)
