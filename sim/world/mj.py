@@ -4,6 +4,8 @@
 RuntimeError, ImportError or AttributeError) when that backend or its library is missing.
 Modules of ``sim`` therefore call :func:`load_mujoco` where they need MuJoCo, never at their top
 level, and a user sees a :class:`~stereo.errors.RenderError` naming ``MUJOCO_GL`` and the library.
+MuJoCo not installed at all stays a ``ModuleNotFoundError`` (``stereonav`` then names the
+``[sim]`` extra).
 Headless EGL is the default when ``MUJOCO_GL`` is unset.
 """
 
@@ -55,5 +57,7 @@ def load_mujoco() -> ModuleType:
         import mujoco
     except (ImportError, RuntimeError, AttributeError, OSError) as exc:
         sys.modules.pop("mujoco", None)
+        if isinstance(exc, ModuleNotFoundError) and (exc.name or "").split(".")[0] == "mujoco":
+            raise  # not installed (the [sim] extra): stereo.console names the extra
         raise render_error(exc) from None
     return mujoco
