@@ -8,6 +8,10 @@ settings (:data:`WORKER_ENV`), so the metrics are identical whichever executor r
 - :class:`RayExecutor`: Ray tasks on an existing cluster (``address``) or on a local one it starts;
   ``ray`` is imported only here.
 
+Both first check, in this process, that the packages the jobs import (:data:`JOB_PACKAGES`) are
+installed: a missing one raises ``ModuleNotFoundError`` here (``stereonav run`` then names the
+extra to install) instead of failing every job in its worker.
+
 A job that raises is a failed result (``run_job`` catches it); one that runs past its time limit
 plus :data:`HARD_GRACE_S` — stuck in native code, where the worker's own alarm cannot fire — is
 killed and reported as timed out; a worker that dies fails the job it ran (when several ran, each
@@ -17,6 +21,7 @@ Ctrl-C) stops every worker it started.
 
 from __future__ import annotations
 
+import importlib.util
 import logging
 import multiprocessing
 import os
@@ -42,6 +47,18 @@ WORKER_ENV = {
 }
 #: Extra time beyond a job's own limit before its worker is killed, s.
 HARD_GRACE_S = 15.0
+#: Packages the checks import in the workers (the ``[sim]`` extra); matplotlib too when a job
+#: draws figures for a report.
+JOB_PACKAGES = ("mujoco", "gymnasium", "ompl")
+
+
+def require_job_packages(jobs: Sequence[Job]) -> None:
+    """Raise ModuleNotFoundError (its ``name`` set) for the first package the jobs need that
+    is not installed; nothing is imported."""
+    names = JOB_PACKAGES + (("matplotlib",) if any(j.figures for j in jobs) else ())
+    for name in names:
+        if importlib.util.find_spec(name) is None:
+            raise ModuleNotFoundError(f"No module named {name!r}", name=name)
 
 
 def _render_env() -> dict[str, str]:
@@ -104,6 +121,7 @@ class LocalExecutor:
     def run(self, jobs: Sequence[Job]) -> Iterator[tuple[int, CheckResult]]:
         """Yield ``(index into jobs, result)`` in completion order (longest jobs started
         first)."""
+        require_job_packages(jobs)
         pending = _longest_first(jobs)
         running: dict[Future, tuple[int, Job, float]] = {}
         solo: set[int] = set()  # jobs running when a worker died: retried one at a time
@@ -205,6 +223,7 @@ class RayExecutor:
     def run(self, jobs: Sequence[Job]) -> Iterator[tuple[int, CheckResult]]:
         """Yield ``(index into jobs, result)`` in completion order; at most one task per CPU is
         in flight, so a task's time limit counts from when it really starts."""
+        require_job_packages(jobs)
         ray = self._ray
         pending = _longest_first(jobs)
         running: dict[object, tuple[int, Job, float]] = {}

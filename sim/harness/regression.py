@@ -19,7 +19,7 @@ from typing import TypeVar
 
 from sim.harness import checks
 from sim.harness.baseline import Baseline, default_baseline_path, load_baseline, write_baseline
-from sim.harness.executors import make_executor
+from sim.harness.executors import make_executor, require_job_packages
 from sim.harness.report import write_report
 from sim.harness.runner import SuiteRun, run_suite_jobs
 from sim.harness.suite import Job, SuiteSpec, expand_jobs, load_suite
@@ -93,6 +93,7 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     job_list = expand_jobs(suite, suite_path, max_frames=max_frames,
                            figures=report_dir is not None)
     check_threshold_names(job_list)
+    require_job_packages(job_list)  # before any file is written or worker started
     base_path = Path(baseline_path) if baseline_path else default_baseline_path(suite.name)
     baseline = load_baseline(base_path)
     if results_path is None:
