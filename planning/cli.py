@@ -68,6 +68,11 @@ def run_plan(args: argparse.Namespace) -> int:
         raise PlanningError(f"--radius {args.radius:g} must not be negative")
     if args.time_budget <= 0:
         raise PlanningError(f"--time-budget {args.time_budget:g} must be positive")
+    # --ompl and --png need the [sim] extra: a missing package stops the command before it plans.
+    if args.ompl:
+        import ompl  # noqa: F401
+    if args.png:
+        import matplotlib  # noqa: F401
     occ = load_map(args.map)
     grid = occ.grid
     inflated = inflate(occ.occupied, grid, args.radius) if args.radius > 0 else occ.occupied
