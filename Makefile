@@ -2,31 +2,33 @@
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
+# One stamp per extra installed: .installed-sim (the simulator), .installed-test (sim, pi, ray
+# and the test tools).
 STAMP := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 export PYOPENGL_PLATFORM ?= egl
 
 .PHONY: install run test bench lint clean
 
-install: $(STAMP)
+install: $(STAMP)-test
 
-$(STAMP): pyproject.toml constraints.txt
+$(STAMP)-%: pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test]'
-	touch $(STAMP)
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[$*]'
+	touch $@
 
-run: $(STAMP)
+run: $(STAMP)-sim
 	$(BIN)/stereonav run
 
-test: $(STAMP)
+test: $(STAMP)-test
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
-bench: $(STAMP)
+bench: $(STAMP)-test
 	$(BIN)/python -m pytest -q -s tests/benchmarks -p no:cacheprovider -o addopts=""
 
-lint: $(STAMP)
+lint: $(STAMP)-test
 	$(BIN)/ruff check .
 
 clean:
