@@ -14,7 +14,8 @@ import tempfile
 import time
 
 from sim.harness.checks import HIGHER, LOWER, CheckResult
-from sim.harness.suite import CalibrationCheck, Job
+from sim.harness.suite import Job
+from sim.scenario.suite_schema import CalibrationCheck
 
 DIRECTIONS = {
     "focal_err_rel": LOWER, "principal_point_err_px": LOWER, "distortion_err_px": LOWER,

@@ -17,7 +17,8 @@ import math
 import numpy as np
 
 from sim.harness.checks import HIGHER, LOWER, CheckResult
-from sim.harness.suite import EpisodeCheck, Job
+from sim.harness.suite import Job
+from sim.scenario.suite_schema import EpisodeCheck
 
 _RATES = {"success": "success_rate", "collision": "collision_rate",
           "left_world": "left_world_rate", "timeout": "timeout_rate",

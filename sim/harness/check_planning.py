@@ -14,7 +14,8 @@ import math
 import time
 
 from sim.harness.checks import HIGHER, LOWER, CheckResult
-from sim.harness.suite import Job, PlanningCheck
+from sim.harness.suite import Job
+from sim.scenario.suite_schema import PlanningCheck
 from stereo.errors import ConfigError
 
 DIRECTIONS = {

@@ -21,7 +21,8 @@ from pathlib import Path
 import numpy as np
 
 from sim.harness.checks import HIGHER, LOWER, CheckResult
-from sim.harness.suite import Job, StereoCheck
+from sim.harness.suite import Job
+from sim.scenario.suite_schema import StereoCheck
 from stereo.metrics import by_distance, depth_metrics, disparity_metrics
 
 DIRECTIONS = {

@@ -19,11 +19,10 @@ from pathlib import Path
 from sim.harness import figures, summary
 from sim.harness.checks import CheckResult
 from sim.harness.runner import SuiteRun
-from sim.harness.suite import SWEEP_AXES, Job, SuiteSpec
+from sim.harness.suite import Job
 from sim.harness.verdicts import Evaluation
+from sim.scenario.suite_schema import SWEEP_AXES, SuiteSpec
 from stereo.atomic import write_text_atomic
-
-SWEEP_UNITS = dict(zip(SWEEP_AXES, ("relative", "rad", "px", "s"), strict=True))
 
 _CSS = """
 body{font-family:sans-serif;margin:1.5em;color:#222}
@@ -107,8 +106,8 @@ def _sweep_section(suite: SuiteSpec, pairs: Sequence[tuple[Job, CheckResult]]) -
     if not series:
         return ""
     return (f"<h2>Sensitivity sweep: {html.escape(axis)}</h2>"
-            + _img(figures.sweep(axis, SWEEP_UNITS[axis], series,
-                                 f"effect of {axis} ({SWEEP_UNITS[axis]})"), f"sweep {axis}"))
+            + _img(figures.sweep(axis, SWEEP_AXES[axis], series,
+                                 f"effect of {axis} ({SWEEP_AXES[axis]})"), f"sweep {axis}"))
 
 
 def render_html(suite: SuiteSpec, run: SuiteRun, evaluation: Evaluation) -> str:

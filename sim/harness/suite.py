@@ -1,25 +1,5 @@
-"""Suite files (``scenarios/suites/*.yaml``) and their expansion into jobs.
-
-A suite names scenarios (registry ids such as ``box-1m-v0`` or paths to scenario files), the
-seeds and randomised variants to run each with, and the checks to run on each::
-
-    name: smoke
-    timeout_s: 240                  # per job
-    tolerance: {rel: 0.05, abs: 1.0e-6}
-    tolerances: {epe_px: {abs: 0.05}}   # per-metric overrides (name or fnmatch pattern)
-    checks:                         # default checks of every scenario entry
-      - {kind: stereo, frames: 2, backend: sgbm+wls}
-    scenarios:
-      - scenario: box-1m-v0
-        seeds: [0]
-        n_variants: 1               # variant 0 is the file as written, 1..n are sampled
-      - scenario: calib-session-v0
-        checks: [{kind: calibration}]
-    sweep:                          # optional: one rig error swept over values
-      axis: baseline_error
-      values: [0.0, 0.02, 0.05]
-      scenarios: [{scenario: box-2m-v0}]
-      checks: [{kind: stereo, frames: 1}]
+"""Suite files (``scenarios/suites/*.yaml``): finding and loading them, and their expansion into
+jobs. The file format and its models: :mod:`sim.scenario.suite_schema`.
 
 A :class:`Job` is one (scenario, variant, seed, check[, sweep value]); its :attr:`Job.key` names
 it in results, baselines and reports.
@@ -30,156 +10,15 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Literal
 
-from pydantic import Field, field_validator, model_validator
-
-from stereo.config import Config, load_config
+from scenarios import DIR as SCENARIOS_DIR
+from sim.scenario.suite_schema import CheckModel, SuiteScenario, SuiteSpec
+from stereo.config import load_config
 from stereo.errors import InputFileError
 
-#: Where suite files and baselines live, relative to the repository root.
-SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+#: Where suite files and baselines live (in the package data).
 SUITES_DIR = SCENARIOS_DIR / "suites"
 BASELINES_DIR = SCENARIOS_DIR / "baselines"
-
-
-class _CheckBase(Config):
-    name: str | None = Field(None, description="name in results (default: the kind)")
-    timeout_s: float | None = Field(None, gt=0, description="overrides the suite's timeout")
-
-    @property
-    def label(self) -> str:
-        return self.name or self.kind  # type: ignore[attr-defined]
-
-
-class StereoCheck(_CheckBase):
-    """Stereo accuracy on rendered frames against the true disparity and depth."""
-
-    kind: Literal["stereo"]
-    frames: int = Field(2, ge=1)
-    backend: Literal["sgbm", "sgbm+wls", "bm"] = "sgbm+wls"
-    matcher: str | dict | None = Field(
-        None, description="MatcherConfig: a YAML path (relative to the suite) or inline fields")
-    range_bins: list[float] = Field([0.3, 1.0, 2.0, 3.0, 4.5], min_length=2,
-                                    description="edges of the depth bins, m")
-    drive: tuple[float, float] = Field((0.0, 0.0),
-                                       description="(v m/s, omega rad/s) between frames")
-    occupancy_resolution: float = Field(0.05, gt=0, description="m per cell of the scored map")
-
-
-class CalibrationCheck(_CheckBase):
-    """A rendered calibration session, calibrated and compared with the true rig."""
-
-    kind: Literal["calibration"]
-    views: int | None = Field(None, ge=5, description="override the scenario's number of views")
-
-
-class PlanningCheck(_CheckBase):
-    """A* on the true (inflated) map, cross-checked against OMPL's planners."""
-
-    kind: Literal["planning"]
-    resolution: float = Field(0.05, gt=0, description="m per cell of the true map")
-    time_budget_s: float = Field(1.0, gt=0, description="per OMPL planner")
-    planners: list[str] | None = Field(None, description="OMPL planners (default: all three)")
-
-
-class EpisodeCheck(_CheckBase):
-    """Closed-loop episodes with a given agent."""
-
-    kind: Literal["episode"]
-    agent: Literal["stereo", "oracle"] = "stereo"
-    episodes: int = Field(1, ge=1)
-    max_steps: int | None = Field(None, ge=1, description="cap on steps per episode")
-    backend: Literal["sgbm", "sgbm+wls", "bm"] = "sgbm+wls"
-    matcher: str | dict | None = Field(
-        None, description="the stereo agent's MatcherConfig: YAML path or inline fields")
-
-
-CheckSpec = Annotated[StereoCheck | CalibrationCheck | PlanningCheck | EpisodeCheck,
-                      Field(discriminator="kind")]
-CHECK_KINDS = ("stereo", "calibration", "planning", "episode")
-
-
-class ScenarioEntry(Config):
-    scenario: str = Field(description="registry id or path to a scenario file")
-    seeds: list[int] | None = Field(None, min_length=1,
-                                    description="default: the scenario file's own seed")
-    n_variants: int = Field(0, ge=0, description="sampled variants beyond the file as written")
-    checks: list[CheckSpec] | None = Field(None, description="default: the suite's checks")
-
-
-class Tolerance(Config):
-    """A regression is a change for the worse by more than ``abs + rel·|baseline|``."""
-
-    rel: float = Field(0.05, ge=0)
-    abs: float = Field(1e-6, ge=0)
-
-
-SWEEP_AXES = ("baseline_error", "camera_yaw", "principal_point", "capture_skew")
-
-
-class SweepSpec(Config):
-    """One rig error swept over values; units: baseline_error relative (0.01 = 1 %),
-    camera_yaw rad, principal_point px, capture_skew s."""
-
-    axis: Literal["baseline_error", "camera_yaw", "principal_point", "capture_skew"]
-    values: list[float] = Field(min_length=1)
-    scenarios: list[ScenarioEntry] = Field(min_length=1)
-    checks: list[CheckSpec] | None = None
-
-
-class SuiteSpec(Config):
-    name: str
-    description: str = ""
-    timeout_s: float = Field(600.0, gt=0, description="per job, s")
-    tolerance: Tolerance = Tolerance()
-    tolerances: dict[str, Tolerance] = Field(
-        default_factory=dict, description="per metric name or fnmatch pattern")
-    checks: list[CheckSpec] = Field(default_factory=list)
-    scenarios: list[ScenarioEntry] = Field(default_factory=list)
-    sweep: SweepSpec | None = None
-
-    @field_validator("name")
-    @classmethod
-    def _plain_name(cls, v: str) -> str:
-        if not v or any(c in v for c in "/\\ "):
-            raise ValueError("a suite name is a plain word (no slashes or spaces)")
-        return v
-
-    def entries(self) -> list[tuple[ScenarioEntry, list, bool]]:
-        """(entry, its checks, in the sweep?) for every scenario entry, defaults applied."""
-        out = [(e, e.checks if e.checks is not None else self.checks, False)
-               for e in self.scenarios]
-        if self.sweep is not None:
-            default = self.sweep.checks if self.sweep.checks is not None else self.checks
-            out += [(e, e.checks if e.checks is not None else default, True)
-                    for e in self.sweep.scenarios]
-        return out
-
-    @model_validator(mode="after")
-    def _every_entry_has_checks(self) -> SuiteSpec:
-        if not self.scenarios and self.sweep is None:
-            raise ValueError("a suite needs scenarios or a sweep")
-        for e, checks, _ in self.entries():
-            if not checks:
-                raise ValueError(f"scenario {e.scenario!r} has no checks (and the suite none)")
-            labels = [c.label for c in checks]
-            if len(set(labels)) != len(labels):
-                raise ValueError(f"scenario {e.scenario!r}: two checks share a name; "
-                                 "give them distinct 'name' fields")
-        return self
-
-    def tolerance_for(self, metric: str) -> Tolerance:
-        """The tolerance of a metric: an exact entry, else the first matching pattern, else the
-        suite's default."""
-        from fnmatch import fnmatchcase
-
-        if metric in self.tolerances:
-            return self.tolerances[metric]
-        for pattern, tol in self.tolerances.items():
-            if fnmatchcase(metric, pattern):
-                return tol
-        return self.tolerance
 
 
 @dataclass(frozen=True)
@@ -196,7 +35,7 @@ class Job:
     scenario: str
     variant: int
     seed: int
-    check: StereoCheck | CalibrationCheck | PlanningCheck | EpisodeCheck
+    check: CheckModel
     timeout_s: float
     sweep: tuple[str, float] | None = None
     max_frames: int | None = None
@@ -267,7 +106,7 @@ def expand_jobs(suite: SuiteSpec, suite_path: Path, *, max_frames: int | None = 
     base = suite_path.resolve().parent
     jobs: list[Job] = []
 
-    def add(entry: ScenarioEntry, checks: list, sweep: tuple[str, float] | None) -> None:
+    def add(entry: SuiteScenario, checks: list, sweep: tuple[str, float] | None) -> None:
         ref = _resolve_scenario_ref(entry.scenario, base)
         spec = load_scenario(ref)
         seeds = entry.seeds if entry.seeds is not None else [spec.seed]

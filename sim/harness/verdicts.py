@@ -16,7 +16,8 @@ from dataclasses import dataclass
 
 from sim.harness.baseline import Baseline
 from sim.harness.checks import HIGHER, LOWER, CheckResult
-from sim.harness.suite import Job, SuiteSpec
+from sim.harness.suite import Job
+from sim.scenario.suite_schema import SuiteSpec
 
 
 @dataclass(frozen=True)
