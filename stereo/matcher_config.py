@@ -14,9 +14,11 @@ from pydantic import field_validator
 
 from stereo.config import Config
 
-#: The matcher backends (see :mod:`stereo.matching`).
+#: The matcher backends (see :mod:`stereo.matching`), declared here only.
 BACKENDS = ("sgbm", "sgbm+wls", "bm")
 Backend = Literal[BACKENDS]
+#: The backends built on semi-global matching (``mode``, ``p1``, ``p2`` apply to them).
+SGBM_BACKENDS = tuple(b for b in BACKENDS if b != "bm")
 #: OpenCV's SGBM modes by name.
 SGBM_MODES = ("sgbm", "hh", "hh4", "3way")
 

@@ -30,7 +30,7 @@ import cv2
 import numpy as np
 
 from stereo.errors import ImageSizeError
-from stereo.matcher_config import MatcherConfig
+from stereo.matcher_config import SGBM_BACKENDS, MatcherConfig
 
 _MODES = {
     "sgbm": cv2.STEREO_SGBM_MODE_SGBM,
@@ -77,6 +77,11 @@ def _bm(cfg: MatcherConfig) -> cv2.StereoBM:
     return bm
 
 
+#: The left-view matcher of each backend of :data:`~stereo.matcher_config.BACKENDS` (x16
+#: fixed-point output); ``sgbm+wls`` filters it afterwards.
+LEFT_MATCHERS = {**dict.fromkeys(SGBM_BACKENDS, create_sgbm), "bm": _bm}
+
+
 def _to_pixels(fixed: np.ndarray, cfg: MatcherConfig) -> np.ndarray:
     """x16 fixed-point disparity (int16, or float32 from a filter) → (H, W) float32 px with NaN
     wherever the value is invalid or outside ``[min_disparity, max_disparity]``."""
@@ -106,7 +111,7 @@ class Matcher:
 
     def __init__(self, config: MatcherConfig | None = None) -> None:
         self.config = cfg = config if config is not None else MatcherConfig()
-        self._left = _bm(cfg) if cfg.backend == "bm" else create_sgbm(cfg)
+        self._left = LEFT_MATCHERS[cfg.backend](cfg)
         self._right = None
         self._wls = None
         if cfg.backend == "sgbm+wls" and cfg.use_right_matcher:

@@ -16,12 +16,14 @@ COLUMNS = (
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from sim.scenario.suite_schema import AGENTS
+
     p = sub.add_parser(
         "episode",
         description="Run N episodes of a scenario with the stereo stack (or the oracle on the "
                     "true map) driving, print a table per episode and a summary.")
     p.add_argument("scenario", help="registry id (stereonav scenarios) or scenario YAML file")
-    p.add_argument("--agent", choices=("stereo", "oracle"), default="stereo",
+    p.add_argument("--agent", choices=AGENTS, default="stereo",
                    help="stereo: the real stack; oracle: the same planner on the true map")
     p.add_argument("--seed", type=int, default=None,
                    help="seed of the first episode (default: the scenario's); episode i uses "

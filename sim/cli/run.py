@@ -20,6 +20,9 @@ def _positive_int(text: str) -> int:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from sim.harness.tune import OBJECTIVES
+    from stereo.matcher_config import SGBM_BACKENDS
+
     p = sub.add_parser(
         "run",
         description="Run a suite of scenarios and checks, compare every metric with the "
@@ -65,11 +68,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     t.add_argument("--trials", type=_positive_int, default=24, help="sampled configurations")
     t.add_argument("--seed", type=int, default=0, help="search seed")
     t.add_argument("--objective", default="bad2_pct",
-                   choices=("bad2_pct", "bad1_pct", "bad3_pct", "epe_px", "d1_pct"),
+                   choices=OBJECTIVES,
                    help="what to minimise (missing pixels count as errors)")
     t.add_argument("--base", metavar="FILE",
                    help="MatcherConfig YAML for the fields not searched (default: defaults)")
-    t.add_argument("--backend", choices=("sgbm", "sgbm+wls"),
+    t.add_argument("--backend", choices=SGBM_BACKENDS,
                    help="backend to tune (default: the base config's, sgbm+wls)")
     t.add_argument("--jobs", type=_positive_int, default=2, help="parallel worker processes")
     t.add_argument("--max-frames", type=_positive_int, metavar="N",

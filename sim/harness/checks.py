@@ -1,7 +1,8 @@
 """The check registry and the one function every executor runs: :func:`run_job`.
 
-A check kind maps to ``"module:function"``; the function takes a :class:`~sim.harness.suite.Job`
-and returns a :class:`CheckResult`. Modules are imported only when a job of their kind runs, so a
+A check kind (:data:`~sim.scenario.suite_schema.CHECK_KINDS`) is run by ``run`` of
+``sim.harness.check_<kind>`` (:data:`CHECKS`): it takes a :class:`~sim.harness.suite.Job` and
+returns a :class:`CheckResult`. Modules are imported only when a job of their kind runs, so a
 worker loads only what its job needs. Each check module also declares ``DIRECTIONS``: metric
 name (or fnmatch pattern) -> ``"lower"`` / ``"higher"`` (which way is better), used for thresholds
 and baselines; a per-range-bin metric ``name[lo-hi m]`` goes the way ``name`` goes.
@@ -21,13 +22,10 @@ from fnmatch import fnmatchcase
 from typing import Any
 
 from sim.harness.suite import Job
+from sim.scenario.suite_schema import CHECK_KINDS
 
-CHECKS: dict[str, str] = {
-    "stereo": "sim.harness.check_stereo:run",
-    "calibration": "sim.harness.check_calibration:run",
-    "planning": "sim.harness.check_planning:run",
-    "episode": "sim.harness.check_episode:run",
-}
+#: check kind -> ``"module:function"`` running it: ``run`` of ``sim.harness.check_<kind>``.
+CHECKS: dict[str, str] = {kind: f"sim.harness.check_{kind}:run" for kind in CHECK_KINDS}
 
 LOWER, HIGHER = "lower", "higher"
 

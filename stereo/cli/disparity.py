@@ -12,12 +12,14 @@ IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
 
 
 def _add_stack_options(p: argparse.ArgumentParser) -> None:
+    from stereo.matcher_config import BACKENDS
+
     p.add_argument("left", metavar="LEFT", help="left image")
     p.add_argument("right", metavar="RIGHT", help="right image")
     p.add_argument("--rectified", action="store_true",
                    help="the pair is already rectified: skip rectification")
     p.add_argument("--config", metavar="YAML", help="matcher configuration (MatcherConfig fields)")
-    p.add_argument("--backend", choices=("sgbm", "sgbm+wls", "bm"),
+    p.add_argument("--backend", choices=BACKENDS,
                    help="matcher backend (overrides the configuration's)")
 
 
