@@ -14,6 +14,7 @@ import textwrap
 
 import numpy as np
 import pytest
+from synthetic_chessboard import board_poses, default_rig, write_session
 
 from planning.grid import GridSpec, OccupancyMap
 from planning.map_io import save_map
@@ -101,8 +102,16 @@ def test_core_commands_help(stereonav, args):
 
 
 def test_core_commands_run(stereonav, tmp_path):
-    """disparity, measure, plan and pi live --replay do their work; plan --png and --ompl stop
-    before planning with the one-line message."""
+    """calibrate, disparity, measure, plan and pi live --replay do their work; plan --png and
+    --ompl stop before planning with the one-line message."""
+    rig = default_rig((320, 240))
+    rng = np.random.default_rng(11)
+    write_session(tmp_path / "views", rig, (9, 6), 0.04, board_poses(rig, (9, 6), 0.04, 6, rng),
+                  rng)
+    proc = stereonav("calibrate", "views", "--pattern", "9x6", "--square", "0.04",
+                     "--out", "rig.yaml")
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "rig.yaml").is_file()
     pair = slanted_plane_pair((256, 160), d0=16, du=0.05, dv=0.02, focal=400.0, baseline=0.1)
     for side, image in (("left", pair.left), ("right", pair.right)):
         write_image(tmp_path / f"{side}.png", image)
