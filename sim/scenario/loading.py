@@ -1,4 +1,21 @@
-"""Loading scenario files: ``extends`` chains, registry ids and seeded variants."""
+"""Loading scenario files into :class:`~sim.scenario.schema.ScenarioSpec`: ``extends`` chains,
+registry ids and seeded variants.
+
+Two file-level keys are handled here:
+
+- ``extends: base.yaml`` (path relative to the file, chains allowed; a cycle is an error): the
+  base file is read first and this file is deep-merged onto it (:func:`deep_merge`: mappings
+  merge key by key; lists and scalars are replaced as a whole), then the result is validated.
+  ``name`` is never inherited: it defaults to the file's stem.
+- ``variants:`` maps a field path (``obstacles.0.pose.x``, ``lighting.ambient``) to ``[low,
+  high]`` (uniform; integers when both bounds are integers) or ``{choices: [a, b, ...]}``; the
+  schema checks the paths and bounds when the file loads, and :func:`sample_variant` draws one
+  concrete scenario from a seed.
+
+:func:`load_scenario` takes a registry id (``box-2m-v0``; :mod:`sim.scenario.registry`) or a
+path, :func:`load_scenario_file` a path; :func:`list_scenarios` lists the registered ids. Like
+the schema, this module loads pydantic, numpy and YAML only.
+"""
 
 from __future__ import annotations
 
