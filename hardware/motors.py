@@ -59,6 +59,8 @@ class GpioDrive:
             from gpiozero import Motor, Robot
             from gpiozero.exc import GPIOZeroError
         except ImportError as exc:
+            if isinstance(exc, ModuleNotFoundError) and exc.name == "gpiozero":
+                raise  # not installed: stereonav names the [pi] extra
             raise HardwareError(f"gpiozero is not available ({exc}): `pip install gpiozero` "
                                 "(on Raspberry Pi OS: `sudo apt install python3-gpiozero`)"
                                 ) from None

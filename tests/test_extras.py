@@ -11,6 +11,7 @@ import re
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,6 +23,7 @@ from stereo.io import write_image
 from stereo.stereo_calibration import save_calibration
 from stereo.testing import slanted_plane_pair
 
+ROOT = Path(__file__).resolve().parents[1]
 SIM = ("mujoco", "gymnasium", "ompl", "rerun", "matplotlib")
 EXTRAS = (*SIM, "gpiozero", "ray")
 
@@ -103,7 +105,8 @@ def test_core_commands_help(stereonav, args):
 
 def test_core_commands_run(stereonav, tmp_path):
     """calibrate, disparity, measure, plan and pi live --replay do their work; plan --png and
-    --ompl stop before planning with the one-line message."""
+    --ompl stop before planning, pi live --motors before the first frame, with the one-line
+    message."""
     rig = default_rig((320, 240))
     rng = np.random.default_rng(11)
     write_session(tmp_path / "views", rig, (9, 6), 0.04, board_poses(rig, (9, 6), 0.04, 6, rng),
@@ -137,9 +140,13 @@ def test_core_commands_run(stereonav, tmp_path):
         proc = stereonav(*plan, *option)
         _one_line(proc, "plan", package, "sim")
         assert proc.stdout == ""
-    proc = stereonav("pi", "live", "--replay", "rec", "--calib", "calib.yaml", "--frames", "2")
+    live = ("pi", "live", "--replay", "rec", "--calib", "calib.yaml", "--frames", "2")
+    proc = stereonav(*live)
     assert proc.returncode == 0, proc.stderr
     assert "frame     1  nearest obstacle" in proc.stdout
+    proc = stereonav(*live, "--motors", "--config", ROOT / "hardware" / "example-pi.yaml")
+    _one_line(proc, "pi", "gpiozero", "pi")
+    assert proc.stdout == ""
 
 
 def test_pi_fake_needs_gpiozero(stereonav, tmp_path):
