@@ -111,3 +111,19 @@ def test_an_interrupted_run_keeps_what_it_has(jobs, tmp_path):
     saved = json.loads(path.read_text())
     assert not saved["complete"] and saved["jobs_done"] == 1
     assert [r["status"] for r in saved["results"]] == ["ok", "pending"]
+
+
+@pytest.mark.parametrize("kind", ["local", "ray"])
+def test_a_missing_job_package_is_raised_here_before_any_job_starts(jobs, monkeypatch, kind):
+    """Not a failed job per worker: the ModuleNotFoundError stereonav turns into its one-line
+    message naming the extra."""
+    from sim.harness import executors
+
+    monkeypatch.setattr(executors, "JOB_PACKAGES", ("stereonav_no_such_package",))
+    ran = []
+    monkeypatch.setattr(executors, "_longest_first", lambda js: ran.append(js))
+    ex = LocalExecutor(1, task=harness_tasks.echo) if kind == "local" else object.__new__(
+        RayExecutor)  # run() checks before it uses the cluster: none is started
+    with pytest.raises(ModuleNotFoundError) as info:
+        next(ex.run(jobs))
+    assert info.value.name == "stereonav_no_such_package" and ran == []
