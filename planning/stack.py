@@ -1,0 +1,292 @@
+"""The one per-frame navigation loop: a stereo frame and the robot's pose in, (v, ω) out.
+
+Per frame, :meth:`NavigationStack.step` runs the stereo stack (:class:`stereo.pipeline
+.StereoPipeline`: rectify → match → reproject, a point cloud in the rectified left camera's
+OpenCV frame), places that camera in the world through the robot's pose and the rectified
+mount ``T_robot_rect`` (:meth:`planning.mount.CameraMount.T_robot_rect`), fuses the cloud into
+the navigator's map (:class:`planning.navigator.Navigator`), keeps or replans the path to the
+goal and turns it into (v, ω) with the pure-pursuit follower (:class:`planning.follow
+.PurePursuit`). Without a pipeline (the simulator's oracle) the map is fixed and only the last
+two stages run. The simulator's agents (:mod:`sim.episodes.agents`) and the Pi's live loop
+(:mod:`hardware.live`) are thin shells over it, built by the same :func:`build_stack`.
+
+Time: the follower's acceleration limits need the seconds since the previous command; the stack
+takes them from the frames' timestamps (:func:`frame_interval`), the first frame counting as
+one nominal ``frame_period``.
+
+Pose: the shells supply it. A pose source is anything with ``pose(frame) -> (x, y, yaw)``
+(:class:`PoseSource`): the truth in simulation, :class:`DeadReckoning` on a robot without
+odometry.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from planning.drive import Drive, DriveLimits
+from planning.follow import Command, FollowerConfig, PurePursuit
+from planning.grid import GridSpec, OccupancyMap
+from planning.mount import CameraMount
+from planning.navigator import Navigator, Plan
+from planning.settings import NavigatorConfig
+from planning.transforms import pose_matrix, transform_points
+from stereo.frame import StereoFrame
+from stereo.matcher_config import MatcherConfig
+from stereo.pipeline import StereoOutput, StereoPipeline
+from stereo.stereo_calibration import StereoCalibration
+
+#: The stages a step times, in loop order (``latency_<stage>_ms`` in episode metrics); a step's
+#: timings also hold ``"total"``.
+STAGES = ("rectify", "match", "reproject", "occupancy", "plan", "follow")
+#: Decimal places (of a second) at which frame times are differenced: 1 µs. Finer digits are
+#: clock noise; the simulator's frame times, sums of physics steps, differ from its control
+#: period in the 17th digit only.
+TIME_DECIMALS = 6
+
+
+def frame_interval(t: float, t_previous: float | None, nominal: float) -> float:
+    """Seconds between a frame taken at ``t`` and the previous one at ``t_previous`` (s, same
+    clock), rounded to :data:`TIME_DECIMALS`, never negative; ``nominal`` for the first frame
+    (``t_previous`` None)."""
+    if t_previous is None:
+        return float(nominal)
+    return max(0.0, round(float(t) - float(t_previous), TIME_DECIMALS))
+
+
+@runtime_checkable
+class PoseSource(Protocol):
+    """Anything that says where the robot was when a frame was taken."""
+
+    def pose(self, frame: StereoFrame) -> np.ndarray:
+        """(3,) float64 (x, y, yaw) of the robot frame when ``frame``'s left image was taken:
+        world (or start) frame, REP-103, m and rad."""
+        ...
+
+
+class DeadReckoning:
+    """A pose source for a robot without odometry: the start pose advanced by the commands
+    sent through it.
+
+    It is a :class:`planning.drive.Drive` in front of ``drive``: commands and stops pass on to
+    it (None: nothing is driven, so the pose stays at ``start``). :meth:`pose` advances the
+    pose by the last command sent, held since the previous frame (:func:`frame_interval`), along
+    the exact arc of constant (v, ω). start: (x, y, yaw), m and rad.
+    """
+
+    def __init__(self, drive: Drive | None = None,
+                 start: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
+        self.drive = drive
+        self._pose = np.array(start, np.float64)
+        self._command = (0.0, 0.0)
+        self._t: float | None = None
+
+    def command(self, v: float, omega: float) -> None:
+        """Send (v, ω) (m/s, rad/s) to the drive and remember it."""
+        if self.drive is not None:
+            self.drive.command(v, omega)
+            self._command = (float(v), float(omega))
+
+    def stop(self) -> None:
+        """Stop the drive."""
+        if self.drive is not None:
+            self.drive.stop()
+        self._command = (0.0, 0.0)
+
+    def pose(self, frame: StereoFrame) -> np.ndarray:
+        dt = frame_interval(frame.t_left, self._t, 0.0)
+        self._t = frame.t_left
+        v, w = self._command
+        if dt > 0 and (v or w):
+            x, y, yaw = self._pose
+            if abs(w) < 1e-9:
+                x, y = x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw)
+            else:
+                x += v / w * (math.sin(yaw + w * dt) - math.sin(yaw))
+                y -= v / w * (math.cos(yaw + w * dt) - math.cos(yaw))
+            self._pose = np.array([x, y, math.remainder(yaw + w * dt, math.tau)])
+        return self._pose.copy()
+
+
+def nearest_obstacle(points_robot: np.ndarray, floor_height: float, robot_height: float
+                     ) -> float:
+    """Smallest horizontal distance of points (N, 3) in the robot frame (m) whose height lies in
+    (floor_height, robot_height]; inf when there are none."""
+    z = points_robot[:, 2]
+    obstacle = points_robot[(z > floor_height) & (z <= robot_height)]
+    return float(np.hypot(obstacle[:, 0], obstacle[:, 1]).min()) if len(obstacle) else math.inf
+
+
+def path_heading(pose: np.ndarray, path_xy: np.ndarray, distance: float) -> float:
+    """Direction of the point ``distance`` m along the path (from its start), relative to the
+    robot's heading, rad; nan for an empty path."""
+    if len(path_xy) == 0:
+        return math.nan
+    seg = np.hypot(*np.diff(path_xy, axis=0).T) if len(path_xy) > 1 else np.zeros(0)
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    target = np.array([np.interp(distance, cum, path_xy[:, 0]),
+                       np.interp(distance, cum, path_xy[:, 1])])
+    dx, dy = target - np.asarray(pose[:2], float)
+    if math.hypot(dx, dy) < 1e-9:
+        return 0.0
+    return float(math.remainder(math.atan2(dy, dx) - float(pose[2]), math.tau))
+
+
+@dataclass(frozen=True)
+class StackStep:
+    """What the stack did with one frame.
+
+    index: the frame's index (the number of earlier steps when there is no frame).
+    t: the frame's time, s; dt: seconds since the previous frame (:func:`frame_interval`).
+    pose: (3,) float64 (x, y, yaw) of the robot the step used, world frame (REP-103), m and
+        rad, before the command.
+    stereo: the stereo stack's output (None without perception).
+    occupancy: the navigator's map after this step (the fixed map without perception).
+    plan: the navigator's answer; command: the follower's (v, ω) and status.
+    T_world_cam: (4, 4) float64 pose in the world of the rectified left camera (OpenCV axes),
+        the frame of ``stereo.cloud``; None without perception.
+    nearest_obstacle: horizontal distance from the robot's origin to the nearest point of the
+        cloud between the floor and the robot's height (the map's band), m; inf when none.
+    heading: direction of the planned path ``lookahead`` m ahead, relative to the robot's
+        heading, rad (positive = to the left); nan without a path.
+    replans: the navigator's searches so far.
+    timings: seconds per stage (:data:`STAGES`, those that ran) and "total" (the whole step).
+    """
+
+    index: int
+    t: float
+    dt: float
+    pose: np.ndarray
+    stereo: StereoOutput | None
+    occupancy: OccupancyMap
+    plan: Plan
+    command: Command
+    T_world_cam: np.ndarray | None
+    nearest_obstacle: float
+    heading: float
+    replans: int
+    timings: dict[str, float]
+
+    def __str__(self) -> str:
+        heading = "none" if math.isnan(self.heading) else f"{math.degrees(self.heading):+6.1f}°"
+        nearest = ("none" if math.isinf(self.nearest_obstacle)
+                   else f"{self.nearest_obstacle:5.2f} m")
+        why = f" ({self.plan.reason})" if self.plan.replanned else ""
+        return (f"frame {self.index:5d}  nearest obstacle {nearest}  heading {heading}  "
+                f"plan {self.plan.status}{why}  v {self.command.v:+.2f} m/s  "
+                f"ω {self.command.omega:+.2f} rad/s  {self.command.status}  "
+                f"{self.timings['total'] * 1e3:.0f} ms")
+
+
+class NavigationStack:
+    """Pipeline → map → plan → follow, one :meth:`step` per frame (see the module docstring).
+
+    pipeline: the stereo stack, or None for no perception (the navigator's map, filled by the
+    caller, stays as it is). navigator: map and planner, on the grid of the poses' frame.
+    follower: pure pursuit with the drive's limits. goal_xy: (2,) goal in that frame, m.
+    T_robot_rect: (4, 4) pose of the rectified left camera in the robot frame (with a pipeline).
+    frame_period: the nominal seconds between frames, the first frame's ``dt``.
+    """
+
+    def __init__(self, pipeline: StereoPipeline | None, navigator: Navigator,
+                 follower: PurePursuit, goal_xy: np.ndarray, *,
+                 T_robot_rect: np.ndarray | None, frame_period: float) -> None:
+        if pipeline is not None and T_robot_rect is None:
+            raise ValueError("a stack with a pipeline needs the camera's T_robot_rect")
+        self.pipeline = pipeline
+        self.navigator = navigator
+        self.follower = follower
+        self.goal_xy = np.asarray(goal_xy, np.float64)
+        self.T_robot_rect = None if T_robot_rect is None else np.asarray(T_robot_rect,
+                                                                         np.float64)
+        self.frame_period = float(frame_period)
+        self._fixed_map = navigator.occupancy() if pipeline is None else None
+        self._t: float | None = None
+        self._steps = 0
+
+    def step(self, frame: StereoFrame | None, pose: np.ndarray, *,
+             t: float | None = None) -> StackStep:
+        """One frame. frame: the stereo pair (None without perception); pose: (x, y, yaw) of the
+        robot when it was taken, m and rad; t: its time, s (default ``frame.t_left``; needed
+        without a frame)."""
+        t0 = time.perf_counter()
+        if t is None:
+            if frame is None:
+                raise ValueError("a step without a frame needs its time t")
+            t = frame.t_left
+        dt = frame_interval(t, self._t, self.frame_period)
+        self._t = float(t)
+        pose = np.asarray(pose, np.float64)
+        nav = self.navigator
+        timings: dict[str, float] = {}
+        stereo = T_world_cam = None
+        nearest = math.inf
+        if self.pipeline is None:
+            occupancy = self._fixed_map
+        else:
+            if frame is None:
+                raise ValueError("a stack with a pipeline needs a frame at every step")
+            stereo = self.pipeline.process(frame.left, frame.right)
+            timings.update((k, stereo.timings[k]) for k in ("rectify", "match", "reproject"))
+            t1 = time.perf_counter()
+            points = stereo.cloud.points
+            T_world_cam = pose_matrix(pose) @ self.T_robot_rect
+            nav.update(points, T_world_cam=T_world_cam, pose=pose)
+            occupancy = nav.occupancy()
+            band = nav.config.occupancy
+            nearest = nearest_obstacle(transform_points(self.T_robot_rect, points),
+                                       band.floor_height, band.robot_height)
+            timings["occupancy"] = time.perf_counter() - t1
+        t2 = time.perf_counter()
+        plan = nav.plan(pose, self.goal_xy)
+        t3 = time.perf_counter()
+        command = self.follower.command(pose, plan.path_xy, dt)
+        t4 = time.perf_counter()
+        timings["plan"], timings["follow"] = t3 - t2, t4 - t3
+        heading = path_heading(pose, plan.path_xy, self.follower.config.lookahead)
+        index = frame.index if frame is not None else self._steps
+        self._steps += 1
+        timings["total"] = time.perf_counter() - t0
+        return StackStep(index=index, t=float(t), dt=dt, pose=pose, stereo=stereo,
+                         occupancy=occupancy, plan=plan, command=command,
+                         T_world_cam=T_world_cam, nearest_obstacle=nearest, heading=heading,
+                         replans=nav.replans, timings=timings)
+
+
+def build_stack(grid: GridSpec, goal_xy: np.ndarray | tuple[float, float], *,
+                limits: DriveLimits, frame_period: float, navigator: NavigatorConfig,
+                follower: FollowerConfig | None = None,
+                calibration: StereoCalibration | None = None,
+                matcher: MatcherConfig | None = None, mount: CameraMount | None = None,
+                known_occupied: np.ndarray | None = None) -> NavigationStack:
+    """The stack every shell runs, from settings.
+
+    grid: the map, in the frame of the poses and the goal (world in simulation, the start pose
+    on the Pi); goal_xy: m. limits: the drive's. frame_period: the nominal seconds between
+    frames. navigator, follower: planning settings (follower default: FollowerConfig()).
+    With perception: calibration (what the stack believes), matcher (default MatcherConfig())
+    and mount (where the left camera sits); the point cloud keeps the depths the map fuses
+    (``navigator.occupancy`` min_depth..max_depth). Without (the oracle): known_occupied,
+    (rows, cols) bool on ``grid``, becomes the fixed map (log-odds at their bounds).
+    """
+    nav = Navigator(grid, navigator)
+    pursuit = PurePursuit(limits, follower)
+    if calibration is None:
+        if known_occupied is None:
+            raise ValueError("build_stack needs a calibration and mount, or a known map")
+        occ = navigator.occupancy
+        nav.map.log_odds[:] = np.where(known_occupied, occ.log_odds_max, occ.log_odds_min)
+        nav.invalidate()
+        return NavigationStack(None, nav, pursuit, goal_xy, T_robot_rect=None,
+                               frame_period=frame_period)
+    if mount is None:
+        raise ValueError("a stack with perception needs the camera's mount")
+    occ = navigator.occupancy
+    pipeline = StereoPipeline(calibration, matcher, z_range=(occ.min_depth, occ.max_depth))
+    return NavigationStack(pipeline, nav, pursuit, goal_xy,
+                           T_robot_rect=mount.T_robot_rect(calibration.R1),
+                           frame_period=frame_period)

@@ -1,0 +1,151 @@
+"""The one per-frame loop: camera mount, frame intervals, dead reckoning, a step with and without
+perception, and the helpers the live display uses."""
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+from planning.drive import DriveLimits
+from planning.grid import GridSpec
+from planning.mount import CameraMount
+from planning.settings import NavigatorConfig
+from planning.stack import (
+    STAGES,
+    DeadReckoning,
+    PoseSource,
+    build_stack,
+    frame_interval,
+    nearest_obstacle,
+    path_heading,
+)
+from planning.transforms import pose_matrix, rot_z
+from stereo.frame import StereoFrame
+from stereo.matcher_config import MatcherConfig
+from stereo.testing import slanted_plane_pair
+
+SIZE, FOCAL, BASELINE, DISPARITY = (160, 120), 200.0, 0.2, 20.0
+WALL_Z = FOCAL * BASELINE / DISPARITY  # 2 m in front of the left camera
+MATCHER = MatcherConfig(backend="sgbm", num_disparities=32, block_size=5)
+GRID = GridSpec(0.05, (-1.025, -2.525), (101, 101))  # x, y in ±2.5 m about (1.5, 0): (0, 0) a
+#                                                      cell centre, so straight ahead heads 0
+
+
+def test_mount_places_the_left_camera_and_its_rectified_frame():
+    mount = CameraMount(x=0.1, y=0.03, height=0.3, pitch=0.2)
+    T = mount.T_robot_cam()
+    np.testing.assert_allclose(T[:3, 3], [0.1, 0.03, 0.3])  # the optical centre
+    # OpenCV z (forward) is the robot's x pitched down; x (right) is the robot's -y.
+    np.testing.assert_allclose(T[:3, :3] @ [0, 0, 1], [math.cos(0.2), 0, -math.sin(0.2)],
+                               atol=1e-12)
+    np.testing.assert_allclose(T[:3, :3] @ [1, 0, 0], [0, -1, 0], atol=1e-12)
+    R1 = rot_z(0.01) @ np.array([[1, 0, 0], [0, math.cos(0.02), -math.sin(0.02)],
+                                 [0, math.sin(0.02), math.cos(0.02)]])
+    T_rect = mount.T_robot_rect(R1)
+    np.testing.assert_array_equal(T_rect[:3, 3], T[:3, 3])  # same centre, turned by R1
+    p_cam = np.array([0.3, -0.2, 2.0])
+    np.testing.assert_allclose(T_rect[:3, :3] @ (R1 @ p_cam), T[:3, :3] @ p_cam, atol=1e-12)
+    np.testing.assert_array_equal(mount.T_robot_rect(np.eye(3)), T)
+
+
+def test_frame_interval_counts_the_first_frame_as_nominal_and_rounds_to_microseconds():
+    assert frame_interval(5.0, None, 0.1) == 0.1
+    assert 0.3 - 0.2 != 0.1 and frame_interval(0.3, 0.2, 0.05) == 0.1
+    assert frame_interval(3 * 0.1, 2 * 0.1, 0.05) == 0.1
+    assert frame_interval(1.0, 1.0000004, 0.1) == 0.0  # never negative
+    assert frame_interval(2.0334, 2.0, 0.1) == pytest.approx(0.0334, abs=1e-15)
+
+
+class _Recorder:
+    def __init__(self):
+        self.commands, self.stopped = [], False
+
+    def command(self, v, omega):
+        self.commands.append((v, omega))
+
+    def stop(self):
+        self.stopped = True
+
+
+def _frame(t):
+    blank = np.zeros((2, 2, 3), np.uint8)
+    return StereoFrame(blank, blank, t, t)
+
+
+def test_dead_reckoning_integrates_the_commands_sent_on_arcs():
+    drive = _Recorder()
+    dr = DeadReckoning(drive, start=(1.0, 0.0, math.pi / 2))
+    assert isinstance(dr, PoseSource)
+    np.testing.assert_array_equal(dr.pose(_frame(10.0)), [1.0, 0.0, math.pi / 2])
+    dr.command(0.5, 0.0)
+    np.testing.assert_allclose(dr.pose(_frame(10.2)), [1.0, 0.1, math.pi / 2], atol=1e-12)
+    dr.command(0.5, 1.0)  # a quarter circle of radius 0.5 in pi/2 s
+    np.testing.assert_allclose(dr.pose(_frame(10.2 + math.pi / 2)), [0.5, 0.6, math.pi],
+                               atol=1e-6)
+    dr.stop()
+    assert drive.commands == [(0.5, 0.0), (0.5, 1.0)] and drive.stopped
+    np.testing.assert_allclose(dr.pose(_frame(20.0)), [0.5, 0.6, math.pi], atol=1e-6)
+    idle = DeadReckoning()  # nothing driven: the robot stays where it started
+    idle.pose(_frame(0.0))
+    idle.command(0.5, 0.0)
+    np.testing.assert_array_equal(idle.pose(_frame(1.0)), np.zeros(3))
+
+
+def test_a_step_sees_the_wall_places_the_camera_and_times_every_stage():
+    pair = slanted_plane_pair(SIZE, d0=DISPARITY, du=0.0, dv=0.0, focal=FOCAL,
+                              baseline=BASELINE, seed=0)
+    mount = CameraMount(x=0.08, y=0.0, height=0.25)
+    stack = build_stack(GRID, (1.0, 0.0), limits=DriveLimits(), frame_period=0.1,
+                        navigator=NavigatorConfig(), calibration=pair.calibration,
+                        matcher=MATCHER, mount=mount)
+    pose = np.array([0.0, 0.0, 0.0])
+    first = stack.step(StereoFrame(pair.left, pair.right, 7.0, 7.0, index=3), pose)
+    assert first.index == 3 and first.t == 7.0 and first.dt == 0.1
+    assert first.nearest_obstacle == pytest.approx(WALL_Z + 0.08, rel=0.03)
+    np.testing.assert_array_equal(first.T_world_cam,
+                                  pose_matrix(pose) @ mount.T_robot_rect(pair.calibration.R1))
+    assert set(first.timings) == {*STAGES, "total"}
+    assert first.timings["total"] >= sum(first.timings[s] for s in STAGES)
+    assert first.plan.ok and first.heading == pytest.approx(0.0, abs=1e-9)
+    assert first.command.v == pytest.approx(DriveLimits().max_accel * 0.1)  # one period
+    assert first.occupancy.occupied.any() and first.replans == 1
+    assert re.fullmatch(r"frame     3  nearest obstacle  2\.\d\d m  heading   \+0\.0°  plan ok "
+                        r"\(no path yet\)  v \+0\.10 m/s  ω \+0\.00 rad/s  tracking  \d+ ms",
+                        str(first))
+    later = stack.step(StereoFrame(pair.left, pair.right, 7.05, 7.05, index=4), pose)
+    assert later.dt == 0.05 and not later.plan.replanned
+
+
+def test_without_perception_the_known_map_stays_and_the_plan_avoids_it():
+    occupied = np.zeros(GRID.shape, bool)
+    occupied[38:62, 50:54] = True  # a wall across x ~ 1.5..1.7 m, y -0.6..0.6 m
+    stack = build_stack(GRID, (3.0, 0.0), limits=DriveLimits(), frame_period=0.1,
+                        navigator=NavigatorConfig(), known_occupied=occupied)
+    with pytest.raises(ValueError, match="time"):
+        stack.step(None, np.zeros(3))
+    steps = [stack.step(None, np.zeros(3), t=0.1 * k) for k in range(3)]
+    for k, s in enumerate(steps):
+        assert s.index == k and s.stereo is None and s.T_world_cam is None
+        assert math.isinf(s.nearest_obstacle) and set(s.timings) == {"plan", "follow", "total"}
+        np.testing.assert_array_equal(s.occupancy.occupied, occupied)
+    cells = GRID.world_to_cell(steps[0].plan.path_xy)
+    assert steps[0].plan.ok and not occupied[cells[:, 0], cells[:, 1]].any()
+    assert abs(steps[0].heading) > math.radians(5)  # round the wall's end
+    with pytest.raises(ValueError, match="calibration"):
+        build_stack(GRID, (3.0, 0.0), limits=DriveLimits(), frame_period=0.1,
+                    navigator=NavigatorConfig())
+
+
+def test_nearest_obstacle_ignores_floor_and_overhead_points():
+    pts = np.array([[1.0, 0.0, 0.01], [3.0, 4.0, 0.2], [0.5, 0.0, 0.9], [6.0, 8.0, 0.3]])
+    assert nearest_obstacle(pts, 0.05, 0.5) == pytest.approx(5.0)
+    assert nearest_obstacle(pts[:1], 0.05, 0.5) == math.inf
+
+
+def test_path_heading_is_relative_to_the_robot_and_left_positive():
+    path = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]])
+    assert path_heading(np.array([0.0, 0.0, 0.0]), path, 0.5) == pytest.approx(math.pi / 4)
+    assert path_heading(np.array([0.0, 0.0, math.pi / 2]), path, 0.5) == pytest.approx(
+        -math.pi / 4)
+    assert math.isnan(path_heading(np.zeros(3), np.zeros((0, 2)), 0.5))
