@@ -6,7 +6,6 @@ Pins are BCM GPIO numbers (``GPIO17``, not header pin 11). Camera numbers are li
 
 from __future__ import annotations
 
-import math
 import os
 from typing import Literal
 
@@ -14,6 +13,7 @@ import pydantic
 
 from planning.drive import DriveLimits
 from planning.follow import FollowerConfig
+from planning.mount import CameraMount
 from planning.settings import NavigatorConfig
 from stereo.chessboard import check_pattern
 from stereo.config import Config, load_config
@@ -123,19 +123,18 @@ class MotorConfig(Config):
 
 
 class LiveConfig(Config):
-    """The robot as the live stack sees it (names as in the simulator's AgvSpec).
+    """The robot as the live stack sees it.
 
-    camera_mount_height: the LEFT camera's height above the floor, m; camera_pitch: its
-        downward pitch, rad; camera_offset: its (x, y) position in the robot frame, m (x
-        forward, y left, origin on the floor below the wheel axle's midpoint).
+    camera: where the rig sits, as the simulator's ``agv.camera``
+        (:class:`planning.mount.CameraMount`: the LEFT camera's optical centre in the robot
+        frame, x forward, y left, origin on the floor below the wheel axle's midpoint; its
+        height above the floor and downward pitch).
     map_extent: the map covers x in [-1, map_extent] and y in [-map_extent/2, map_extent/2]
         around the start pose, m; map_resolution: m per cell.
     navigator, follower: mapping/replanning and pure-pursuit settings (planning package).
     """
 
-    camera_mount_height: float = pydantic.Field(0.25, gt=0)
-    camera_pitch: float = pydantic.Field(0.0, ge=-math.pi / 2, le=math.pi / 2)
-    camera_offset: tuple[float, float] = (0.08, 0.0)
+    camera: CameraMount = CameraMount()
     map_extent: float = pydantic.Field(8.0, gt=1)
     map_resolution: float = pydantic.Field(0.05, gt=0)
     navigator: NavigatorConfig = NavigatorConfig()

@@ -277,7 +277,6 @@ def run_live(args) -> int:
     from stereo.config import load_config
     from stereo.errors import ConfigError
     from stereo.matcher_config import MatcherConfig
-    from stereo.pipeline import StereoPipeline
     from stereo.stereo_calibration import load_calibration
 
     cfg = _config(args)
@@ -290,7 +289,6 @@ def run_live(args) -> int:
                           "section (pins, wheel_base, max_wheel_speed)")
     calibration = load_calibration(args.calib)
     matcher = load_config(MatcherConfig, args.matcher) if args.matcher else None
-    pipeline = StereoPipeline(calibration, matcher)
     rig = _Rig(args, cfg)
     with contextlib.ExitStack() as stack:
         stack.callback(rig.close)
@@ -310,7 +308,8 @@ def run_live(args) -> int:
             drive = stack.enter_context(GpioDrive(cfg.motors, pin_factory=rig.pins))
             previous = signal.signal(signal.SIGTERM, _exit_on_sigterm)  # unwind: motors stop
             stack.callback(signal.signal, signal.SIGTERM, previous)
-        loop = LiveLoop(pipeline, cfg.live, args.goal, limits=limits, drive=drive)
+        loop = LiveLoop(calibration, cfg.live, args.goal, frame_period=1.0 / cfg.left.fps,
+                        matcher=matcher, limits=limits, drive=drive)
         mode = "driving" if drive is not None else "observing (no --motors)"
         _print(f"live: {mode}, goal {args.goal[0]:g},{args.goal[1]:g} m; Ctrl-C stops")
         last = None

@@ -35,10 +35,12 @@ motors:
   max_wheel_speed: 0.6  # m/s of a wheel at full duty: measure it
   limits: {max_v: 0.5, max_omega: 1.5, max_accel: 1.0, max_alpha: 3.0}  # as the simulator's
   command_timeout_s: 0.5
-live:                   # `stereonav pi live`: where the LEFT camera sits, and the map
-  camera_mount_height: 0.25   # m above the floor
-  camera_pitch: 0.0           # rad, positive = looking down
-  camera_offset: [0.08, 0.0]  # m (x forward, y left) from the wheel axle's midpoint
+live:                   # `stereonav pi live`: where the rig sits, and the map
+  camera:               # the LEFT camera's optical centre (as a scenario's agv.camera)
+    x: 0.08             # m forward of the wheel axle's midpoint
+    y: 0.03             # m to the left (a 6 cm rig centred on the robot)
+    height: 0.25        # m above the floor
+    pitch: 0.0          # rad, positive = looking down
   map_extent: 8.0             # map x in [-1, 8], y in [-4, 4] m around the start
   map_resolution: 0.05
   navigator:

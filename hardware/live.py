@@ -1,80 +1,30 @@
-"""The live loop: stereo frames from any source in, depth + planning, (v, ω) to any drive out.
+"""The live loop: stereo frames from any source in, (v, ω) to any drive out.
 
-Per frame: the stereo stack (:class:`stereo.pipeline.StereoPipeline`) gives a point cloud in the
-rectified left camera frame; the navigator (:class:`planning.navigator.Navigator`) fuses it into
-its map at the robot's pose and keeps or replans the path to the goal; the pure-pursuit follower
-turns the path into (v, ω), which goes to the drive if there is one. The Pi has no wheel
-odometry, so the pose is dead-reckoned from the commands actually sent (with no drive the robot
-stays at its start pose and the loop only observes). The same function runs on
-:class:`hardware.picamera.PiStereoSource`, :class:`hardware.replay.FolderSource` or the
-simulator's rig, with :class:`hardware.motors.GpioDrive` or any other Drive.
+A thin shell over :class:`planning.stack.NavigationStack`, the loop the simulator's agents run
+(built by the same :func:`planning.stack.build_stack`): per frame the pose source says where
+the robot was, the stack runs stereo, mapping, planning and following, and the command goes to
+the drive if there is one. The Pi has no wheel odometry, so by default the pose is dead-reckoned
+from the commands actually sent (:class:`planning.stack.DeadReckoning`; with no drive the robot
+stays at its start pose and the loop only observes). Poses, the goal and the map are in the
+start frame (REP-103: the robot's frame at the first frame) unless another grid is given. The
+same loop runs on :class:`hardware.picamera.PiStereoSource`, :class:`hardware.replay
+.FolderSource` or the simulator's rig, with :class:`hardware.motors.GpioDrive` or any other
+Drive.
 """
 
 from __future__ import annotations
 
-import logging
-import math
-import time
 from collections.abc import Iterator
-from dataclasses import dataclass
 
 import numpy as np
 
 from hardware.camera_config import LiveConfig
 from planning.drive import Drive, DriveLimits
-from planning.follow import Command, PurePursuit
 from planning.grid import GridSpec
-from planning.navigator import Navigator, Plan
-from planning.transforms import camera_mount, homogeneous, transform_points
+from planning.stack import DeadReckoning, PoseSource, StackStep, build_stack
 from stereo.frame import FrameSource, StereoFrame
-from stereo.pipeline import StereoPipeline
+from stereo.matcher_config import MatcherConfig
 from stereo.stereo_calibration import StereoCalibration
-
-logger = logging.getLogger(__name__)
-
-
-@dataclass(frozen=True)
-class LiveStep:
-    """What the loop did with one frame.
-
-    index, t: the frame's index and left image time, s.
-    pose: (3,) float64 (x, y, yaw) in the start frame (REP-103), m and rad, before the command.
-    nearest_obstacle: horizontal distance from the robot's origin to the nearest obstacle point
-        in view (between the floor and the robot's height), m; inf when none is seen.
-    heading: direction of the planned path ``lookahead`` m ahead, relative to the robot's
-        heading, rad (positive = to the left); nan without a path.
-    plan: the navigator's plan; command: the follower's (v, ω) and status, as sent.
-    timings: seconds per stage ("stereo", "map", "plan", "follow", "total").
-    """
-
-    index: int
-    t: float
-    pose: np.ndarray
-    nearest_obstacle: float
-    heading: float
-    plan: Plan
-    command: Command
-    timings: dict[str, float]
-
-    def __str__(self) -> str:
-        heading = "none" if math.isnan(self.heading) else f"{math.degrees(self.heading):+6.1f}°"
-        nearest = ("none" if math.isinf(self.nearest_obstacle)
-                   else f"{self.nearest_obstacle:5.2f} m")
-        why = f" ({self.plan.reason})" if self.plan.replanned else ""
-        return (f"frame {self.index:5d}  nearest obstacle {nearest}  heading {heading}  "
-                f"plan {self.plan.status}{why}  v {self.command.v:+.2f} m/s  "
-                f"ω {self.command.omega:+.2f} rad/s  {self.command.status}  "
-                f"{self.timings['total'] * 1e3:.0f} ms")
-
-
-def rectified_mount(cfg: LiveConfig, calibration: StereoCalibration) -> np.ndarray:
-    """T_robot_rect: the rectified left camera (the frame of the point clouds) on the robot.
-
-    The mount describes the physical left camera; rectification turns it by R1
-    (points_rect = R1 @ points_cam), so T_robot_rect = T_robot_cam @ [R1ᵀ | 0].
-    """
-    T_robot_cam = camera_mount(cfg.camera_mount_height, cfg.camera_pitch, cfg.camera_offset)
-    return T_robot_cam @ homogeneous(np.asarray(calibration.R1, float).T, np.zeros(3))
 
 
 def live_grid(cfg: LiveConfig) -> GridSpec:
@@ -84,93 +34,43 @@ def live_grid(cfg: LiveConfig) -> GridSpec:
     return GridSpec.covering((-1.0 - h, e + h), (-e / 2 - h, e / 2 + h), cfg.map_resolution)
 
 
-def nearest_obstacle(points_robot: np.ndarray, floor_height: float, robot_height: float
-                     ) -> float:
-    """Smallest horizontal distance of points (N, 3) in the robot frame (m) whose height lies in
-    (floor_height, robot_height]; inf when there are none."""
-    z = points_robot[:, 2]
-    obstacle = points_robot[(z > floor_height) & (z <= robot_height)]
-    return float(np.hypot(obstacle[:, 0], obstacle[:, 1]).min()) if len(obstacle) else math.inf
-
-
-def path_heading(pose: np.ndarray, path_xy: np.ndarray, distance: float) -> float:
-    """Direction of the point ``distance`` m along the path (from its start), relative to the
-    robot's heading, rad; nan for an empty path."""
-    if len(path_xy) == 0:
-        return math.nan
-    seg = np.hypot(*np.diff(path_xy, axis=0).T) if len(path_xy) > 1 else np.zeros(0)
-    cum = np.concatenate([[0.0], np.cumsum(seg)])
-    target = np.array([np.interp(distance, cum, path_xy[:, 0]),
-                       np.interp(distance, cum, path_xy[:, 1])])
-    dx, dy = target - np.asarray(pose[:2], float)
-    if math.hypot(dx, dy) < 1e-9:
-        return 0.0
-    return float(math.remainder(math.atan2(dy, dx) - float(pose[2]), math.tau))
-
-
 class LiveLoop:
-    """One robot's stack: pipeline, navigator, follower and (optionally) a drive.
+    """One robot's stack with a pose source and (optionally) a drive.
 
-    goal_xy: the goal in the start frame, m. drive: None to observe only.
+    calibration: what the stack believes; cfg: the mount, map and planner settings;
+    goal_xy: the goal in the poses' frame, m; frame_period: the nominal seconds between frames
+    (1/fps; the first frame's interval). matcher: the matcher's parameters (default
+    MatcherConfig()); limits: the drive's (default DriveLimits()); drive: None to observe
+    only; pose_source: where the robot was at each frame (default: dead reckoning from the
+    commands sent to ``drive``); grid: the map (default :func:`live_grid`, around the start).
     """
 
-    def __init__(self, pipeline: StereoPipeline, cfg: LiveConfig, goal_xy: tuple[float, float],
-                 *, limits: DriveLimits | None = None, drive: Drive | None = None) -> None:
-        self.pipeline = pipeline
+    def __init__(self, calibration: StereoCalibration, cfg: LiveConfig,
+                 goal_xy: tuple[float, float] | np.ndarray, *, frame_period: float,
+                 matcher: MatcherConfig | None = None, limits: DriveLimits | None = None,
+                 drive: Drive | None = None, pose_source: PoseSource | None = None,
+                 grid: GridSpec | None = None) -> None:
+        if pose_source is None:
+            pose_source = DeadReckoning(drive)
+            drive = pose_source if drive is not None else None
         self.cfg = cfg
-        self.goal_xy = np.asarray(goal_xy, float)
-        self.T_robot_rect = rectified_mount(cfg, pipeline.calibration)
-        self.navigator = Navigator(live_grid(cfg), cfg.navigator, T_robot_cam=self.T_robot_rect)
-        self.follower = PurePursuit(limits or DriveLimits(), cfg.follower)
+        self.pose_source = pose_source
         self.drive = drive
-        self.pose = np.zeros(3)
-        self._last_t: float | None = None
-        self._last_cmd = (0.0, 0.0)
+        self.stack = build_stack(
+            live_grid(cfg) if grid is None else grid, goal_xy,
+            limits=limits or DriveLimits(), frame_period=frame_period, navigator=cfg.navigator,
+            follower=cfg.follower, calibration=calibration, matcher=matcher, mount=cfg.camera)
 
-    def _dead_reckon(self, dt: float) -> None:
-        """Advance the pose by the last command sent, held for dt s (exact arc)."""
-        if self.drive is None or dt <= 0:
-            return
-        v, w = self._last_cmd
-        x, y, yaw = self.pose
-        if abs(w) < 1e-9:
-            x, y = x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw)
-        else:
-            x += v / w * (math.sin(yaw + w * dt) - math.sin(yaw))
-            y -= v / w * (math.cos(yaw + w * dt) - math.cos(yaw))
-        self.pose = np.array([x, y, math.remainder(yaw + w * dt, math.tau)])
-
-    def step(self, frame: StereoFrame) -> LiveStep:
-        t0 = time.perf_counter()
-        dt = 0.0 if self._last_t is None else max(0.0, frame.t_left - self._last_t)
-        self._last_t = frame.t_left
-        self._dead_reckon(dt)
-        out = self.pipeline.process(frame.left, frame.right)
-        t1 = time.perf_counter()
-        points = out.cloud.points
-        occ = self.cfg.navigator.occupancy
-        nearest = nearest_obstacle(transform_points(self.T_robot_rect, points),
-                                   occ.floor_height, occ.robot_height)
-        self.navigator.update(points, pose=self.pose)
-        t2 = time.perf_counter()
-        plan = self.navigator.plan(self.pose, self.goal_xy)
-        t3 = time.perf_counter()
-        cmd = self.follower.command(self.pose, plan.path_xy, dt)
+    def step(self, frame: StereoFrame) -> StackStep:
+        """Run the stack on one frame and send its command to the drive."""
+        step = self.stack.step(frame, self.pose_source.pose(frame))
         if self.drive is not None:
-            self.drive.command(cmd.v, cmd.omega)
-        self._last_cmd = (cmd.v, cmd.omega)
-        t4 = time.perf_counter()
-        return LiveStep(
-            index=frame.index, t=frame.t_left, pose=self.pose.copy(), nearest_obstacle=nearest,
-            heading=path_heading(self.pose, plan.path_xy, self.cfg.follower.lookahead),
-            plan=plan, command=cmd,
-            timings={"stereo": t1 - t0, "map": t2 - t1, "plan": t3 - t2, "follow": t4 - t3,
-                     "total": t4 - t0},
-        )
+            self.drive.command(step.command.v, step.command.omega)
+        return step
 
 
 def run_live(source: FrameSource, loop: LiveLoop, *, max_frames: int | None = None,
-             ) -> Iterator[LiveStep]:
+             ) -> Iterator[StackStep]:
     """Step ``loop`` on each frame of ``source`` until it ends, ``max_frames`` were processed
     or the goal is reached. The drive is stopped when the iteration ends, however it ends
     (exhausted source, an exception, or the caller closing the generator)."""

@@ -1,14 +1,9 @@
 """Mapping and replanning: point clouds and poses in, a safe path to the goal out.
 
-A closed loop composes it with the follower (:mod:`planning.follow`)::
-
-    nav = Navigator(grid, NavigatorConfig(), T_robot_cam=camera_mount(0.25, 0.1, (0.08, 0.0)))
-    follower = PurePursuit(DriveLimits())
-    for frame in frames:                      # each with a point cloud and the robot's pose
-        nav.update(cloud.points, pose=pose)   # (N, 3) camera frame, (x, y, yaw) world
-        plan = nav.plan(pose, goal_xy)
-        cmd = follower.command(pose, plan.path_xy, dt)   # empty path -> brake to a stop
-        drive.command(cmd.v, cmd.omega)
+The closed loop, :class:`planning.stack.NavigationStack`, calls it once per frame between the
+stereo pipeline and the follower (:mod:`planning.follow`): :meth:`Navigator.update` with the
+point cloud ((N, 3), camera frame) and the camera's pose, then :meth:`Navigator.plan` from the
+robot's pose; an empty path (no safe path) makes the follower brake to a stop.
 
 Planning happens on the inflated map (cells within the robot's inscribed radius of an obstacle
 are blocked; unknown cells too unless ``allow_unknown``) with the nav2 decaying cost added (A*)

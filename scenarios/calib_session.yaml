@@ -8,7 +8,7 @@ seed: 3
 agv:
   # The rig at table height for the session, so that the board reaches the bottom of the view
   # without touching the floor (the calibration does not depend on the mount).
-  camera_mount_height: 0.8
+  camera: {height: 0.8}   # the left camera's optical centre, m above the floor
 lens:
   left: {k1: -0.18, k2: 0.05, p1: 0.0004, p2: -0.0003, principal_offset_px: [3.0, -2.0]}
   right: {k1: -0.16, k2: 0.04, p1: -0.0002, p2: 0.0003, principal_offset_px: [-2.0, 1.5]}

@@ -40,7 +40,7 @@ robot,
 its driven path, the goal and — when an agent sets them with :meth:`StereoNavEnv.set_overlay` —
 its planned path and estimated map.
 
-The scenario and episode facts an agent needs (goal, limits, camera mounting, true calibration,
+The scenario and episode facts an agent needs (goal, limits, camera mount, true calibration,
 true map) are in :attr:`StereoNavEnv.task` after reset.
 """
 
@@ -58,7 +58,6 @@ from gymnasium import spaces
 
 from planning.drive import DriveLimits
 from planning.grid import OccupancyMap
-from planning.transforms import pose_matrix
 from sim.envs.overhead import draw_overhead
 from sim.envs.reward import reward_terms
 from sim.scenario.loading import load_scenario, sample_variant
@@ -99,10 +98,10 @@ class Task:
 
     scenario: the episode's concrete scenario (variant sampled, seed set). goal_xy: (2,) m;
     goal_tolerance: m; limits: the drive's limits; control_dt: s per step; robot_radius: m
-    (:func:`robot_radius`); T_robot_cam: (4, 4) pose of the left camera (OpenCV axes, before
-    rectification: the rectified frame is turned by the calibration's R1) in the robot frame;
-    calibration: the rig's true calibration; truth_map: the true obstacle map (cells any part
-    of a wall or obstacle covers); action_space: the env's, for :func:`velocity_action`.
+    (:func:`robot_radius`); calibration: the rig's true calibration (the cameras sit at
+    ``scenario.agv.camera``, :class:`planning.mount.CameraMount`); truth_map: the true
+    obstacle map (cells any part of a wall or obstacle covers); action_space: the env's, for
+    :func:`velocity_action`.
     """
 
     scenario: ScenarioSpec
@@ -111,7 +110,6 @@ class Task:
     limits: DriveLimits
     control_dt: float
     robot_radius: float
-    T_robot_cam: np.ndarray
     calibration: StereoCalibration
     truth_map: OccupancyMap
     action_space: spaces.Box
@@ -227,15 +225,11 @@ class StereoNavEnv(gym.Env):
         self._is_agv[list(self._rig.scene.agv_geoms)] = True
         truth_map = self._truth_map(spec)
         self._obstacle_distance = obstacle_distance(truth_map.occupied, truth_map.grid)
-        self._rig.reset()
-        T_world_robot = pose_matrix(self._rig.agv.pose)
-        T_world_cam = self._rig.T_world_cam()
         ep = spec.episode
         self.task = Task(
             scenario=spec, goal_xy=np.array([spec.goal.x, spec.goal.y]),
             goal_tolerance=ep.goal_tolerance, limits=self.limits, control_dt=ep.control_dt,
             robot_radius=robot_radius(spec.agv),
-            T_robot_cam=np.linalg.inv(T_world_robot) @ T_world_cam,
             calibration=self._rig.calibration, truth_map=truth_map,
             action_space=self.action_space)
 

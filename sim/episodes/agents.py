@@ -1,45 +1,45 @@
 """Agents that drive :class:`sim.envs.env.StereoNavEnv`: plain objects with ``act(observation) ->
 action`` and ``reset()``.
 
-- :class:`StereoAgent` is the real stack, one step per frame: rectify → disparity → point cloud
-  (:class:`stereo.pipeline.StereoPipeline`) → log-odds occupancy fusion → A* with replanning
-  (:class:`planning.navigator.Navigator`) → pure pursuit (:class:`planning.follow.PurePursuit`)
-  → (v, ω). It believes the calibration the scenario's ``agent.calibration`` names (or the one
-  passed in, or else the rig's true one), so calibration error propagates into driving, and it
-  knows the robot's pose (``observation["pose"]``, ideal odometry).
+Both are thin shells over :class:`planning.stack.NavigationStack`, the loop the Pi runs too
+(:mod:`hardware.live`), built by the same :func:`planning.stack.build_stack` on the true map's
+grid (world frame) with the robot's pose from the env (``observation["pose"]``, ideal
+odometry). Step k of an episode is the frame taken at k·``control_dt`` s (the env advances that
+much per step), so the stack's frame interval is the control period.
+
+- :class:`StereoAgent` is the real stack: rectify → disparity → point cloud → log-odds
+  occupancy fusion → A* with replanning → pure pursuit → (v, ω). It believes the calibration
+  the scenario's ``agent.calibration`` names (or the one passed in, or else the rig's true
+  one), so calibration error propagates into driving, and the mount the scenario declares
+  (``agv.camera``: where the simulator puts the left camera).
 - :class:`OracleAgent` runs the same navigator and follower on the true obstacle map: the upper
   bound that tells perception errors from planning errors.
 
 Both are built from the episode's :class:`sim.envs.env.Task` (``env.unwrapped.task`` after
-``reset``). After each ``act``, :attr:`trace` holds what the step computed (map, plan, command,
-stereo output, per-stage seconds) for metrics, recordings and videos. Any object with
-``act(observation) -> action`` (an RL policy, say) can drive the env instead.
+``reset``). After each ``act``, :attr:`trace` holds what the step computed (a
+:class:`planning.stack.StackStep`: map, plan, command, stereo output, per-stage seconds) for
+metrics, recordings and videos. Any object with ``act(observation) -> action`` (an RL policy,
+say) can drive the env instead.
 """
 
 from __future__ import annotations
 
 import os
-import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from planning.follow import Command, FollowerConfig, PurePursuit
-from planning.grid import OccupancyMap
-from planning.navigator import Navigator, Plan
+from planning.follow import FollowerConfig
+from planning.navigator import Navigator
 from planning.settings import InflationConfig, NavigatorConfig
-from planning.transforms import homogeneous, pose_matrix
+from planning.stack import NavigationStack, StackStep, build_stack
 from sim.envs.env import Task, velocity_action
 from sim.scenario.registry import SCENARIOS_DIR
 from stereo.errors import InputFileError
+from stereo.frame import StereoFrame
 from stereo.matcher_config import MatcherConfig
-from stereo.pipeline import StereoOutput, StereoPipeline
 from stereo.stereo_calibration import StereoCalibration, load_calibration
-
-#: Stages whose seconds an agent's trace reports, in pipeline order.
-STAGES = ("rectify", "match", "reproject", "occupancy", "plan", "follow")
 
 
 @runtime_checkable
@@ -47,26 +47,6 @@ class Agent(Protocol):
     def act(self, observation: dict[str, np.ndarray]) -> np.ndarray: ...
 
     def reset(self) -> None: ...
-
-
-@dataclass(frozen=True)
-class AgentTrace:
-    """What one ``act`` computed.
-
-    timings: seconds per stage (:data:`STAGES`, those the agent ran). plan: the navigator's
-    answer; command: the follower's (v, ω). occupancy: the agent's map after this step (the
-    true map for the oracle). stereo: the stereo stack's output (StereoAgent only).
-    T_world_cam: (4, 4) the pose the agent believes its rectified left camera has (StereoAgent
-    only). replans: searches so far this episode.
-    """
-
-    timings: dict[str, float]
-    plan: Plan
-    command: Command
-    occupancy: OccupancyMap
-    stereo: StereoOutput | None
-    T_world_cam: np.ndarray | None
-    replans: int
 
 
 def navigator_config(task: Task, base: NavigatorConfig | None = None) -> NavigatorConfig:
@@ -99,8 +79,8 @@ def resolve_calibration(calibration: StereoCalibration | str | os.PathLike[str] 
     return load_calibration(path)
 
 
-class _NavigatingAgent:
-    """The navigator + follower loop both agents share."""
+class _StackAgent:
+    """What both agents share: the stack for the task, rebuilt on reset, one step per act."""
 
     name = "agent"
 
@@ -109,51 +89,50 @@ class _NavigatingAgent:
         self.task = task
         self._nav_config = navigator_config(task, navigator)
         self._follower_config = follower
-        self.trace: AgentTrace | None = None
+        self.trace: StackStep | None = None
         self.reset()
+
+    def _perception(self) -> dict[str, Any]:
+        """:func:`planning.stack.build_stack`'s arguments that say what the agent sees."""
+        raise NotImplementedError
 
     def reset(self) -> None:
         """Forget the map, the path and the follower's state."""
-        self.navigator = Navigator(self.task.truth_map.grid, self._nav_config)
-        self.follower = PurePursuit(self.task.limits, self._follower_config)
+        task = self.task
+        self.stack: NavigationStack = build_stack(
+            task.truth_map.grid, task.goal_xy, limits=task.limits, frame_period=task.control_dt,
+            navigator=self._nav_config, follower=self._follower_config, **self._perception())
         self.trace = None
+        self._steps = 0
 
-    def _drive(self, pose: np.ndarray, timings: dict[str, float]) -> tuple[Plan, Command]:
-        t0 = time.perf_counter()
-        plan = self.navigator.plan(pose, self.task.goal_xy)
-        t1 = time.perf_counter()
-        command = self.follower.command(pose, plan.path_xy, self.task.control_dt)
-        timings["plan"] = t1 - t0
-        timings["follow"] = time.perf_counter() - t1
-        return plan, command
+    @property
+    def navigator(self) -> Navigator:
+        """The stack's navigator (its map, blocked cells and replans)."""
+        return self.stack.navigator
 
-    def _action(self, command: Command) -> np.ndarray:
+    def act(self, observation: dict[str, Any]) -> np.ndarray:
+        t = self._steps * self.task.control_dt
+        frame = None
+        if self.stack.pipeline is not None:
+            frame = StereoFrame(observation["left"], observation["right"], t, t,
+                                index=self._steps)
+        self.trace = self.stack.step(frame, observation["pose"], t=t)
+        self._steps += 1
+        command = self.trace.command
         return velocity_action(command.v, command.omega, self.task.action_space,
                                self.task.limits)
 
 
-class OracleAgent(_NavigatingAgent):
+class OracleAgent(_StackAgent):
     """The navigator and follower on the true obstacle map (no perception)."""
 
     name = "oracle"
 
-    def reset(self) -> None:
-        super().reset()
-        cfg = self._nav_config.occupancy
-        self.navigator.map.log_odds[:] = np.where(self.task.truth_map.occupied,
-                                                  cfg.log_odds_max, cfg.log_odds_min)
-        self._map = self.navigator.occupancy()
-
-    def act(self, observation: dict[str, Any]) -> np.ndarray:
-        pose = np.asarray(observation["pose"], np.float64)
-        timings: dict[str, float] = {}
-        plan, command = self._drive(pose, timings)
-        self.trace = AgentTrace(timings, plan, command, self._map, None, None,
-                                self.navigator.replans)
-        return self._action(command)
+    def _perception(self) -> dict[str, Any]:
+        return {"known_occupied": self.task.truth_map.occupied}
 
 
-class StereoAgent(_NavigatingAgent):
+class StereoAgent(_StackAgent):
     """The stereo stack, mapping, replanning and following, one step per frame.
 
     task: the episode (``env.unwrapped.task``). calibration: what the stack believes (see
@@ -170,27 +149,11 @@ class StereoAgent(_NavigatingAgent):
                  follower: FollowerConfig | None = None) -> None:
         self.calibration = resolve_calibration(calibration, task)
         self.matcher_config = matcher or task.scenario.agent.matcher
-        cfg = navigator_config(task, navigator).occupancy
-        self.pipeline = StereoPipeline(self.calibration, self.matcher_config,
-                                       z_range=(cfg.min_depth, cfg.max_depth))
-        # The rectified left camera the stack believes in: the mounting of the raw left camera,
-        # turned by the believed calibration's rectifying rotation R1.
-        self.T_robot_cam = task.T_robot_cam @ homogeneous(self.calibration.R1.T, np.zeros(3))
         super().__init__(task, navigator, follower)
 
-    def act(self, observation: dict[str, Any]) -> np.ndarray:
-        pose = np.asarray(observation["pose"], np.float64)
-        out = self.pipeline.process(observation["left"], observation["right"])
-        timings = {k: out.timings[k] for k in ("rectify", "match", "reproject")}
-        t0 = time.perf_counter()
-        T_world_cam = pose_matrix(pose) @ self.T_robot_cam
-        self.navigator.update(out.cloud.points, T_world_cam=T_world_cam, pose=pose)
-        occupancy = self.navigator.occupancy()
-        timings["occupancy"] = time.perf_counter() - t0
-        plan, command = self._drive(pose, timings)
-        self.trace = AgentTrace(timings, plan, command, occupancy, out, T_world_cam,
-                                self.navigator.replans)
-        return self._action(command)
+    def _perception(self) -> dict[str, Any]:
+        return {"calibration": self.calibration, "matcher": self.matcher_config,
+                "mount": self.task.scenario.agv.camera}
 
 
 def make_agent(kind: str, task: Task, *,

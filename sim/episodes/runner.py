@@ -39,8 +39,9 @@ from typing import Any
 import numpy as np
 
 from planning.grid import OccupancyMap
+from planning.stack import StackStep
 from sim.envs.env import Collision, StereoNavEnv
-from sim.episodes.agents import AgentTrace, make_agent
+from sim.episodes.agents import make_agent
 from sim.episodes.metrics import (
     aggregate_frames,
     fov_mask,
@@ -96,7 +97,7 @@ class EpisodeResult:
         return self.termination == "goal"
 
 
-def frame_metrics(trace: AgentTrace, truth: FrameTruth, truth_map: OccupancyMap, *,
+def frame_metrics(trace: StackStep, truth: FrameTruth, truth_map: OccupancyMap, *,
                   score_stereo: bool, depth_range: tuple[float, float],
                   heights: tuple[float, ...]) -> dict[str, float]:
     """Perception scores of one step's stereo output and map against the frame's truth.
@@ -153,7 +154,7 @@ class EpisodeRecording(StagedOutput):
                                     robot_radius=task.robot_radius,
                                     max_disparity=max_disparity, prefix=self._prefix)
 
-    def step(self, env: StereoNavEnv, trace: AgentTrace | None,
+    def step(self, env: StereoNavEnv, trace: StackStep | None,
              scalars: dict[str, float]) -> None:
         planned = trace.plan.path_xy if trace is not None and len(trace.plan.path_xy) else None
         estimate = trace.occupancy if trace is not None and trace.stereo is not None else None
@@ -213,7 +214,8 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
 
     scenario: registry id, scenario file or :class:`ScenarioSpec`. agent: ``"stereo"``,
     ``"oracle"``, or an object with ``act(observation) -> action`` (its ``reset()`` is called
-    first when it has one; an ``AgentTrace`` in its ``trace`` attribute is scored).
+    first when it has one; a :class:`planning.stack.StackStep` in its ``trace`` attribute is
+    scored).
     seed: the episode's seed (default: the scenario's). max_steps: stop after that many steps
     (termination "max_steps"). randomize: sample the scenario's variants from the seed (False:
     the file as written). calibration, matcher: the stereo agent's (see
@@ -252,7 +254,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
     occ_cfg = nav.config.occupancy if nav is not None else None
     depth_range = (occ_cfg.min_depth, occ_cfg.max_depth) if occ_cfg else (0.3, 4.5)
     band = (occ_cfg.floor_height, occ_cfg.robot_height) if occ_cfg else (0.05, 0.5)
-    top = min(band[1], task.scenario.agv.camera_mount_height)
+    top = min(band[1], task.scenario.agv.camera.height)
     heights = tuple(np.linspace(band[0] + 0.02, top, 3))
     max_disparity = float(getattr(getattr(agent, "matcher_config", None), "max_disparity", 128))
     if recording is not None:
@@ -263,7 +265,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
     frame_times: list[float] = []
     reward_total = 0.0
     termination = "time_limit"
-    trace: AgentTrace | None = None
+    trace: StackStep | None = None
     limit = max_steps if max_steps is not None else math.inf
     steps = 0
     while True:
@@ -274,7 +276,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
         act_time = time.perf_counter() - t0
         trace = getattr(agent, "trace", None)
         scalars: dict[str, float] = {}
-        if isinstance(trace, AgentTrace):
+        if isinstance(trace, StackStep):
             for stage, seconds in trace.timings.items():
                 latency[stage].append(seconds)
             if trace.stereo is not None:
@@ -311,7 +313,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
 def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dict,
             reward_total: float, steps: int, latency: dict[str, list[float]],
             frames: list[dict[str, float]], frame_times: list[float],
-            trace: AgentTrace | None) -> EpisodeResult:
+            trace: StackStep | None) -> EpisodeResult:
     task = env.task
     driven = np.asarray(env.driven)
     success = termination == "goal"

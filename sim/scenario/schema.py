@@ -31,6 +31,7 @@ import pydantic
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from planning.drive import DriveLimits
+from planning.mount import CameraMount
 from stereo.config import Config
 from stereo.matcher_config import MatcherConfig
 
@@ -162,8 +163,9 @@ class AgvSpec(Config):
     wheels' mid-planes, m; caster_x: caster position along x, m (behind the axle when < 0);
     motor_gain: velocity-servo gain, N·m·s/rad; motor_torque: torque limit per wheel, N·m;
     motor_armature: the gear motor's rotor inertia as seen at the wheel, kg·m².
-    The rig's centre sits at camera_offset (x, y) in the robot frame, camera_mount_height above
-    the floor, pitched down by camera_pitch (rad).
+    camera: where the stereo rig sits (:class:`planning.mount.CameraMount`: the LEFT camera's
+    optical centre in the robot frame, its height and downward pitch); the right camera is
+    ``rig.baseline`` m to its right.
     """
 
     footprint: tuple[PositiveFloat, PositiveFloat] = (0.30, 0.22)
@@ -181,9 +183,7 @@ class AgvSpec(Config):
     motor_gain: PositiveFloat = 1.0
     motor_torque: PositiveFloat = 1.5
     motor_armature: PositiveFloat = 0.003
-    camera_mount_height: PositiveFloat = 0.25
-    camera_pitch: Annotated[float, Field(ge=-math.pi / 2, le=math.pi / 2)] = 0.0
-    camera_offset: Vec2 = (0.08, 0.0)
+    camera: CameraMount = CameraMount()
     limits: DriveLimits = DriveLimits()
 
     @model_validator(mode="after")

@@ -15,11 +15,13 @@ What :func:`build_scene` puts in the model (names are stable; other modules look
   actuators of the same names, touching the floor through spheres (group 3, not drawn; the
   drawn ``*_tyre`` cylinders do not collide), and a frictionless ball ``caster`` (see
   :mod:`sim.world.agv`).
-- ``rig``: a body on the chassis at the camera mount, pitched down by ``camera_pitch``, carrying
-  the cameras ``cam_left`` (+y, baseline/2) and ``cam_right`` (-y, baseline/2), both looking
-  along the rig's +x with intrinsics set exactly: ``focal_pixel``/``principal_pixel`` at the
-  render size (MuJoCo's principal offset is measured from the image centre in the opposite
-  direction of OpenCV's cx, cy; :func:`camera_intrinsics` converts, tests check it numerically).
+- ``rig``: a body on the chassis, pitched down by the mount's ``pitch``, at the rig's centre:
+  half the baseline to the right of the mount (``agv.camera``: the left camera's optical
+  centre). It carries the cameras ``cam_left`` (+y, baseline/2: at the mount) and ``cam_right``
+  (-y, baseline/2), both looking along the rig's +x with intrinsics set exactly:
+  ``focal_pixel``/``principal_pixel`` at the render size (MuJoCo's principal offset is measured
+  from the image centre in the opposite direction of OpenCV's cx, cy; :func:`camera_intrinsics`
+  converts, tests check it numerically).
 - ``calib_target`` (only with ``calibration_session``): a mocap body carrying a flat
   chessboard (see :func:`calib_target_points`), posed through ``data.mocap_pos/mocap_quat``.
 
@@ -283,10 +285,11 @@ class _Builder:
         self.rig(body)
 
     def rig(self, agv) -> None:
-        mj, a, r = self.mj, self.s.agv, self.s.rig
-        rig = agv.add_body(name="rig", pos=[a.camera_offset[0], a.camera_offset[1],
-                                           a.camera_mount_height],
-                           quat=_mat_quat(_rot_y(a.camera_pitch)))
+        mj, mount, r = self.mj, self.s.agv.camera, self.s.rig
+        # The pitch turns the rig about its y axis, which is the robot's: the centre is half
+        # the baseline to the mount's right in the robot frame too.
+        rig = agv.add_body(name="rig", pos=[mount.x, mount.y - r.baseline / 2, mount.height],
+                           quat=_mat_quat(_rot_y(mount.pitch)))
         # The camera bar sits behind the lenses, so no camera sees it.
         rig.add_geom(name="rig_bar", type=mj.mjtGeom.mjGEOM_BOX, pos=[-0.02, 0.0, 0.0],
                      size=[0.015, r.baseline / 2 + 0.02, 0.012], mass=0.1,

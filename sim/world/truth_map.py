@@ -29,7 +29,7 @@ EPS_M = 1e-9
 
 def footprints(spec: ScenarioSpec, max_height: float | None = None) -> list[Footprint]:
     """The walls' and obstacles' footprints on the floor (world frame, m)."""
-    top = spec.agv.camera_mount_height if max_height is None else max_height
+    top = spec.agv.camera.height if max_height is None else max_height
     out: list[Footprint] = []
     if spec.walls.enabled:
         x0, x1, y0, y1 = spec.world.bounds

@@ -9,20 +9,22 @@ import yaml
 from gpiozero.pins.mock import MockFactory, MockPWMPin
 
 from hardware.camera_config import LiveConfig, MotorConfig
-from hardware.live import LiveLoop, nearest_obstacle, path_heading, rectified_mount, run_live
+from hardware.live import LiveLoop, run_live
 from hardware.motors import GpioDrive
 from hardware.replay import FolderSource
+from planning.mount import CameraMount
+from sim.envs.env import StereoNavEnv
+from sim.episodes.agents import StereoAgent, navigator_config
 from stereo.console import main
 from stereo.io import write_image
 from stereo.matcher_config import MatcherConfig
-from stereo.pipeline import StereoPipeline
 from stereo.stereo_calibration import save_calibration
 from stereo.testing import slanted_plane_pair
 
 SIZE, FOCAL, BASELINE, DISPARITY = (160, 120), 200.0, 0.2, 20.0
 WALL_Z = FOCAL * BASELINE / DISPARITY  # 2 m in front of the left camera
 MATCHER = MatcherConfig(backend="sgbm", num_disparities=32, block_size=5)
-LIVE = LiveConfig(camera_mount_height=0.25, camera_offset=(0.08, 0.0), map_extent=5.0)
+LIVE = LiveConfig(camera=CameraMount(x=0.08, y=0.0, height=0.25), map_extent=5.0)
 
 
 @pytest.fixture(scope="module")
@@ -38,30 +40,9 @@ def recording(tmp_path_factory):
     return root, pairs[0].calibration
 
 
-def test_nearest_obstacle_ignores_floor_and_overhead_points():
-    pts = np.array([[1.0, 0.0, 0.01], [3.0, 4.0, 0.2], [0.5, 0.0, 0.9], [6.0, 8.0, 0.3]])
-    assert nearest_obstacle(pts, 0.05, 0.5) == pytest.approx(5.0)
-    assert nearest_obstacle(pts[:1], 0.05, 0.5) == math.inf
-
-
-def test_path_heading_is_relative_to_the_robot_and_left_positive():
-    path = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]])
-    assert path_heading(np.array([0.0, 0.0, 0.0]), path, 0.5) == pytest.approx(math.pi / 4)
-    assert path_heading(np.array([0.0, 0.0, math.pi / 2]), path, 0.5) == pytest.approx(
-        -math.pi / 4)
-    assert math.isnan(path_heading(np.zeros(3), np.zeros((0, 2)), 0.5))
-
-
-def test_rectified_mount_of_an_ideal_rig_is_the_camera_mount(recording):
-    _, calib = recording
-    T = rectified_mount(LIVE, calib)
-    np.testing.assert_allclose(T[:3, 3], [0.08, 0.0, 0.25])
-    np.testing.assert_allclose(T[:3, :3] @ [0, 0, 1], [1, 0, 0], atol=1e-9)  # z_cam = forward
-
-
 def test_loop_sees_the_wall_at_its_distance_and_plans_around_it(recording):
     root, calib = recording
-    loop = LiveLoop(StereoPipeline(calib, MATCHER), LIVE, goal_xy=(4.0, 0.0))
+    loop = LiveLoop(calib, LIVE, goal_xy=(4.0, 0.0), frame_period=1 / 30, matcher=MATCHER)
     with FolderSource(root) as src:
         steps = list(run_live(src, loop))
     assert len(steps) == 4
@@ -75,7 +56,7 @@ def test_loop_sees_the_wall_at_its_distance_and_plans_around_it(recording):
 
 def test_goal_before_the_wall_is_straight_ahead(recording):
     root, calib = recording
-    loop = LiveLoop(StereoPipeline(calib, MATCHER), LIVE, goal_xy=(1.0, 0.0))
+    loop = LiveLoop(calib, LIVE, goal_xy=(1.0, 0.0), frame_period=1 / 30, matcher=MATCHER)
     step = next(run_live(FolderSource(root), loop))
     assert step.heading == pytest.approx(0.0, abs=1e-9)
     assert step.plan.path_xy[0] == pytest.approx([0.0, 0.0])
@@ -86,16 +67,77 @@ def test_loop_drives_the_gpio_motors_and_stops_them_at_the_end(recording):
     pins = MockFactory(pin_class=MockPWMPin)
     motors = MotorConfig(command_timeout_s=60.0)  # frames may take long on a loaded machine
     with GpioDrive(motors, pin_factory=pins) as drive:
-        loop = LiveLoop(StereoPipeline(calib, MATCHER), LIVE, goal_xy=(1.0, 0.0),
+        loop = LiveLoop(calib, LIVE, goal_xy=(1.0, 0.0), frame_period=0.1, matcher=MATCHER,
                         limits=motors.limits, drive=drive)
-        seen = []
+        seen, poses = [], []
         for step in run_live(FolderSource(root, fps=10.0), loop):
             seen.append((step.command.v, pins.pin(4).state, pins.pin(17).state))
-        assert seen[0][0] == 0.0  # from rest, no time has passed yet
-        assert all(v > 0 for v, _, _ in seen[1:])
+            poses.append(step.pose)
+        # From rest, the first frame counts one nominal period: the speed ramps by max_accel.
+        assert seen[0][0] == pytest.approx(motors.limits.max_accel * 0.1)
+        assert all(v > seen[0][0] for v, _, _ in seen[1:])
         assert seen[-1][1] > 0 and seen[-1][2] > 0  # both wheels forward
-        assert loop.pose[0] > 0  # dead reckoning moved the robot forward
+        np.testing.assert_array_equal(poses[0], np.zeros(3))
+        # Dead reckoning: each command held for the 0.1 s to the next frame.
+        np.testing.assert_allclose(poses[1], [seen[0][0] * 0.1, 0.0, 0.0], atol=1e-12)
+        assert poses[-1][0] > poses[1][0]
         assert pins.pin(4).state == 0 and pins.pin(17).state == 0  # stopped when it ended
+
+
+class RecordingDrive:
+    """A Drive that keeps every command."""
+
+    def __init__(self):
+        self.commands, self.stopped = [], False
+
+    def command(self, v, omega):
+        self.commands.append((v, omega))
+
+    def stop(self):
+        self.stopped = True
+
+
+class ReplayedPoses:
+    """A pose source that gives frame i the i-th recorded pose."""
+
+    def __init__(self, poses):
+        self.poses = poses
+
+    def pose(self, frame):
+        return self.poses[frame.index]
+
+
+def test_live_loop_on_a_recorded_episode_sends_the_stereo_agents_commands(tmp_path):
+    """One loop: the frames of a simulated episode, written to a folder and replayed through
+    FolderSource and LiveLoop with the episode's poses, give the stereo agent's (v, ω) bit for
+    bit (same calibration, mount, grid, navigator and follower settings). A box 1 m ahead makes
+    the agent replan as its map grows, so the commands depend on every frame's map."""
+    env = StereoNavEnv("box-1m-v0", width=160, height=120, randomize=False)
+    obs, _ = env.reset(seed=0)
+    task = env.task
+    agent = StereoAgent(task)
+    sim_commands, poses = [], []
+    for k in range(30):
+        write_image(tmp_path / "left" / f"{k:06d}.png", obs["left"])
+        write_image(tmp_path / "right" / f"{k:06d}.png", obs["right"])
+        action = agent.act(obs)
+        sim_commands.append((agent.trace.command.v, agent.trace.command.omega))
+        poses.append(agent.trace.pose)
+        obs, _, terminated, truncated, _ = env.step(action)
+        assert not (terminated or truncated)
+    env.close()
+    assert env.driven[-1][0] > 0.3 and agent.trace.replans >= 3  # it drove, and replanned
+
+    cfg = LiveConfig(camera=task.scenario.agv.camera, navigator=navigator_config(task))
+    drive = RecordingDrive()
+    loop = LiveLoop(agent.calibration, cfg, task.goal_xy, frame_period=task.control_dt,
+                    matcher=task.scenario.agent.matcher, limits=task.limits, drive=drive,
+                    pose_source=ReplayedPoses(poses), grid=task.truth_map.grid)
+    with FolderSource(tmp_path, fps=1 / task.control_dt) as source:
+        steps = list(run_live(source, loop))
+    assert len(steps) == 30 and drive.stopped
+    assert np.array_equal(np.array(drive.commands), np.array(sim_commands))
+    assert np.array_equal(steps[-1].occupancy.occupied, agent.trace.occupancy.occupied)
 
 
 def test_pi_live_on_a_recording_prints_distance_and_heading(recording, tmp_path, capsys):

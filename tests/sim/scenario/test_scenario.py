@@ -159,4 +159,4 @@ def test_box_scenarios_sweep_the_range():
         spec = load_scenario(f"box-{dist}m-v0")
         box = spec.obstacles[0]
         face = box.pose.x - box.size[0] / 2
-        assert face - spec.agv.camera_offset[0] == pytest.approx(float(dist), abs=1e-6)
+        assert face - spec.agv.camera.x == pytest.approx(float(dist), abs=1e-6)

@@ -56,7 +56,7 @@ def test_poses_keep_the_board_in_both_views_and_cover_them(spec, truth):
     session = spec.calibration_session
     T_world_cam = np.eye(4)
     T_world_cam[:3, :3] = [[0, 0, 1], [-1, 0, 0], [0, -1, 0]]  # looking along +x (REP-103)
-    T_world_cam[:3, 3] = (0.0, 0.0, spec.agv.camera_mount_height)
+    T_world_cam[:3, 3] = (0.0, 0.0, spec.agv.camera.height)
     stage = Stage(T_world_cam, spec.world.bounds)
     poses = board_poses(session, truth, np.random.default_rng(1), stage)
     again = board_poses(session, truth, np.random.default_rng(1), stage)

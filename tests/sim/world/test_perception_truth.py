@@ -66,7 +66,7 @@ def test_fusing_the_true_disparity_rebuilds_the_true_map():
     cfg = agent.navigator.config.occupancy
     fused = LogOddsMap(task.truth_map.grid, cfg)
     heights = tuple(np.linspace(cfg.floor_height + 0.02,
-                                min(cfg.robot_height, task.scenario.agv.camera_mount_height), 3))
+                                min(cfg.robot_height, task.scenario.agv.camera.height), 3))
     for _ in range(12):
         action = agent.act(obs)
         truth = env.frame.truth

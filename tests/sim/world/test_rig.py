@@ -13,7 +13,7 @@ from sim.world.rig import SimStereoRig
 from stereo.config import parse_config
 from stereo.frame import FrameSource
 
-CAM_X = 0.08  # the default camera_offset: cameras 8 cm ahead of the robot origin
+CAM_X = 0.08  # the default camera mount: cameras 8 cm ahead of the robot origin
 
 
 def scenario(**fields) -> ScenarioSpec:
@@ -50,7 +50,7 @@ def test_truth_depth_reprojects_onto_the_geoms_through_the_true_calibration():
     spec = scenario(
         walls={"enabled": False},
         rig={"focal": 500.0, "principal": [300.0, 250.0], "resolution": [640, 480]},
-        agv={"camera_pitch": 0.15},
+        agv={"camera": {"pitch": 0.15}},
         start={"x": 0.1, "y": -0.05, "yaw": 0.1},
         obstacles=[{"type": "box", "pose": {"x": c[0], "y": c[1], "yaw": yaw},
                     "z": c[2] - h[2], "size": [2 * v for v in h]} for c, yaw, h in boxes])

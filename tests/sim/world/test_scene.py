@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from planning.grid import GridSpec
+from planning.transforms import invert, pose_matrix
 from sim.scenario.loading import list_scenarios, load_scenario, sample_variant
 from sim.scenario.schema import ScenarioSpec, TextureSpec
 from sim.world.meshes import box_mesh, cylinder_mesh
@@ -72,6 +73,20 @@ def test_camera_intrinsics_match_opencv_projection():
     np.testing.assert_allclose(model.cam_intrinsic[rig.scene.cam_left] / 1e-5,
                                [*focal, *principal], rtol=1e-6)
     assert mj.mj_name2id(model, mj.mjtObj.mjOBJ_CAMERA, "cam_right") == rig.scene.cam_right
+
+
+def test_the_left_camera_sits_at_the_mount_and_the_right_one_a_baseline_to_its_right():
+    mount = {"x": 0.1, "y": 0.05, "height": 0.4, "pitch": 0.3}
+    spec = parse_config(ScenarioSpec, {
+        "agv": {"camera": mount}, "rig": {"baseline": 0.08, "resolution": [64, 48]},
+        "start": {"x": 0.5, "y": -0.2, "yaw": 0.7}})
+    with SimStereoRig(spec) as rig:  # poses only: nothing is rendered
+        T_world_left = pose_matrix(rig.agv.pose) @ spec.agv.camera.T_robot_cam()
+        np.testing.assert_allclose(rig.T_world_cam(), T_world_left, atol=1e-12)
+        T_world_right = rig.T_world_cam(rig.scene.cam_right)
+    np.testing.assert_allclose(T_world_right[:3, :3], T_world_left[:3, :3], atol=1e-12)
+    right_in_left = invert(T_world_left) @ T_world_right[:, 3]
+    np.testing.assert_allclose(right_in_left, [0.08, 0.0, 0.0, 1.0], atol=1e-12)  # OpenCV +x
 
 
 def test_calibration_target_corners_are_where_calib_target_points_says():
