@@ -38,8 +38,10 @@ LAZY_ONLY = {"picamera2", "gpiozero", "ray"}
 SIM_LAYERS = ("sim.scenario", "sim.world", "sim.envs", "sim.episodes", "sim.harness", "sim.cli")
 #: The models of scenario and suite files.
 SCHEMA = {"sim.scenario.schema", "sim.scenario.suite_schema"}
-#: The configuration modules the schema builds on (models, errors, YAML reading; no behaviour).
-PURE_CONFIG = {"stereo.config", "stereo.errors", "stereo.matcher_config", "planning.drive"}
+#: The cheap pure modules the schema builds on: configuration models and YAML reading, errors,
+#: and the numpy-only frame math of the camera mount (planning.transforms).
+PURE_CONFIG = {"stereo.config", "stereo.errors", "stereo.matcher_config", "planning.drive",
+               "planning.mount", "planning.transforms"}
 #: module -> what it may import besides the standard library.
 MAY_IMPORT = {
     **dict.fromkeys(SCHEMA, {"pydantic", "numpy"} | SCHEMA | PURE_CONFIG),
