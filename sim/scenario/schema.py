@@ -1,24 +1,21 @@
-"""Scenario files: one YAML file describes a world, an AGV, its stereo rig and how it is scored.
+"""The models of scenario files: one YAML file describes a world, an AGV, its stereo rig and how
+it is scored. Pydantic and numpy only, no behaviour (``tests/test_layering.py`` checks it).
 
-A scenario is a frozen :class:`ScenarioSpec`. Every field has a default, so the smallest valid
-file is ``{}`` (an empty room); unknown keys are errors and every problem is reported with the
-file, the field path and the value (:mod:`stereo.config`). Units are SI (m, rad, s), image
-quantities px; the world frame is REP-103 (x forward, y left, z up, the floor at z = 0).
+A scenario is a frozen :class:`ScenarioSpec`, one model per section (``world``, ``walls``,
+``obstacles``, ``lighting``, ``agv``, ``rig``, ``lens``, ``render``, ``episode``, ``reward``,
+``agent``, ``calibration_session``...). Every field has a default, so the smallest valid file
+is ``{}`` (an empty room); unknown keys are errors and every problem is reported with the file,
+the field path and the value (:mod:`stereo.config`). Units are SI (m, rad, s), image quantities
+px; the world frame is REP-103 (x forward, y left, z up, the floor at z = 0).
 
-Two file-level keys are handled before validation:
+``variants:`` maps a field path (``obstacles.0.pose.x``) to ``[low, high]`` or
+``{choices: [...]}`` (:class:`VariantChoices`); :class:`ScenarioSpec` checks every path and
+bound when the file loads (:func:`resolve_path`, :func:`assign_path`).
 
-- ``extends: base.yaml`` (path relative to the file, chains allowed): the base file is loaded
-  first and this file is deep-merged onto it (mappings merge key by key; lists and scalars are
-  replaced as a whole). ``name`` is never inherited: it defaults to the file's stem.
-- ``variants:`` maps a field path (``obstacles.0.pose.x``, ``lighting.ambient``) to ``[low,
-  high]`` (uniform; integers when both bounds are integers) or ``{choices: [a, b, ...]}``.
-  :func:`sample_variant` draws one concrete scenario from a seed; paths and both bounds are
-  checked when the file loads.
-
-Scenarios are named by registry id (``box-2m-v0``; :mod:`sim.scenario.registry`) or by path:
-:func:`load_scenario` accepts either.
+Reading files (``extends`` chains), registry ids and drawing variants (``sample_variant``,
+``load_scenario``): :mod:`sim.scenario.loading`; the ids: :mod:`sim.scenario.registry`; the
+suite files' models: :mod:`sim.scenario.suite_schema`.
 """
-
 from __future__ import annotations
 
 import copy
@@ -369,7 +366,7 @@ class CalibSessionConfig(Config):
 
 
 class RewardConfig(Config):
-    """Weights of the reward terms (see the module docstring)."""
+    """Weights of the reward terms (:mod:`sim.envs.reward`)."""
 
     progress: float = Field(1.0, description="reward per metre of progress toward the goal")
     time: float = Field(-0.1, le=0.0, description="reward per simulated second (a cost, ≤ 0)")
