@@ -111,10 +111,7 @@ class MotorConfig(Config):
     command_timeout_s: float = pydantic.Field(0.5, gt=0)
 
     @pydantic.model_validator(mode="after")
-    def _limits_positive(self) -> MotorConfig:
-        for name in ("max_v", "max_omega", "max_accel", "max_alpha"):
-            if not getattr(self.limits, name) > 0:
-                raise ValueError(f"limits.{name} must be > 0, got {getattr(self.limits, name)}")
+    def _distinct_pins(self) -> MotorConfig:
         pins = [p for m in (self.left, self.right) for p in (m.forward, m.backward, m.enable)
                 if p is not None]
         if len(set(pins)) != len(pins):
