@@ -22,7 +22,7 @@ class CameraMount(Config):
     Robot frame REP-103: origin on the floor below the wheel axle's midpoint, x forward, y left,
     z up. x, y: position of the optical centre, m; height: its height above the floor, m;
     pitch: downward tilt of the optical axis, rad (positive = looking down; 0 = along the
-    robot's +x). The right camera sits ``baseline`` m to the left camera's right (its -x in
+    robot's +x). The right camera sits ``baseline`` m to the left camera's right (its +x in
     OpenCV axes: the robot's -y when level).
 
     The default is the simulator's AGV: a 6 cm rig centred 8 cm ahead of the axle, so the

@@ -34,7 +34,6 @@ from planning.grid import GridSpec, OccupancyMap
 from planning.occupancy import LogOddsMap, UpdateStats
 from planning.settings import NavigatorConfig
 from planning.smoothing import polyline_free, shortcut
-from planning.transforms import pose_matrix
 from stereo.errors import PlanningError
 
 logger = logging.getLogger(__name__)
@@ -98,15 +97,12 @@ def _distance_to_polyline(p: np.ndarray, xy: np.ndarray) -> tuple[float, int]:
 class Navigator:
     """Fuses point clouds into a :class:`planning.occupancy.LogOddsMap` and keeps a path.
 
-    grid: the world map's geometry. T_robot_cam: the camera mounting (needed when updates give
-    a robot pose instead of T_world_cam).
+    grid: the world map's geometry.
     """
 
-    def __init__(self, grid: GridSpec, config: NavigatorConfig | None = None, *,
-                 T_robot_cam: np.ndarray | None = None) -> None:
+    def __init__(self, grid: GridSpec, config: NavigatorConfig | None = None) -> None:
         self.grid = grid
         self.config = config or NavigatorConfig()
-        self.T_robot_cam = None if T_robot_cam is None else np.asarray(T_robot_cam, float)
         self.map = LogOddsMap(grid, self.config.occupancy)
         self.replans = 0
         self._plan: Plan | None = None
@@ -116,15 +112,11 @@ class Navigator:
         warm_up()
 
     # -- mapping -------------------------------------------------------------------------------
-    def update(self, points_cam: np.ndarray, *, T_world_cam: np.ndarray | None = None,
+    def update(self, points_cam: np.ndarray, *, T_world_cam: np.ndarray,
                pose: np.ndarray | None = None) -> UpdateStats:
-        """Fuse one point cloud ((N, 3), m, camera frame). Give the camera's pose T_world_cam,
-        or the robot's pose (x, y, yaw) with the mounting passed to the constructor (both:
-        T_world_cam is used for the points, the pose for clearing the footprint)."""
-        if T_world_cam is None:
-            if pose is None or self.T_robot_cam is None:
-                raise ValueError("update needs T_world_cam, or pose and a T_robot_cam mounting")
-            T_world_cam = pose_matrix(pose) @ self.T_robot_cam
+        """Fuse one point cloud ((N, 3), m, camera frame) seen from T_world_cam ((4, 4) the
+        camera's pose in the world); with the robot's pose (x, y, yaw), also clear its
+        footprint."""
         stats = self.map.update(points_cam, T_world_cam)
         if pose is not None and self.config.clear_footprint:
             self.map.clear_disc(np.asarray(pose, float)[:2], self.config.inflation.inscribed_radius)

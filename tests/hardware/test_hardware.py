@@ -37,7 +37,7 @@ def test_example_config_loads_with_motors_and_both_cameras():
     ({"left": {"shutter_us": None}}, r"shutter_us and analogue_gain are fixed together"),
     ({"right": {"camera": 0}}, r"both 0: a stereo Pi needs two cameras"),
     ({"motors": {"left": {"forward": 2, "backward": 3}}}, r"button_pin 2 is also a motor pin"),
-    ({"motors": {"limits": {"max_v": -1}}}, r"motors.limits.max_v: Input should be greater than 0 \(got -1\)"),
+    ({"motors": {"limits": {"max_v": -1}}}, r"motors.limits.max_v: .*greater than 0 \(got -1\)"),
     ({"left": {"rotation": 90}}, r"left.rotation"),
     ({"chessbord": [9, 6]}, r"chessbord: unknown field"),
 ])

@@ -25,11 +25,11 @@ WALL = np.array([[1.501, 1.799, -0.899, 0.899, 0.0, 0.25]])
 def look(nav, pose, boxes):
     pose = np.asarray(pose, float)
     pts = render_points(K, SIZE, pose_matrix(pose) @ MOUNT, boxes)
-    return nav.update(pts, pose=pose)
+    return nav.update(pts, T_world_cam=pose_matrix(pose) @ MOUNT, pose=pose)
 
 
 def nav_with(boxes, pose=(0.0, 0.0, 0.0), **cfg):
-    nav = Navigator(GRID, NavigatorConfig(**cfg), T_robot_cam=MOUNT)
+    nav = Navigator(GRID, NavigatorConfig(**cfg))
     look(nav, pose, boxes)
     return nav
 
@@ -74,7 +74,7 @@ def test_replans_when_the_robot_strays():
 def test_goal_in_an_obstacle_unreachable_and_off_map():
     nav = nav_with(WALL)
     assert nav.plan(np.zeros(3), np.array([1.65, 0.0])).status == "goal_blocked"
-    nav = Navigator(GRID, NavigatorConfig(allow_unknown=False), T_robot_cam=MOUNT)
+    nav = Navigator(GRID, NavigatorConfig(allow_unknown=False))
     look(nav, (0.0, 0.0, 0.0), np.zeros((0, 6)))
     p = nav.plan(np.zeros(3), np.array([0.6, 1.9]))  # outside the view: unknown, not allowed
     assert p.status == "goal_blocked" and len(p.path_xy) == 0
@@ -87,10 +87,8 @@ def test_goal_in_an_obstacle_unreachable_and_off_map():
         nav.plan(np.zeros(3), np.array([9.0, 0.0]))
 
 
-def test_update_needs_a_camera_pose():
+def test_update_of_an_empty_cloud_keeps_nothing():
     nav = Navigator(GRID)
-    with pytest.raises(ValueError, match="T_world_cam"):
-        nav.update(np.zeros((1, 3)), pose=np.zeros(3))
     stats = nav.update(np.zeros((0, 3)), T_world_cam=pose_matrix(np.zeros(3)) @ MOUNT)
     assert stats.kept == 0
 
@@ -100,7 +98,7 @@ def test_closed_loop_reaches_the_goal_without_touching_the_obstacles():
     truth = footprint(GRID, boxes)
     robot_radius = 0.12  # physical; the planner inflates by its larger inscribed radius
     touching = inflate(truth, GRID, robot_radius)
-    nav = Navigator(GRID, NavigatorConfig(), T_robot_cam=MOUNT)
+    nav = Navigator(GRID, NavigatorConfig())
     follower = PurePursuit(DriveLimits(max_v=0.5, max_omega=1.5))
     pose, goal, dt = np.array([0.0, 0.0, 0.0]), np.array([4.5, 0.5]), 0.1
     for _ in range(300):
