@@ -36,6 +36,7 @@ from planning.settings import InflationConfig, NavigatorConfig
 from planning.stack import NavigationStack, StackStep, build_stack
 from sim.envs.env import Task, velocity_action
 from sim.scenario.registry import SCENARIOS_DIR
+from sim.scenario.suite_schema import AGENTS
 from stereo.errors import InputFileError
 from stereo.frame import StereoFrame
 from stereo.matcher_config import MatcherConfig
@@ -159,9 +160,9 @@ class StereoAgent(_StackAgent):
 def make_agent(kind: str, task: Task, *,
                calibration: StereoCalibration | str | os.PathLike[str] | None = None,
                matcher: MatcherConfig | None = None) -> StereoAgent | OracleAgent:
-    """``"stereo"`` or ``"oracle"`` for the task."""
-    if kind == "stereo":
+    """The agent of one of :data:`sim.scenario.suite_schema.AGENTS` for the task."""
+    if kind == StereoAgent.name:
         return StereoAgent(task, calibration=calibration, matcher=matcher)
-    if kind == "oracle":
+    if kind == OracleAgent.name:
         return OracleAgent(task)
-    raise ValueError(f"agent must be 'stereo' or 'oracle', got {kind!r}")
+    raise ValueError(f"agent must be one of {', '.join(AGENTS)}, got {kind!r}")

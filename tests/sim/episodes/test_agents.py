@@ -8,10 +8,11 @@ import pytest
 
 from planning.transforms import invert
 from sim.envs.env import StereoNavEnv
-from sim.episodes.agents import OracleAgent, StereoAgent, resolve_calibration
+from sim.episodes.agents import OracleAgent, StereoAgent, make_agent, resolve_calibration
 from sim.episodes.runner import run_episode
 from sim.scenario.loading import load_scenario
 from sim.scenario.registry import entries
+from sim.scenario.suite_schema import AGENTS
 from stereo.errors import InputFileError
 from stereo.stereo_calibration import StereoCalibration, save_calibration
 
@@ -102,3 +103,16 @@ def test_oracle_plans_on_the_true_map():
     cells = env.task.truth_map.grid.world_to_cell(agent.trace.plan.path_xy)
     assert not blocked[cells[:, 0], cells[:, 1]].any()
     env.close()
+
+
+def test_make_agent_builds_every_agent_a_suite_may_name():
+    assert {StereoAgent.name, OracleAgent.name} == set(AGENTS)
+    env = StereoNavEnv("box-1m-v0", width=64, height=48)
+    env.reset(seed=0)
+    try:
+        for kind in AGENTS:
+            assert make_agent(kind, env.task).name == kind
+        with pytest.raises(ValueError, match="stereo, oracle"):
+            make_agent("rl", env.task)
+    finally:
+        env.close()
