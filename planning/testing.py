@@ -4,6 +4,7 @@
   would measure and the boxes' true footprint on a grid. boxes: (B, 6) float,
   (x_min, x_max, y_min, y_max, z_min, z_max) in the world frame, m.
 - Occupancy grids: perfect mazes, rooms with rectangular obstacles, random noise.
+- :class:`RecordingDrive`: a :class:`planning.drive.Drive` that keeps every command.
 """
 
 from __future__ import annotations
@@ -111,3 +112,18 @@ def random_grid(rows: int, cols: int, density: float, seed: int) -> np.ndarray:
     occ = np.random.default_rng(seed).random((rows, cols)) < density
     occ[0, 0] = occ[-1, -1] = False
     return occ
+
+
+class RecordingDrive:
+    """A :class:`planning.drive.Drive` that keeps every (v, ω) in :attr:`commands` and whether
+    :meth:`stop` was called."""
+
+    def __init__(self) -> None:
+        self.commands: list[tuple[float, float]] = []
+        self.stopped = False
+
+    def command(self, v: float, omega: float) -> None:
+        self.commands.append((v, omega))
+
+    def stop(self) -> None:
+        self.stopped = True

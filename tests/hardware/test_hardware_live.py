@@ -13,6 +13,7 @@ from hardware.live import LiveLoop, run_live
 from hardware.motors import GpioDrive
 from hardware.replay import FolderSource
 from planning.mount import CameraMount
+from planning.testing import RecordingDrive
 from sim.envs.env import StereoNavEnv
 from sim.episodes.agents import StereoAgent, navigator_config
 from stereo.console import main
@@ -82,19 +83,6 @@ def test_loop_drives_the_gpio_motors_and_stops_them_at_the_end(recording):
         np.testing.assert_allclose(poses[1], [seen[0][0] * 0.1, 0.0, 0.0], atol=1e-12)
         assert poses[-1][0] > poses[1][0]
         assert pins.pin(4).state == 0 and pins.pin(17).state == 0  # stopped when it ended
-
-
-class RecordingDrive:
-    """A Drive that keeps every command."""
-
-    def __init__(self):
-        self.commands, self.stopped = [], False
-
-    def command(self, v, omega):
-        self.commands.append((v, omega))
-
-    def stop(self):
-        self.stopped = True
 
 
 class ReplayedPoses:

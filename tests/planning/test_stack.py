@@ -20,6 +20,7 @@ from planning.stack import (
     nearest_obstacle,
     path_heading,
 )
+from planning.testing import RecordingDrive
 from planning.transforms import pose_matrix, rot_z
 from stereo.frame import StereoFrame
 from stereo.matcher_config import MatcherConfig
@@ -57,24 +58,13 @@ def test_frame_interval_counts_the_first_frame_as_nominal_and_rounds_to_microsec
     assert frame_interval(2.0334, 2.0, 0.1) == pytest.approx(0.0334, abs=1e-15)
 
 
-class _Recorder:
-    def __init__(self):
-        self.commands, self.stopped = [], False
-
-    def command(self, v, omega):
-        self.commands.append((v, omega))
-
-    def stop(self):
-        self.stopped = True
-
-
 def _frame(t):
     blank = np.zeros((2, 2, 3), np.uint8)
     return StereoFrame(blank, blank, t, t)
 
 
 def test_dead_reckoning_integrates_the_commands_sent_on_arcs():
-    drive = _Recorder()
+    drive = RecordingDrive()
     dr = DeadReckoning(drive, start=(1.0, 0.0, math.pi / 2))
     assert isinstance(dr, PoseSource)
     np.testing.assert_array_equal(dr.pose(_frame(10.0)), [1.0, 0.0, math.pi / 2])
