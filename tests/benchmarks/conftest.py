@@ -8,8 +8,8 @@ Fixtures:
 
 - ``report(name, value, unit, reference, target=None, ratio=None)`` prints that line and returns
   the ratio (``value / reference`` unless given); ``target`` is the largest acceptable ratio
-  (None: informative figure). All lines are repeated
-  in the terminal summary. With ``STEREONAV_BENCH_STRICT=1`` a missed target fails the test.
+  (None: informative figure). The terminal summary repeats every figure in one PASS/FAIL
+  table, and a missed target fails the run (exit status 1) once every benchmark has reported.
 - ``timings(functions, repeat, warmup)`` runs named callables in rounds, one call of each per
   round (so load changes on a shared machine hit every candidate alike), and returns a
   :class:`Samples`: wall times in seconds per name, their medians, and ratios to a reference
@@ -18,7 +18,6 @@ Fixtures:
 
 from __future__ import annotations
 
-import os
 import statistics
 import time
 from collections.abc import Callable, Mapping
@@ -26,7 +25,24 @@ from dataclasses import dataclass
 
 import pytest
 
-_LINES: list[tuple[str, bool]] = []
+
+@dataclass(frozen=True)
+class Figure:
+    """One reported figure: its ratio to the reference and the largest acceptable ratio
+    (None: informative)."""
+
+    name: str
+    ratio: float
+    target: float | None
+
+    @property
+    def verdict(self) -> str:
+        if self.target is None:
+            return "-"
+        return "PASS" if self.ratio <= self.target else "FAIL"
+
+
+_FIGURES: list[Figure] = []
 
 
 def _fmt(x: float) -> str:
@@ -35,8 +51,6 @@ def _fmt(x: float) -> str:
 
 @pytest.fixture
 def report():
-    strict = os.environ.get("STEREONAV_BENCH_STRICT") == "1"
-
     def _report(name: str, value: float, unit: str, reference: float,
                 target: float | None = None, ratio: float | None = None) -> float:
         if ratio is None:
@@ -44,11 +58,8 @@ def report():
         shown = "-" if target is None else f"<= {target:g}"
         line = (f"BENCH {name}: {_fmt(value)} {unit} (reference {_fmt(reference)} {unit}, "
                 f"ratio {ratio:.3f}, target {shown})")
-        met = target is None or ratio <= target
         print(line)
-        _LINES.append((line, met))
-        if strict and not met:
-            pytest.fail(f"{name}: ratio {ratio:.3f} misses target {target:g}")
+        _FIGURES.append(Figure(name, ratio, target))
         return ratio
 
     return _report
@@ -85,9 +96,21 @@ def timings():
     return _timings
 
 
+def pytest_sessionfinish(session):
+    """A missed target fails the run, after every benchmark has reported its figures."""
+    if any(f.verdict == "FAIL" for f in _FIGURES) and session.exitstatus == 0:
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED
+
+
 def pytest_terminal_summary(terminalreporter):
-    if not _LINES:
+    if not _FIGURES:
         return
     terminalreporter.section("benchmarks")
-    for line, met in _LINES:
-        terminalreporter.write_line(line + ("" if met else "  <-- target missed"))
+    width = max(len(f.name) for f in _FIGURES)
+    terminalreporter.write_line(f"{'verdict':7}  {'figure':{width}}  {'ratio':>7}  target")
+    for f in _FIGURES:
+        target = "-" if f.target is None else f"<= {f.target:g}"
+        terminalreporter.write_line(f"{f.verdict:7}  {f.name:{width}}  {f.ratio:7.3f}  {target}")
+    missed = [f.name for f in _FIGURES if f.verdict == "FAIL"]
+    terminalreporter.write_line(f"FAIL: {len(missed)} target(s) missed: {', '.join(missed)}"
+                                if missed else "PASS: every target met")
