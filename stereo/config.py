@@ -8,6 +8,11 @@ file, the field path and the offending value::
         num_disparities: int = 128
 
     cfg = load_config(MatcherConfig, "stereo.yaml")
+
+Every YAML file a user writes is read by :func:`read_yaml`, which refuses (ConfigError naming
+the file) a file over :data:`MAX_YAML_BYTES`, a document whose aliases expand to more than
+:data:`MAX_YAML_NODES` nodes (the "billion laughs") or refer to themselves, and one nested deeper
+than :data:`MAX_YAML_DEPTH` levels: no configuration comes near these bounds.
 """
 
 from __future__ import annotations
@@ -21,6 +26,12 @@ import yaml
 
 from stereo.errors import ConfigError, InputFileError
 
+#: Bounds on a YAML file users write: its size (bytes), the nodes of its document once every
+#: alias is expanded (scalars, sequences and mappings; keys count) and its nesting depth.
+MAX_YAML_BYTES = 1 << 20
+MAX_YAML_NODES = 100_000
+MAX_YAML_DEPTH = 64
+
 
 class Config(pydantic.BaseModel):
     """Base of every configuration model: frozen, unknown keys forbidden."""
@@ -31,28 +42,130 @@ class Config(pydantic.BaseModel):
 ConfigT = TypeVar("ConfigT", bound=pydantic.BaseModel)
 
 
-def read_text(path: str | os.PathLike[str], what: str = "file") -> str:
-    """A user's UTF-8 text file; a missing or unreadable one raises InputFileError naming it."""
+def read_text(path: str | os.PathLike[str], what: str = "file",
+              max_bytes: int | None = None) -> str:
+    """A user's UTF-8 text file (newlines as ``\\n``); a missing or unreadable one raises
+    InputFileError naming it, one longer than ``max_bytes`` ConfigError (read no further)."""
     p = Path(path)
     try:
-        return p.read_text(encoding="utf-8")
+        with open(p, "rb") as f:
+            data = f.read() if max_bytes is None else f.read(max_bytes + 1)
     except FileNotFoundError:
         raise InputFileError(f"{p}: {what} not found") from None
-    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as exc:
+    except (IsADirectoryError, PermissionError) as exc:
         raise InputFileError(f"{p}: cannot read {what} ({exc.__class__.__name__})") from None
+    except (OSError, ValueError) as exc:  # a name too long, a link loop, a NUL in the name...
+        why = getattr(exc, "strerror", None) or exc
+        raise InputFileError(f"{p}: cannot read {what} ({why})") from None
+    if max_bytes is not None and len(data) > max_bytes:
+        raise ConfigError(f"{p}: {what} too large (more than {max_bytes} bytes)")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputFileError(f"{p}: cannot read {what} ({exc.__class__.__name__})") from None
+    return text.replace("\r\n", "\n").replace("\r", "\n")
+
+
+class _Excessive(yaml.YAMLError):
+    """A document beyond the bounds of :func:`read_yaml`, or a value PyYAML cannot build
+    (message: what and where)."""
+
+
+def _where(node: yaml.Node) -> str:
+    mark = node.start_mark
+    return f"line {mark.line + 1}" if mark is not None else "the document"
+
+
+def _check_expansion(root: yaml.Node) -> None:
+    """Refuse a node graph (aliases are shared nodes) whose expanded tree is too large or
+    cyclic: sizes are counted once per node, iteratively, so the check itself is cheap."""
+    sizes: dict[int, int] = {}
+    open_nodes: set[int] = set()  # the current node's ancestors
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+
+    def children(node: yaml.Node) -> list[yaml.Node]:
+        if isinstance(node, yaml.SequenceNode):
+            return list(node.value)
+        if isinstance(node, yaml.MappingNode):
+            return [n for pair in node.value for n in pair]
+        return []
+
+    while stack:
+        node, done = stack.pop()
+        key = id(node)
+        if done:
+            open_nodes.discard(key)
+            size = 1 + sum(sizes[id(c)] for c in children(node))
+            sizes[key] = size
+            if size > MAX_YAML_NODES and len(sizes) > MAX_YAML_NODES:
+                raise _Excessive(f"more than {MAX_YAML_NODES} nodes (refused: too large for a "
+                                 "configuration)")
+            if size > MAX_YAML_NODES:
+                raise _Excessive(f"aliases expand the node at {_where(node)} to more than "
+                                 f"{MAX_YAML_NODES} nodes (refused: alias expansion is bounded)")
+            continue
+        if key in sizes:
+            continue
+        open_nodes.add(key)
+        stack.append((node, True))
+        for child in children(node):
+            if id(child) in open_nodes:
+                raise _Excessive(f"recursive alias at {_where(child)} (a node containing "
+                                 "itself)")
+            if id(child) not in sizes:
+                stack.append((child, False))
+
+
+class _BoundedLoader(yaml.SafeLoader):
+    """PyYAML's safe loader within :data:`MAX_YAML_DEPTH` and :data:`MAX_YAML_NODES`."""
+
+    _depth = 0
+
+    def compose_node(self, parent, index):
+        self._depth += 1
+        try:
+            if self._depth > MAX_YAML_DEPTH:
+                mark = self.peek_event().start_mark
+                raise _Excessive(f"nested deeper than {MAX_YAML_DEPTH} levels at line "
+                                 f"{mark.line + 1}")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+    def get_single_data(self):
+        node = self.get_single_node()
+        if node is None:
+            return None
+        _check_expansion(node)
+        return self.construct_document(node)
+
+    def construct_object(self, node, deep=False):
+        try:
+            return super().construct_object(node, deep=deep)
+        except (ValueError, KeyError, TypeError, OverflowError) as exc:
+            # a value PyYAML cannot build: 2020-13-45 (a date), !!float abc, !!bool x
+            value = node.value if isinstance(node, yaml.ScalarNode) else node.id
+            shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:37] + "..."
+            raise _Excessive(f"{_where(node)}: invalid YAML value {shown} for "
+                             f"{node.tag.rsplit(':', 1)[-1]} ({exc})") from None
 
 
 def read_yaml(path: str | os.PathLike[str]) -> Any:
-    """Parse a YAML file; missing files and syntax errors raise errors naming the file."""
+    """Parse a YAML file; missing files, syntax errors and documents beyond the bounds (see the
+    module docstring) raise errors naming the file."""
     p = Path(path)
-    text = read_text(p)
+    text = read_text(p, max_bytes=MAX_YAML_BYTES)
     try:
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=_BoundedLoader)  # a SafeLoader subclass
+    except _Excessive as exc:
+        raise ConfigError(f"{p}: {exc}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f":{mark.line + 1}:{mark.column + 1}" if mark else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ConfigError(f"{p}{where}: invalid YAML: {problem}") from None
+    except RecursionError:
+        raise ConfigError(f"{p}: invalid YAML: nested too deeply") from None
 
 
 def format_validation_error(exc: pydantic.ValidationError, source: str) -> str:
