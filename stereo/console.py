@@ -9,6 +9,9 @@ core install (no simulator) runs ``calibrate``, ``disparity``, ``measure``, ``pl
 Errors a user can cause (:class:`stereo.errors.StereonavError`) print one line and exit with
 status 2; ``--debug`` shows the traceback instead. So does a command that needs a package of an
 extra that is not installed (``stereonav render needs mujoco: pip install 'stereonav[sim]'``).
+An OSError nothing caught (a disk that filled up) is one line and status 2 too. Ctrl-C, SIGTERM
+and SIGHUP unwind the same way (staged outputs discarded, workers stopped), print one line and
+exit with 128 + the signal's number: 130, 143, 129.
 """
 
 from __future__ import annotations
@@ -16,9 +19,11 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
+import signal
 import sys
 from dataclasses import dataclass
 
+from stereo.atomic import interrupt_on_signals
 from stereo.errors import StereonavError
 
 EXIT_USER_ERROR = 2
@@ -102,6 +107,15 @@ def _missing_extra(exc: ModuleNotFoundError) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run ``stereonav ARGV``; returns the exit status. SIGTERM and SIGHUP are handled as
+    Ctrl-C (staged outputs discarded, workers stopped, one line), with the status a shell gives
+    a process the signal killed: 128 + the signal's number (130 SIGINT, 143 SIGTERM, 129 SIGHUP).
+    """
+    with interrupt_on_signals():
+        return _main(argv)
+
+
+def _main(argv: list[str] | None) -> int:
     name = "stereonav"
     try:
         command = _selected(sys.argv[1:] if argv is None else argv)
@@ -118,15 +132,23 @@ def main(argv: list[str] | None = None) -> int:
                 raise
             print(f"{name}: error: {exc}", file=sys.stderr)
             return EXIT_USER_ERROR
+        except OSError as exc:  # what no check foresaw (a full disk...): still one line
+            if debug:
+                raise
+            where = f"{exc.filename}: " if exc.filename else ""
+            print(f"{name}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+            return EXIT_USER_ERROR
     except ModuleNotFoundError as exc:
         message = _missing_extra(exc)
         if message is None or "--debug" in (sys.argv[1:] if argv is None else argv):
             raise
         print(f"{name} {message}", file=sys.stderr)
         return EXIT_USER_ERROR
-    except KeyboardInterrupt:
-        print(f"{name}: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
+    except KeyboardInterrupt as exc:
+        signum = getattr(exc, "signum", signal.SIGINT)  # stereo.atomic.Interrupted has one
+        how = "" if signum == signal.SIGINT else f" ({signal.Signals(signum).name})"
+        print(f"{name}: interrupted{how}", file=sys.stderr)
+        return EXIT_INTERRUPTED - signal.SIGINT + signum
     return int(status or 0)
 
 

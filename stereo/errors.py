@@ -36,3 +36,8 @@ class HardwareError(StereonavError):
 
 class RenderError(StereonavError):
     """No OpenGL backend could be loaded for headless rendering."""
+
+
+class OutputError(InputFileError):
+    """An output location is of the wrong kind or cannot be written (names the path and the
+    option or the OS reason: ``out/calib.yaml: cannot write: No space left on device``)."""
