@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import re
 
+CALIBRATION_SUFFIXES = (".yaml", ".yml")
+PREVIEW_SUFFIXES = (".png", ".jpg", ".jpeg")
 PATTERN_HELP = ("chessboard size in INNER corners, COLSxROWS (the points where four squares "
                 "meet: a board of 10x7 squares is 9x6)")
 
@@ -88,15 +90,19 @@ def run_calibrate(args: argparse.Namespace) -> int:
     import functools
     from pathlib import Path
 
-    from stereo.atomic import write_bytes_atomic, write_text_atomic
+    from stereo.atomic import OutputSet, write_bytes_atomic, write_text_atomic
     from stereo.calibration import calibrate_stereo_folder
     from stereo.cli.common import progress
-    from stereo.errors import ConfigError
+    from stereo.outputs import check_outputs, file_output, folder_output
     from stereo.stereo_calibration import calibration_to_yaml, export_ros_camera_info
 
     pattern, square = parse_pattern(args.pattern), parse_square(args.square)
-    if args.preview and Path(args.preview).suffix.lower() not in (".png", ".jpg", ".jpeg"):
-        raise ConfigError(f"--preview: {args.preview}: use a .png or .jpg file name")
+    ros = Path(args.ros_dir) if args.ros_dir else None
+    check_outputs([file_output("--out", args.out, CALIBRATION_SUFFIXES),
+                   file_output("--preview", args.preview, PREVIEW_SUFFIXES),
+                   folder_output("--ros-dir", ros, reuse=True),
+                   *(file_output("--ros-dir", ros / f"{side}.yaml" if ros else None)
+                     for side in ("left", "right"))])
     result = calibrate_stereo_folder(
         args.dir, pattern, square, progress=functools.partial(progress, desc="chessboards"))
     # Everything is computed before anything is written: a failure leaves no output behind.
@@ -106,12 +112,14 @@ def run_calibrate(args: argparse.Namespace) -> int:
     print()
     if not args.force:
         result.check()
-    write_text_atomic(args.out, calib_text)
-    print(f"wrote {args.out}")
-    if preview is not None:
-        write_bytes_atomic(args.preview, preview)
-        print(f"wrote {args.preview}")
-    if args.ros_dir:
-        for path in export_ros_camera_info(result.calibration, args.ros_dir):
-            print(f"wrote {path}")
+    written = [args.out]
+    with OutputSet():  # all of them or none
+        write_text_atomic(args.out, calib_text)
+        if preview is not None:
+            write_bytes_atomic(args.preview, preview)
+            written.append(args.preview)
+        if ros is not None:
+            written += export_ros_camera_info(result.calibration, ros)
+    for path in written:
+        print(f"wrote {path}")
     return 0

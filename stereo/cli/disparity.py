@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from stereo.cli.common import float_pair, format_table
 
@@ -62,13 +61,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--radius", type=int, default=2, metavar="PX",
                    help="take the median disparity within this radius of each pixel (default 2)")
     m.set_defaults(func=run_measure)
-
-
-def _check_suffix(option: str, path: str | None, allowed: tuple[str, ...]) -> None:
-    from stereo.errors import ConfigError
-
-    if path is not None and Path(path).suffix.lower() not in allowed:
-        raise ConfigError(f"{option} {path}: expected a file ending in {' or '.join(allowed)}")
 
 
 def _matcher_config(args: argparse.Namespace):
@@ -137,10 +129,14 @@ def run_disparity(args: argparse.Namespace) -> int:
                           "--baseline")
     if not args.z_range[0] < args.z_range[1]:
         raise ConfigError(f"--z-range: NEAR must be below FAR, got {args.z_range}")
-    _check_suffix("--out", args.out, DISPARITY_SUFFIXES)
-    _check_suffix("--depth", args.depth, DISPARITY_SUFFIXES)
-    _check_suffix("--png", args.png, IMAGE_SUFFIXES)
-    _check_suffix("--ply", args.ply, (".ply",))
+    from stereo.atomic import OutputSet
+    from stereo.outputs import check_outputs, file_output
+
+    check_outputs([file_output("--out", args.out, DISPARITY_SUFFIXES),
+                   file_output("--png", args.png, IMAGE_SUFFIXES),
+                   file_output("--depth", args.depth, DISPARITY_SUFFIXES),
+                   file_output("--ply", args.ply, (".ply",))],
+                  inputs=(args.left, args.right, args.calib, args.config))
 
     from stereo.io import colorize_disparity, write_disparity, write_image, write_ply
     from stereo.matching import Matcher
@@ -165,18 +161,19 @@ def run_disparity(args: argparse.Namespace) -> int:
                                                 result.timings.items()}
     meta = {"units": "px", "content": "disparity of the rectified left image",
             "backend": cfg.backend, "calibration": source}
-    write_disparity(args.out, disparity, meta)
     written = [args.out]
-    if args.png:
-        write_image(args.png, colorize_disparity(disparity, cfg.max_disparity))
-        written.append(args.png)
-    if args.depth:
-        write_disparity(args.depth, out.depth, {**meta, "units": "m",
-                                                "content": "z-depth, rectified left camera"})
-        written.append(args.depth)
-    if args.ply:
-        write_ply(args.ply, out.cloud, binary=not args.ascii, calibration_source=source)
-        written.append(args.ply)
+    with OutputSet():  # all of them or none
+        write_disparity(args.out, disparity, meta)
+        if args.png:
+            write_image(args.png, colorize_disparity(disparity, cfg.max_disparity))
+            written.append(args.png)
+        if args.depth:
+            write_disparity(args.depth, out.depth, {**meta, "units": "m",
+                                                    "content": "z-depth, rectified left camera"})
+            written.append(args.depth)
+        if args.ply:
+            write_ply(args.ply, out.cloud, binary=not args.ascii, calibration_source=source)
+            written.append(args.ply)
     _print_timings(timings)
     density = 100.0 * float(np.isfinite(disparity).mean())
     extra = "" if out is None else (
