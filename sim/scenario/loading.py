@@ -7,6 +7,15 @@ Two file-level keys are handled here:
   base file is read first and this file is deep-merged onto it (:func:`deep_merge`: mappings
   merge key by key; lists and scalars are replaced as a whole), then the result is validated.
   ``name`` is never inherited: it defaults to the file's stem.
+
+  Where a base may be (:func:`extends_target`): the path is taken relative to the extending
+  file's folder (symlinks resolved) and must end up, symlinks resolved, inside the *scenario's
+  tree* — the folder of the scenario file that was loaded, or below it — or inside the packaged
+  scenarios (:data:`scenarios.DIR`). A base not found beside the extending file is looked up in
+  the packaged scenarios, so any scenario can ``extends: base.yaml`` or ``extends:
+  box_2m.yaml``. Anything else — an absolute path or ``..`` leading out of both, a symlink
+  pointing out of them — is a ConfigError naming the file and the ``extends`` value, whether or
+  not the target exists (a scenario cannot probe or echo files elsewhere).
 - ``variants:`` maps a field path (``obstacles.0.pose.x``, ``lighting.ambient``) to ``[low,
   high]`` (uniform; integers when both bounds are integers) or ``{choices: [a, b, ...]}``; the
   schema checks the paths and bounds when the file loads, and :func:`sample_variant` draws one
@@ -26,6 +35,7 @@ from typing import Any
 
 import numpy as np
 
+from scenarios import DIR as SCENARIOS_DIR
 from sim.scenario.registry import ScenarioEntry, entries, resolve
 from sim.scenario.schema import ScenarioSpec, VariantChoices, assign_path
 from stereo.config import parse_config, read_yaml
@@ -67,9 +77,42 @@ def deep_merge(base: Any, override: Any) -> Any:
     return copy.deepcopy(override)
 
 
-def _read_merged(path: Path, chain: tuple[Path, ...] = ()) -> tuple[dict[str, Any], str]:
-    """The file's mapping with its ``extends`` chain merged in, and a source label for errors."""
+def _inside(path: Path, roots: tuple[Path, ...]) -> bool:
+    return any(path == root or path.is_relative_to(root) for root in roots)
+
+
+def extends_target(path: Path, name: str, tree: Path) -> Path:
+    """The file that ``extends: name`` in the (resolved) file ``path`` names, confined to the
+    scenario's ``tree`` (a resolved folder) and the packaged scenarios (see the module
+    docstring); anything else raises ConfigError naming ``path`` and ``name``."""
+    roots = (tree, SCENARIOS_DIR)
+    where = f"{path}: extends: {name!r}"
+    try:
+        candidate = (path.parent / name).resolve()
+    except (OSError, RuntimeError, ValueError) as exc:  # a link loop, a NUL in the name
+        raise ConfigError(f"{where}: not a usable file name ({exc})") from None
+    if not _inside(candidate, roots):
+        kind = "an absolute path" if Path(name).is_absolute() else "a path"
+        raise ConfigError(f"{where} is {kind} outside the scenario's folder {tree} and the "
+                          f"packaged scenarios (a base must lie in the scenario's folder, below "
+                          f"it, or among the packaged scenarios)")
+    if candidate.is_file():
+        return candidate
+    packaged = (SCENARIOS_DIR / name).resolve()
+    if not Path(name).is_absolute() and _inside(packaged, (SCENARIOS_DIR,)) \
+            and packaged.is_file():
+        return packaged
+    raise ConfigError(f"{path}: extends: file not found: {path.parent / name} (nor among the "
+                      f"packaged scenarios)")
+
+
+def _read_merged(path: Path, chain: tuple[Path, ...] = (), tree: Path | None = None,
+                 ) -> tuple[dict[str, Any], str]:
+    """The file's mapping with its ``extends`` chain merged in, and a source label for errors.
+
+    tree: the resolved folder of the scenario file that was loaded (default: this file's)."""
     path = path.resolve()
+    tree = tree or path.parent
     if path in chain:
         cycle = " -> ".join(str(p) for p in (*chain, path))
         raise ConfigError(f"{path}: extends: cycle {cycle}")
@@ -81,12 +124,10 @@ def _read_merged(path: Path, chain: tuple[Path, ...] = ()) -> tuple[dict[str, An
     base_name = data.pop("extends", None)
     if base_name is None:
         return data, str(path)
-    if not isinstance(base_name, str):
+    if not isinstance(base_name, str) or not base_name.strip():
         raise ConfigError(f"{path}: extends: expected a file name, got {base_name!r}")
-    base_path = path.parent / base_name
-    if not base_path.is_file():
-        raise ConfigError(f"{path}: extends: file not found: {base_path}")
-    base, base_source = _read_merged(base_path, (*chain, path))
+    base_path = extends_target(path, base_name, tree)
+    base, base_source = _read_merged(base_path, (*chain, path), tree)
     base.pop("name", None)  # a scenario is named by its own file, never by its base
     return deep_merge(base, data), f"{path} (extends {base_source})"
 
