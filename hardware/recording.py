@@ -7,12 +7,18 @@ time on the same clock, and the final counts). The index is appended line by lin
 arrive; a crash can only leave its last line incomplete, which readers skip. A paired
 recording (``stereonav pi pair``) has ``left/``, ``right/`` and an ``index.jsonl`` whose lines
 carry ``"t_left"`` and ``"t_right"``.
+
+An index's ``file`` fields name files inside its own folder: readers refuse (InputFileError
+naming the index, the line and the value) an absolute path, a ``..`` component and a symlink
+that resolves outside the folder (:func:`recording_file`), so a crafted index cannot make
+``stereonav pi pair`` copy, or a replay read, any other file.
 """
 
 from __future__ import annotations
 
 import json
 import logging
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -56,8 +62,35 @@ class IndexWriter:
             self._f = None
 
 
-def read_index_records(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
-    """The records of a JSON-lines index; an incomplete last line (a crash) is skipped."""
+def recording_file(folder: str | os.PathLike[str], name: Any, index: str | os.PathLike[str],
+                   line: int) -> Path:
+    """``folder/name`` for the ``file`` field on line ``line`` of ``index``: a relative path that
+    stays inside ``folder`` with symlinks resolved; anything else raises InputFileError naming
+    the index, the line and the value (the folder itself may be a symlink)."""
+    folder = Path(folder)
+    where = f"{index}:{line}: file {name!r}"
+    if not isinstance(name, str) or not name.strip() or "\0" in name:
+        raise InputFileError(f"{where}: expected the name of a file in {folder}")
+    if Path(name).is_absolute():
+        raise InputFileError(f"{where} is an absolute path (an index names files inside its "
+                             f"recording folder {folder})")
+    if ".." in Path(name).parts:
+        raise InputFileError(f"{where} leads outside the recording folder {folder} ('..')")
+    try:
+        root, target = folder.resolve(), (folder / name).resolve()
+    except (OSError, RuntimeError) as exc:  # a symlink loop
+        raise InputFileError(f"{where}: cannot be resolved ({exc})") from None
+    if target == root:
+        raise InputFileError(f"{where}: names the recording folder itself, not a file")
+    if not target.is_relative_to(root):
+        raise InputFileError(f"{where} is a link that resolves outside the recording folder "
+                             f"{folder}")
+    return folder / name
+
+
+def read_index_lines(path: str | os.PathLike[str]) -> list[tuple[int, dict[str, Any]]]:
+    """(line number, record) of each record of a JSON-lines index; an incomplete last line (a
+    crash) is skipped."""
     p = Path(path)
     try:
         lines = p.read_text(encoding="utf-8").splitlines()
@@ -76,22 +109,32 @@ def read_index_records(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
                 logger.warning("%s:%d: incomplete last line skipped", p, n)
                 break
             raise InputFileError(f"{p}:{n}: not a JSON object: {line[:60]!r}") from None
-        records.append(rec)
+        records.append((n, rec))
     return records
 
 
+def read_index_records(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
+    """The records of a JSON-lines index; an incomplete last line (a crash) is skipped."""
+    return [rec for _, rec in read_index_lines(path)]
+
+
 def read_index(folder: str | os.PathLike[str]) -> list[IndexEntry]:
-    """The frames of one camera's recording, from ``folder/index.jsonl``."""
+    """The frames of one camera's recording, from ``folder/index.jsonl`` (each ``file`` checked
+    by :func:`recording_file`)."""
     path = Path(folder) / INDEX_NAME
     entries = []
-    for n, rec in enumerate(read_index_records(path), 1):
+    for n, rec in read_index_lines(path):
         try:
             t = rec.get("t")
-            entries.append(IndexEntry(int(rec["seq"]), str(rec["file"]),
-                                      None if t is None else float(t)))
-        except (KeyError, TypeError, ValueError):
+            entry = IndexEntry(int(rec["seq"]), rec["file"], None if t is None else float(t))
+        except (KeyError, TypeError, ValueError, OverflowError):
+            shown = repr(rec) if len(repr(rec)) <= 80 else repr(rec)[:77] + "..."
             raise InputFileError(
-                f"{path}: record {n} needs 'seq', 'file' and 't', got {rec!r}") from None
+                f"{path}:{n}: a record needs 'seq', 'file' and 't', got {shown}") from None
+        if entry.t is not None and not math.isfinite(entry.t):
+            raise InputFileError(f"{path}:{n}: t {entry.t!r} is not a finite time")
+        recording_file(folder, entry.file, path, n)
+        entries.append(entry)
     return entries
 
 

@@ -6,16 +6,21 @@ order (names with no partner are logged and skipped). Timestamps come from the r
 index when there is one — ``DIR/index.jsonl`` of a paired recording (``t_left``, ``t_right``),
 or ``left/index.jsonl`` and ``right/index.jsonl`` of a one-Pi stereo stream (``t``) — and
 otherwise from the frame number (the digits of the name, else the position) at a nominal fps.
+
+Only files inside the recording are read: an index ``file`` that is absolute, has a ``..`` or
+resolves outside its folder (:func:`hardware.recording.recording_file`), and an image that is a
+symlink resolving outside its ``left/`` or ``right/`` folder, raise InputFileError naming them.
 """
 
 from __future__ import annotations
 
 import logging
+import math
 import os
 import re
 from pathlib import Path
 
-from hardware.recording import INDEX_NAME, read_index_records
+from hardware.recording import INDEX_NAME, read_index_lines, recording_file
 from stereo.calibration_images import find_pairs
 from stereo.errors import ImageSizeError, InputFileError
 from stereo.frame import FrameSourceBase, StereoFrame
@@ -26,15 +31,48 @@ logger = logging.getLogger(__name__)
 
 def _times_by_name(folder: Path) -> dict[str, tuple[float | None, float | None]]:
     """{file name: (t_left, t_right)} from whichever index the recording has."""
-    if (folder / INDEX_NAME).exists():
-        return {str(r["file"]): (r.get("t_left"), r.get("t_right"))
-                for r in read_index_records(folder / INDEX_NAME) if "file" in r}
+    index = folder / INDEX_NAME
+    if index.exists():
+        out: dict[str, tuple[float | None, float | None]] = {}
+        for n, r in read_index_lines(index):
+            if "file" in r:
+                for side in ("left", "right"):  # a paired name is the same on both sides
+                    recording_file(folder / side, r["file"], index, n)
+                out[r["file"]] = (_time(r, "t_left", index, n), _time(r, "t_right", index, n))
+        return out
     times: dict[str, list[float | None]] = {}
     for k, side in enumerate(("left", "right")):
-        if (folder / side / INDEX_NAME).exists():
-            for r in read_index_records(folder / side / INDEX_NAME):
-                times.setdefault(str(r.get("file")), [None, None])[k] = r.get("t")
+        index = folder / side / INDEX_NAME
+        if index.exists():
+            for n, r in read_index_lines(index):
+                recording_file(folder / side, r.get("file"), index, n)
+                times.setdefault(r["file"], [None, None])[k] = _time(r, "t", index, n)
     return {name: (t[0], t[1]) for name, t in times.items()}
+
+
+def _time(record: dict, key: str, index: Path, line: int) -> float | None:
+    """A record's time field in s (None when absent); anything but a finite number is refused."""
+    value = record.get(key)
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float) \
+            or not math.isfinite(value):
+        raise InputFileError(f"{index}:{line}: {key} {value!r} is not a finite time in s")
+    return float(value)
+
+
+def _inside_side_folders(pairs) -> None:
+    """Refuse an image that is a symlink resolving outside its left/ or right/ folder."""
+    roots: dict[Path, Path] = {}
+    for pair in pairs:
+        for path in (pair.left, pair.right):
+            parent = path.parent
+            root = roots.setdefault(parent, parent.resolve())
+            target = path.resolve()
+            if not target.is_relative_to(root):
+                raise InputFileError(f"{path}: a link that resolves outside the recording "
+                                     f"folder {parent} (replay reads only the recording's "
+                                     "own files)")
 
 
 class FolderSource(FrameSourceBase):
@@ -52,6 +90,7 @@ class FolderSource(FrameSourceBase):
         discovery = find_pairs(self.folder)
         for path, why in discovery.unmatched:
             logger.warning("%s skipped: %s", path, why)
+        _inside_side_folders(discovery.pairs)
         self.pairs = discovery.pairs
         self.unmatched = discovery.unmatched
         self.fps = float(fps)
