@@ -11,6 +11,12 @@ Also reported: how much each parameter matters — the share of the objective's 
 first rung that its value explains (η², the correlation ratio, with numeric parameters grouped
 into quartiles) — and whether the best configuration's WLS confidence predicts error (the AUC of
 confidence for pixels within 2 px of the truth).
+
+Memory is bounded: the frame set (rectified left and right images, 3 bytes per pixel each, and
+the true disparity, 4) may take at most :data:`MAX_FRAME_BYTES` (2 GiB; about 700 frames at
+640x480). :func:`collect_frames` computes the set's size from the scenarios before rendering
+anything and refuses a larger one with a ConfigError that names the suite and the largest
+``--max-frames`` that fits. With ``jobs > 1`` each worker process receives a copy of the set.
 """
 
 from __future__ import annotations
@@ -41,6 +47,10 @@ SPACE: dict[str, tuple] = {
 WLS_ONLY = ("wls_lambda", "wls_sigma")
 OBJECTIVES = ("bad2_pct", "bad1_pct", "bad3_pct", "epe_px", "d1_pct")
 
+#: The bound on the frame set's memory (bytes) and what one pixel of a frame takes in it.
+MAX_FRAME_BYTES = 2 << 30
+BYTES_PER_PIXEL = 3 + 3 + 4  # rectified left and right (RGB uint8), true disparity (float32)
+
 
 @dataclass(frozen=True)
 class TuneFrame:
@@ -62,6 +72,7 @@ def collect_frames(jobs: Sequence[Job], max_frames: int | None = None,
     from stereo.rectify import Rectifier
 
     chosen = [j for j in jobs if j.check.kind == "stereo" and j.sweep is None]
+    check_memory(chosen, max_frames)
     per_job: list[list[TuneFrame]] = []
     items: Iterable = chosen
     if progress is not None:
@@ -78,6 +89,40 @@ def collect_frames(jobs: Sequence[Job], max_frames: int | None = None,
         per_job.append(out)
     longest = max((len(p) for p in per_job), default=0)
     return [p[i] for i in range(longest) for p in per_job if i < len(p)]
+
+
+def check_memory(jobs: Sequence[Job], max_frames: int | None = None,
+                 max_bytes: int | None = None) -> int:
+    """The bytes the frame set of ``jobs`` (stereo jobs outside sweeps) will take; over
+    ``max_bytes`` (default :data:`MAX_FRAME_BYTES`) a ConfigError naming the suite and the
+    largest ``--max-frames`` that fits."""
+    from sim.harness.world import job_scenario
+    from stereo.errors import ConfigError
+
+    max_bytes = MAX_FRAME_BYTES if max_bytes is None else max_bytes
+
+    sizes = []  # (frames, pixels per frame) of each job
+    for job in jobs:
+        width, height = job_scenario(job).rig.resolution
+        sizes.append((min(job.check.frames, max_frames or job.check.frames), width * height))
+
+    def total(cap: int | None) -> int:
+        return BYTES_PER_PIXEL * sum((n if cap is None else min(n, cap)) * px for n, px in sizes)
+
+    need = total(None)
+    if need <= max_bytes:
+        return need
+    low, high = 0, max(n for n, _ in sizes)  # the largest cap that fits: total(low) <= bound
+    while low < high:
+        mid = (low + high + 1) // 2
+        low, high = (mid, high) if total(mid) <= max_bytes else (low, mid - 1)
+    gib = 1 << 30
+    hint = (f"cap the frames per stereo check with --max-frames {low}" if low else
+            "even one frame per check is over it: tune on a suite with fewer stereo checks")
+    raise ConfigError(
+        f"suite {jobs[0].suite!r}: tune would keep {sum(n for n, _ in sizes)} frames in memory "
+        f"({need / gib:.1f} GiB: rectified pair and true disparity, {BYTES_PER_PIXEL} bytes per "
+        f"pixel), over its bound of {max_bytes / gib:g} GiB; {hint}")
 
 
 def sample_params(rng: np.random.Generator, space: dict[str, tuple]) -> dict[str, float]:
