@@ -13,6 +13,7 @@ import pydantic
 from pydantic import field_validator
 
 from stereo.config import Config
+from stereo.errors import ImageSizeError
 
 #: The matcher backends (see :mod:`stereo.matching`), declared here only.
 BACKENDS = ("sgbm", "sgbm+wls", "bm")
@@ -101,6 +102,68 @@ class MatcherConfig(Config):
         if v and info.data.get("backend") == "sgbm+wls" and not info.data.get("use_right_matcher"):
             raise ValueError("the confidence map needs use_right_matcher: true")
         return v
+
+    def matchable_columns(self, width: int) -> int:
+        """Columns of a rectified left image ``width`` px wide where the whole range can be
+        searched: the block (``block_size`` wide) fits in both images at every disparity from
+        ``min_disparity`` to :attr:`max_disparity`. The left band ``block_size // 2 +
+        max_disparity`` px wide (and, for a negative ``min_disparity``, a right band of
+        ``block_size // 2 - min_disparity`` px) has no complete candidates. 0 or less: nothing
+        can be matched."""
+        half = self.block_size // 2
+        return width - 2 * half - max(self.max_disparity, 0) + min(self.min_disparity, 0)
+
+    def _downscaled_right_view(self) -> MatcherConfig | None:
+        """The right-view matcher's range at 1/``right_downscale`` resolution, if there is one:
+        half the disparities, rounded up to a multiple of 16."""
+        if not (self.backend == "sgbm+wls" and self.use_right_matcher
+                and self.right_downscale > 1):
+            return None
+        s = self.right_downscale
+        return self.model_copy(update={
+            "min_disparity": self.min_disparity // s,
+            "num_disparities": -(-self.num_disparities // (16 * s)) * 16, "right_downscale": 1})
+
+    def min_image_size(self) -> tuple[int, int]:
+        """The smallest (width, height) px this range can be matched in: one matchable column
+        (:meth:`matchable_columns`) and one more row than ``block_size``; with ``right_downscale``
+        the right-view matcher needs the same at its resolution."""
+        half = self.block_size // 2
+        w = 2 * half + max(self.max_disparity, 0) - min(self.min_disparity, 0) + 1
+        h = self.block_size + 1
+        small = self._downscaled_right_view()
+        if small is not None:
+            s = self.right_downscale
+            w_small, h_small = small.min_image_size()
+            w, h = max(w, (w_small - 1) * s + 1), max(h, (h_small - 1) * s + 1)
+        return w, h
+
+    def check_image_size(self, width: int, height: int) -> None:
+        """Raise :class:`~stereo.errors.ImageSizeError` when this range cannot be matched in
+        ``width`` x ``height`` px images (:meth:`min_image_size`): no column where every
+        disparity has its block inside both images, or no more rows than ``block_size``.
+
+        OpenCV does not check this itself: SGBM asks for a negative allocation ("Failed to
+        allocate 18446744073709... bytes") or aborts the process, and BM returns an image
+        without one valid pixel.
+        """
+        need_w, need_h = self.min_image_size()
+        size = f"a {width}x{height} px image"
+        if width < need_w:
+            small = self._downscaled_right_view()
+            why = ""
+            if small is not None and self.matchable_columns(need_w - 1) >= 1:
+                why = (f"; with right_downscale: {self.right_downscale} the right-view matcher "
+                       f"searches {small.num_disparities} disparities at "
+                       f"1/{self.right_downscale} of the width")
+            raise ImageSizeError(
+                f"num_disparities {self.num_disparities} + min_disparity {self.min_disparity} "
+                f"with block_size {self.block_size} leaves no column to match in {size} "
+                f"(needs a width of at least {need_w} px{why}): lower num_disparities or use "
+                "larger images")
+        if height < need_h:
+            raise ImageSizeError(f"block_size {self.block_size} does not fit in {size} (needs a "
+                                 f"height of at least {need_h} px)")
 
     @property
     def max_disparity(self) -> int:

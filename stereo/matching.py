@@ -7,6 +7,14 @@ with less texture than ``min_texture``) and any value outside the searched range
 ``[min_disparity, min_disparity + num_disparities - 1]``, which the WLS filter produces at
 borders and occlusions.
 
+Images too small for the range are refused before OpenCV sees them
+(:meth:`MatcherConfig.check_image_size <stereo.matcher_config.MatcherConfig.check_image_size>`
+raises :class:`~stereo.errors.ImageSizeError`): the width must leave at least one column where
+every disparity's block lies inside both images (``width >= block_size + min_disparity +
+num_disparities - 1`` for ``min_disparity >= 0``) and the height must exceed ``block_size``.
+A result with fewer than :data:`ALMOST_EMPTY` (1 %) valid pixels logs a warning, once per
+:class:`Matcher`: it is returned, but it is almost certainly not what the caller wanted.
+
 Backends:
 
 - ``sgbm``: semi-global block matching (Hirschmüller), mode SGBM, HH, HH4 or 3WAY.
@@ -23,6 +31,7 @@ Every OpenCV object is built once per :class:`Matcher`; ``compute`` only runs th
 
 from __future__ import annotations
 
+import logging
 import time
 from dataclasses import dataclass
 
@@ -39,6 +48,9 @@ _MODES = {
     "3way": cv2.STEREO_SGBM_MODE_SGBM_3WAY,
 }
 _SCALE = 16  # OpenCV's fixed-point disparity: value = 16 * d
+#: Below this fraction of valid pixels a result is "almost empty" and a warning is logged.
+ALMOST_EMPTY = 0.01
+logger = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -111,6 +123,7 @@ class Matcher:
 
     def __init__(self, config: MatcherConfig | None = None) -> None:
         self.config = cfg = config if config is not None else MatcherConfig()
+        self._warned = False
         self._left = LEFT_MATCHERS[cfg.backend](cfg)
         self._right = None
         self._wls = None
@@ -144,6 +157,7 @@ class Matcher:
                 f"{right_rect.shape[1]}x{right_rect.shape[0]} px"
             )
         cfg = self.config
+        cfg.check_image_size(left_rect.shape[1], left_rect.shape[0])
         timings: dict[str, float] = {}
         t0 = time.perf_counter()
         left, right = self._prepare(left_rect), self._prepare(right_rect)
@@ -172,7 +186,24 @@ class Matcher:
         if cfg.min_texture > 0:
             disparity[texture(left, cfg.block_size) < cfg.min_texture] = np.nan
             timings["texture"] = time.perf_counter() - t1
+        self._warn_if_empty(disparity)
         return DisparityResult(disparity=disparity, confidence=confidence, timings=timings)
+
+    def _warn_if_empty(self, disparity: np.ndarray) -> None:
+        """Log a warning (once per matcher) when almost no pixel got a disparity."""
+        if self._warned:
+            return
+        valid = float(np.count_nonzero(~np.isnan(disparity))) / max(disparity.size, 1)
+        if valid < ALMOST_EMPTY:
+            self._warned = True
+            cfg = self.config
+            h, w = disparity.shape
+            logger.warning(
+                "%s matched only %.2f %% of the pixels of a %dx%d px pair (num_disparities %d, "
+                "min_disparity %d, block_size %d, %d columns with the whole range): check the "
+                "range against the scene, the images' texture and that they are rectified",
+                cfg.backend, 100.0 * valid, w, h, cfg.num_disparities, cfg.min_disparity,
+                cfg.block_size, cfg.matchable_columns(w))
 
     def _match_right(self, left: np.ndarray, right: np.ndarray) -> np.ndarray:
         """x16 disparity of the right view at full size (matched at 1/right_downscale)."""

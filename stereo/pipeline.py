@@ -57,6 +57,9 @@ class StereoPipeline:
     z_range: (near, far), m, the depths kept in the point cloud.
     rectified: the inputs are already rectified (public benchmarks, the simulator's ideal
         rig): rectification is skipped and ``calibration`` only supplies Q.
+    Raises :class:`stereo.errors.ImageSizeError` when the matcher's range cannot be searched in
+    the calibration's image size (:meth:`MatcherConfig.check_image_size
+    <stereo.matcher_config.MatcherConfig.check_image_size>`).
     """
 
     def __init__(self, calibration: StereoCalibration,
@@ -65,6 +68,7 @@ class StereoPipeline:
                  rectified: bool = False) -> None:
         self.calibration = calibration
         self.matcher = Matcher(matcher_config)
+        self.matcher.config.check_image_size(*calibration.image_size)
         self.rectifier = None if rectified else Rectifier(calibration)
         self.z_range = (float(z_range[0]), float(z_range[1]))
         self._Q = np.asarray(calibration.Q, np.float64)

@@ -159,3 +159,80 @@ def test_min_texture_invalidates_blocks_with_nothing_to_match(plane):
     m = disparity_metrics(kept.disparity, plane.disparity, mask=textured)
     assert m.density > 95.0 and m.epe < 0.5  # textured blocks are all kept
     assert "texture" in kept.timings
+
+
+# -- the range must fit the image (checked before OpenCV: it would allocate 2^64 bytes) --------
+@pytest.mark.parametrize(("fields", "size", "message"), [
+    ({}, (1, 1), r"num_disparities 128 \+ min_disparity 0 with block_size 5 leaves no column "
+                 r"to match in a 1x1 px image \(needs a width of at least 132 px\)"),
+    ({}, (96, 72), r"in a 96x72 px image \(needs a width of at least 132 px\)"),
+    ({"num_disparities": 1024}, (640, 480), r"num_disparities 1024 .* at least 1028 px"),
+    ({"backend": "bm"}, (96, 72), r"num_disparities 128 .* 96x72 px"),
+    ({"backend": "sgbm", "min_disparity": 40, "num_disparities": 16, "block_size": 7},
+     (60, 40), r"min_disparity 40 .* at least 62 px"),
+    ({"backend": "sgbm", "min_disparity": -30, "num_disparities": 16}, (30, 40),
+     r"at least 35 px"),
+    ({"num_disparities": 32, "right_downscale": 2}, (38, 40),
+     r"at least 39 px; with right_downscale: 2 the right-view matcher searches 16 "),
+    ({"num_disparities": 16, "block_size": 9}, (64, 9), r"block_size 9 does not fit in a 64x9 "
+                                                        r"px image \(needs a height of at least "
+                                                        r"10 px\)"),
+])
+def test_a_range_wider_than_the_image_is_an_image_size_error(fields, size, message):
+    cfg = MatcherConfig(**fields)
+    w, h = size
+    img = np.zeros((h, w, 3), np.uint8)
+    with pytest.raises(ImageSizeError, match=message):
+        Matcher(cfg).compute(img, img)
+    with pytest.raises(ImageSizeError, match=message):
+        cfg.check_image_size(w, h)
+
+
+@pytest.mark.parametrize("fields", [
+    {"backend": "sgbm", "mode": "3way"}, {"backend": "sgbm", "mode": "sgbm"},
+    {"backend": "sgbm", "mode": "hh", "min_disparity": -8}, {"backend": "sgbm+wls"},
+    {"backend": "sgbm+wls", "right_downscale": 2, "min_disparity": 5},
+    {"backend": "sgbm+wls", "use_right_matcher": False, "confidence": False},
+    {"backend": "bm", "block_size": 11, "min_disparity": -21},
+])
+def test_the_smallest_accepted_size_matches(fields):
+    # The rule is exact where it matters: one pixel narrower is refused, the narrowest and
+    # shortest accepted pair runs through OpenCV (which fails, or aborts, below it).
+    cfg = MatcherConfig(num_disparities=16, **fields)
+    need_w, need_h = cfg.min_image_size()
+    rng = np.random.default_rng(0)
+    left = rng.integers(0, 256, (need_h, need_w, 3), dtype=np.uint8)
+    result = Matcher(cfg).compute(left, np.roll(left, -3, axis=1))
+    assert result.disparity.shape == (need_h, need_w)
+    for w, h in ((need_w - 1, need_h), (need_w, need_h - 1)):
+        with pytest.raises(ImageSizeError):
+            cfg.check_image_size(w, h)
+    if cfg.right_downscale == 1:
+        assert cfg.matchable_columns(need_w) == 1
+
+
+def test_the_pipeline_checks_the_range_against_the_calibration():
+    from stereo.pipeline import StereoPipeline
+    from stereo.testing import example_rig
+
+    with pytest.raises(ImageSizeError, match=r"leaves no column to match in a 96x72 px image"):
+        StereoPipeline(example_rig((96, 72)), MatcherConfig(backend="sgbm"))
+
+
+def test_an_almost_empty_result_logs_one_warning(plane, caplog):
+    # bm runs on a pair the range fits but finds nothing: the result is returned, with a warning
+    cfg = MatcherConfig(backend="bm", num_disparities=16)
+    rng = np.random.default_rng(0)
+    left = rng.integers(0, 256, (24, 24, 3), dtype=np.uint8)
+    matcher = Matcher(cfg)
+    with caplog.at_level("WARNING", logger="stereo.matching"):
+        for _ in range(2):
+            d = matcher.compute(left, np.roll(left, -3, axis=1)).disparity
+    assert np.isnan(d).all()
+    warnings = [r for r in caplog.records if r.name == "stereo.matching"]
+    assert len(warnings) == 1
+    assert "bm matched only 0.00 % of the pixels of a 24x24 px pair" in warnings[0].getMessage()
+    caplog.clear()
+    with caplog.at_level("WARNING", logger="stereo.matching"):
+        Matcher(MatcherConfig(num_disparities=48)).compute(plane.left, plane.right)
+    assert not caplog.records
