@@ -9,9 +9,12 @@ core install (no simulator) runs ``calibrate``, ``disparity``, ``measure``, ``pl
 Errors a user can cause (:class:`stereo.errors.StereonavError`) print one line and exit with
 status 2; ``--debug`` shows the traceback instead. So does a command that needs a package of an
 extra that is not installed (``stereonav render needs mujoco: pip install 'stereonav[sim]'``).
-An OSError nothing caught (a disk that filled up) is one line and status 2 too. Ctrl-C, SIGTERM
-and SIGHUP unwind the same way (staged outputs discarded, workers stopped), print one line and
-exit with 128 + the signal's number: 130, 143, 129.
+A command line argparse refuses is one line too (``stereonav calibrate: error: the following
+arguments are required: --pattern (see stereonav calibrate --help)``), and OpenCV's own log
+lines are off unless ``--verbose`` or ``--debug``. An OSError nothing caught (a disk that filled
+up) is one line and status 2 too. Ctrl-C, SIGTERM and SIGHUP unwind the same way (staged outputs
+discarded, workers stopped), print one line and exit with 128 + the signal's number: 130, 143,
+129.
 """
 
 from __future__ import annotations
@@ -19,6 +22,8 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
+import os
+import re
 import signal
 import sys
 from dataclasses import dataclass
@@ -80,10 +85,62 @@ def _selected(argv: list[str]) -> Command | None:
     return None
 
 
+#: An argument that starts with "-" but is a number or a comma-separated list of numbers
+#: ("-5,10", "-1e-3", "-.5,-2"): a value, not an option (argparse itself knows "-5" and "-.5").
+NEGATIVE_NUMBERS = re.compile(
+    r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(,\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)*$")
+
+
+class ArgumentParser(argparse.ArgumentParser):
+    """argparse with the command line's conventions, for the dispatcher and (as argparse makes
+    subparsers of their parent's class) every subcommand:
+
+    - an error is ONE line naming the command, then "(see PROG --help)", exit status 2, instead
+      of the usage block followed by the message;
+    - negative numbers and pairs are values: ``--points -5,10 20,20``, ``--start -1,2``;
+    - ``--opt=A B`` is ``--opt A B`` for an option that takes several values (``--points=-5,10
+      20,20``: argparse would give ``--points`` the one value after ``=``).
+    """
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = NEGATIVE_NUMBERS
+
+    def error(self, message: str):
+        text = " ".join(str(message).split())
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {text} (see {self.prog} --help)\n")
+
+    def parse_known_args(self, args=None, namespace=None):
+        args = list(sys.argv[1:] if args is None else args)
+        multi = {opt for action in self._actions
+                 if isinstance(action.nargs, int) and action.nargs > 1
+                 for opt in action.option_strings}
+        split: list[str] = []
+        for i, arg in enumerate(args):
+            if arg == "--":
+                split += args[i:]
+                break
+            opt, eq, value = arg.partition("=")
+            split += [opt, value] if eq and opt in multi else [arg]
+        return super().parse_known_args(split, namespace)
+
+
+def _quiet_opencv(level: str) -> None:
+    """OpenCV's own log lines (``[ WARN:0@0.1] global loadsave.cpp ...``) off stderr: the
+    command says what went wrong in one line. An OPENCV_LOG_LEVEL the user set is kept."""
+    if "OPENCV_LOG_LEVEL" in os.environ:
+        return
+    os.environ["OPENCV_LOG_LEVEL"] = level  # read when cv2 is first imported
+    if "cv2" in sys.modules:  # already imported (main() called in-process)
+        import cv2
+
+        cv2.utils.logging.setLogLevel(getattr(cv2.utils.logging, f"LOG_LEVEL_{level}"))
+
+
 def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
     """The parser: the selected command's module registers its full subcommands; every other
     command gets a placeholder with its help line."""
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="stereonav",
         description="Simulation-first test harness for stereo-vision robot navigation.",
     )
@@ -117,6 +174,9 @@ def main(argv: list[str] | None = None) -> int:
 
 def _main(argv: list[str] | None) -> int:
     name = "stereonav"
+    given = sys.argv[1:] if argv is None else argv
+    _quiet_opencv("INFO" if "--debug" in given else "WARNING" if {"-v", "--verbose"} & set(given)
+                  else "SILENT")
     try:
         command = _selected(sys.argv[1:] if argv is None else argv)
         name = f"stereonav {command.name}" if command else name
