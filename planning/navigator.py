@@ -169,8 +169,10 @@ class Navigator:
         goal = tuple(int(v) for v in self.grid.world_to_cell(np.asarray(goal_xy, float)))
         for name, cell, where in (("robot", robot, xy), ("goal", goal, goal_xy)):
             if not bool(self.grid.contains(np.array(cell))):
-                raise PlanningError(f"{name} at {tuple(np.round(where, 3))} m is outside the map "
-                                    f"{self.grid.extent}")
+                x, y = (float(v) for v in np.asarray(where, float)[:2])
+                x0, x1, y0, y1 = (float(v) for v in self.grid.extent)
+                raise PlanningError(f"{name} at ({x:.3f}, {y:.3f}) m is outside the map "
+                                    f"(x {x0:g}..{x1:g}, y {y0:g}..{y1:g} m)")
         if blocked[goal]:
             self._plan = None
             return _empty("goal_blocked", "", False, 0.0)

@@ -180,7 +180,8 @@ def cross_check(occupied_inflated: np.ndarray, grid: GridSpec, start_xy, goal_xy
     t0 = time.perf_counter()
     path = astar(blocked, s_rc, g_rc)
     if path is None:
-        raise PlanningError(f"no path from {tuple(start_xy)} to {tuple(goal_xy)} on the "
+        (sx, sy), (gx, gy) = (np.asarray(xy, float)[:2].tolist() for xy in (start_xy, goal_xy))
+        raise PlanningError(f"no path from ({sx:.3f}, {sy:.3f}) to ({gx:.3f}, {gy:.3f}) m on the "
                             "inflated map")
     smooth = shortcut(path.cells, blocked)
     astar_time = time.perf_counter() - t0

@@ -12,6 +12,7 @@ error grows with the square of the distance; :func:`depth_error` evaluates it an
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -164,6 +165,14 @@ class Distance:
     disparity_error: float
 
 
+def _pixel(pixel: tuple[float, float]) -> tuple[int, int]:
+    """(u, v) rounded to the nearest pixel; a NaN or infinite coordinate is a StereonavError."""
+    u, v = (float(c) for c in pixel)
+    if not (math.isfinite(u) and math.isfinite(v)):
+        raise StereonavError(f"pixel ({u:g}, {v:g}) is not a finite position")
+    return round(u), round(v)
+
+
 def disparity_at(disparity: np.ndarray, pixel: tuple[float, float], radius: int = 2) -> float:
     """Median of the valid disparities in the (2·radius+1)² window around ``pixel`` (u, v), px.
 
@@ -171,7 +180,7 @@ def disparity_at(disparity: np.ndarray, pixel: tuple[float, float], radius: int 
     disparity lies around it.
     """
     h, w = disparity.shape
-    u, v = round(pixel[0]), round(pixel[1])
+    u, v = _pixel(pixel)
     if not (0 <= u < w and 0 <= v < h):
         raise StereonavError(f"pixel ({u}, {v}) is outside the {w}x{h} px image")
     window = disparity[max(0, v - radius):v + radius + 1, max(0, u - radius):u + radius + 1]
@@ -196,8 +205,7 @@ def measure_distance(disparity: np.ndarray, Q: np.ndarray, pixel_a: tuple[float,
     with σ = ``disparity_error`` px, are propagated to the distance to first order.
     """
     Q = np.asarray(Q, np.float64)
-    pa = (round(pixel_a[0]), round(pixel_a[1]))
-    pb = (round(pixel_b[0]), round(pixel_b[1]))
+    pa, pb = _pixel(pixel_a), _pixel(pixel_b)
     da, db = disparity_at(disparity, pa, radius), disparity_at(disparity, pb, radius)
     uvd = np.array([[pa[0], pa[1], da, 1.0], [pb[0], pb[1], db, 1.0]])
     hom = uvd @ Q.T

@@ -431,6 +431,20 @@ class ScenarioSpec(Config):
     calibration_session: CalibSessionConfig | None = None
     variants: dict[str, Variant] = Field(default_factory=dict)
 
+    @field_validator("start", "goal")
+    @classmethod
+    def _inside_the_room(cls, point: Pose2D | Point2D | None, info: ValidationInfo
+                         ) -> Pose2D | Point2D | None:
+        """The start and the goal lie inside ``world.bounds`` (the room's interior)."""
+        world = info.data.get("world")
+        if point is None or world is None:
+            return point
+        x0, x1, y0, y1 = world.bounds
+        if not (x0 < point.x < x1 and y0 < point.y < y1):
+            raise ValueError(f"({point.x:g}, {point.y:g}) is outside world.bounds "
+                             f"[{x0:g}, {x1:g}, {y0:g}, {y1:g}] (x_min, x_max, y_min, y_max, m)")
+        return point
+
     @field_validator("variants", mode="before")
     @classmethod
     def _variant_shape(cls, value: Any) -> Any:

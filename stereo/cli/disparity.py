@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import argparse
 
-from stereo.cli.common import float_pair, format_table
+from stereo.cli.common import (
+    float_pair,
+    format_table,
+    nonnegative_int,
+    positive_float,
+)
 
 DISPARITY_SUFFIXES = (".pfm", ".png")
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
@@ -31,9 +36,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "--calib, depth and point cloud need --focal and --baseline.")
     _add_stack_options(p)
     p.add_argument("--calib", metavar="YAML", help="calibration of the rig (stereonav calibrate)")
-    p.add_argument("--focal", type=float, metavar="PX",
+    p.add_argument("--focal", type=positive_float, metavar="PX",
                    help="with --rectified and no --calib: rectified focal length in px")
-    p.add_argument("--baseline", type=float, metavar="M",
+    p.add_argument("--baseline", type=positive_float, metavar="M",
                    help="with --rectified and no --calib: baseline in metres")
     p.add_argument("--principal-point", type=float_pair, metavar="CX,CY",
                    help="with --focal: principal point in px (default: image centre)")
@@ -56,9 +61,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--calib", required=True, metavar="YAML", help="calibration of the rig")
     m.add_argument("--points", required=True, nargs=2, type=float_pair, metavar="X,Y",
                    help="the two pixels, e.g. --points 120,200 410,215")
-    m.add_argument("--disparity-error", type=float, default=0.25, metavar="PX",
+    m.add_argument("--disparity-error", type=positive_float, default=0.25, metavar="PX",
                    help="disparity uncertainty (1 sigma) in px (default 0.25)")
-    m.add_argument("--radius", type=int, default=2, metavar="PX",
+    m.add_argument("--radius", type=nonnegative_int, default=2, metavar="PX",
                    help="take the median disparity within this radius of each pixel (default 2)")
     m.set_defaults(func=run_measure)
 
@@ -127,8 +132,9 @@ def run_disparity(args: argparse.Namespace) -> int:
     if (args.depth or args.ply) and not (args.calib or ideal):
         raise ConfigError("--depth and --ply with --rectified need --calib, or --focal and "
                           "--baseline")
-    if not args.z_range[0] < args.z_range[1]:
-        raise ConfigError(f"--z-range: NEAR must be below FAR, got {args.z_range}")
+    near, far = args.z_range
+    if not 0 <= near < far:
+        raise ConfigError(f"--z-range: expected 0 <= NEAR < FAR (m), got {near:g},{far:g}")
     from stereo.atomic import OutputSet
     from stereo.outputs import check_outputs, file_output
 

@@ -83,8 +83,10 @@ def test_goal_in_an_obstacle_unreachable_and_off_map():
     nav.invalidate()
     p = nav.plan(np.zeros(3), np.array([3.0, 0.0]))
     assert p.status == "no_path" and p.replanned and len(p.path_xy) == 0
-    with pytest.raises(PlanningError, match=r"goal at .* outside the map"):
+    with pytest.raises(PlanningError, match=r"goal at .* outside the map") as err:
         nav.plan(np.zeros(3), np.array([9.0, 0.0]))
+    assert "goal at (9.000, 0.000) m is outside the map (x " in str(err.value)
+    assert "np." not in str(err.value)  # plain numbers, not numpy's reprs
 
 
 def test_update_of_an_empty_cloud_keeps_nothing():

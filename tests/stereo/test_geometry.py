@@ -129,3 +129,8 @@ def test_measuring_where_there_is_no_disparity_names_the_pixel():
         disparity_at(d, (5, 5))
     with pytest.raises(StereonavError, match=r"pixel \(40, 5\) is outside the 30x20 px image"):
         disparity_at(d, (40, 5))
+    for bad in ((float("nan"), 5.0), (5.0, float("inf"))):
+        with pytest.raises(StereonavError, match=r"is not a finite position"):
+            disparity_at(d, bad)
+        with pytest.raises(StereonavError, match=r"is not a finite position"):
+            measure_distance(d, np.eye(4), bad, (21, 5))

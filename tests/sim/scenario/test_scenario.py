@@ -136,6 +136,30 @@ def test_bad_variants_are_reported_at_load(tmp_path, variants, message):
     assert str(p) in str(err.value) and message in str(err.value)
 
 
+@pytest.mark.parametrize(("text", "message"), [
+    ("start: {x: 7.0}\n", r"start: Value error, \(7, 0\) is outside world.bounds "
+                          r"\[-1, 5, -2.5, 2.5\]"),
+    ("start: {x: 0.0, y: -2.5}\n", r"start: .*\(0, -2.5\) is outside"),  # on the wall
+    ("goal: {x: 300.0, y: 0.0}\n", r"goal: Value error, \(300, 0\) is outside world.bounds"),
+    ("world: {bounds: [1, 4, -1, 1]}\ngoal: {x: 2, y: 0}\n",
+     r"start: .*\(0, 0\) is outside world.bounds \[1, 4, -1, 1\]"),  # the default start
+    ("goal: {x: 3, y: 0}\nvariants:\n  goal.x: [3.0, 6.0]\n",
+     r"variants: .*goal.x: value 6 is invalid: .*\(6, 0\) is outside world.bounds"),
+])
+def test_start_and_goal_must_lie_inside_the_world_bounds(tmp_path, text, message):
+    p = write(tmp_path / "out.yaml", text)
+    with pytest.raises(ConfigError, match=message) as err:
+        load_scenario_file(p)
+    assert str(err.value).startswith(f"{p}: ")
+    assert "np." not in str(err.value)
+
+
+def test_start_and_goal_inside_the_bounds_load():
+    spec = parse_config(ScenarioSpec, {"world": {"bounds": [-1, 5, -2, 2]},
+                                       "start": {"x": -0.9, "y": 1.9}, "goal": {"x": 4.9, "y": 0}})
+    assert (spec.start.x, spec.goal.x) == (-0.9, 4.9)
+
+
 def test_registry_ids_resolve_and_unknown_ids_suggest():
     ids = [e.id for e in list_scenarios()]
     assert {"empty-room-v0", "box-0.5m-v0", "box-1m-v0", "box-2m-v0", "box-4m-v0",
