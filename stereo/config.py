@@ -142,8 +142,11 @@ class _BoundedLoader(yaml.SafeLoader):
     def construct_object(self, node, deep=False):
         try:
             return super().construct_object(node, deep=deep)
-        except (ValueError, KeyError, TypeError, OverflowError) as exc:
-            # a value PyYAML cannot build: 2020-13-45 (a date), !!float abc, !!bool x
+        except yaml.YAMLError:
+            raise
+        except Exception as exc:  # PyYAML fails on a bad value in many ways
+            # a value PyYAML cannot build: 2020-13-45 (a date), !!float abc, !!bool x,
+            # !!timestamp x (an AttributeError inside PyYAML)
             value = node.value if isinstance(node, yaml.ScalarNode) else node.id
             shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:37] + "..."
             raise _Excessive(f"{_where(node)}: invalid YAML value {shown} for "

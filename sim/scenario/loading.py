@@ -94,8 +94,7 @@ def extends_target(path: Path, name: str, tree: Path) -> Path:
     if not _inside(candidate, roots):
         kind = "an absolute path" if Path(name).is_absolute() else "a path"
         raise ConfigError(f"{where} is {kind} outside the scenario's folder {tree} and the "
-                          f"packaged scenarios (a base must lie in the scenario's folder, below "
-                          f"it, or among the packaged scenarios)")
+                          "packaged scenarios")
     if candidate.is_file():
         return candidate
     packaged = (SCENARIOS_DIR / name).resolve()
