@@ -192,9 +192,13 @@ def parse_calibration(text: str, source: str = "<string>") -> StereoCalibration:
             if node.empty():
                 problems.append(f"{name}: missing")
                 continue
-            M = node.mat() if node.isMap() else None
+            try:
+                M = node.mat() if node.isMap() else None
+            except cv2.error:  # a mapping without rows, cols, dt or data, or with bad ones
+                M = None
             if M is None:
-                problems.append(f"{name}: expected an opencv-matrix (got {_node_text(node)})")
+                problems.append(f"{name}: expected an opencv-matrix with rows, cols, dt and "
+                                f"data (got {_node_text(node)})")
                 continue
             M = np.asarray(M, np.float64)
             if M.size != math.prod(shape) or (M.ndim == 2 and 1 not in shape
