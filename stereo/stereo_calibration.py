@@ -167,6 +167,39 @@ def _check_matrix(name: str, M: np.ndarray) -> str | None:
     return None
 
 
+#: The element types of an opencv-matrix (one channel) that a calibration may use.
+_MATRIX_DTYPES = ("d", "f", "i", "u", "c", "w", "s")
+
+
+def _is_number(node: cv2.FileNode) -> bool:
+    return node.isReal() or node.isInt()
+
+
+def _read_matrix(node: cv2.FileNode) -> np.ndarray | None:
+    """``node`` as an opencv-matrix, or None when it is not a well-formed one.
+
+    Its fields are checked before OpenCV reads it: OpenCV 5 corrupts its heap and aborts the
+    process on a matrix with ``rows`` but no ``cols`` (and raises on other defects)."""
+    if not node.isMap():
+        return None
+    rows, cols, dt, data = (node.getNode(k) for k in ("rows", "cols", "dt", "data"))
+    if not (rows.isInt() and cols.isInt() and dt.isString()):
+        return None
+    r, c = rows.real(), cols.real()
+    if not (1 <= r <= 16 and 1 <= c <= 16) or dt.string() not in _MATRIX_DTYPES:
+        return None
+    n = int(r) * int(c)
+    if data.isSeq():
+        if data.size() != n or not all(_is_number(data.at(i)) for i in range(n)):
+            return None
+    elif not (n == 1 and _is_number(data)):
+        return None
+    try:
+        return node.mat()
+    except cv2.error:
+        return None
+
+
 def parse_calibration(text: str, source: str = "<string>") -> StereoCalibration:
     """Parse FileStorage YAML text; every problem is reported at once, naming ``source``.
 
@@ -192,10 +225,7 @@ def parse_calibration(text: str, source: str = "<string>") -> StereoCalibration:
             if node.empty():
                 problems.append(f"{name}: missing")
                 continue
-            try:
-                M = node.mat() if node.isMap() else None
-            except cv2.error:  # a mapping without rows, cols, dt or data, or with bad ones
-                M = None
+            M = _read_matrix(node)
             if M is None:
                 problems.append(f"{name}: expected an opencv-matrix with rows, cols, dt and "
                                 f"data (got {_node_text(node)})")
