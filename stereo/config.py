@@ -171,12 +171,22 @@ def read_yaml(path: str | os.PathLike[str]) -> Any:
         raise ConfigError(f"{p}: invalid YAML: nested too deeply") from None
 
 
+def _loc_part(part: Any) -> str:
+    """A field path component as written, or its repr when it would not read as one (a key
+    with spaces, newlines or control characters, an empty key)."""
+    text = str(part)
+    if isinstance(part, int) or (text and text.isprintable() and text.strip() == text
+                                 and " " not in text):
+        return text
+    return repr(text)
+
+
 def format_validation_error(exc: pydantic.ValidationError, source: str) -> str:
     """One line per problem: ``source: field.path: message (got value)``, joined by '; '."""
     problems = []
     for err in exc.errors(include_url=False):
-        loc = ".".join(str(part) for part in err["loc"]) or "<root>"
-        msg = err["msg"]
+        loc = ".".join(_loc_part(part) for part in err["loc"]) or "<root>"
+        msg = " ".join(str(err["msg"]).split())  # one line, whatever a validator said
         if err["type"] == "extra_forbidden":
             msg = "unknown field (check the spelling)"
         value = err.get("input")
