@@ -215,7 +215,7 @@ def parse_calibration(text: str, source: str = "<string>") -> StereoCalibration:
             value = node.real() if node.isReal() or node.isInt() else None
             if node.empty():
                 problems.append(f"{name}: missing")
-            elif value is None or not value > 0 or value != int(value):
+            elif value is None or not 0 < value < 2**31 or value != int(value):
                 problems.append(f"{name}: expected a positive integer (got {_node_text(node)})")
             else:
                 size.append(int(value))
