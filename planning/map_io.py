@@ -25,6 +25,7 @@ from planning.grid import GridSpec, OccupancyMap
 from stereo.atomic import write_bytes_atomic, write_text_atomic
 from stereo.config import Config, load_config
 from stereo.errors import InputFileError
+from stereo.io import read_gray_image
 
 PIXEL_OCCUPIED = 0
 PIXEL_FREE = 254
@@ -85,9 +86,7 @@ def load_map(yaml_path: str | os.PathLike[str]) -> OccupancyMap:
     png_path = yaml_path.parent / meta.image
     if not png_path.is_file():
         raise InputFileError(f"{yaml_path}: image: {png_path} not found")
-    img = cv2.imread(str(png_path), cv2.IMREAD_GRAYSCALE)
-    if img is None or img.ndim != 2 or img.size == 0:
-        raise InputFileError(f"{png_path}: not a readable image")
+    img = read_gray_image(png_path)  # undecodable or damaged: InputFileError naming it
     p = img[::-1].astype(np.float64) / 255.0
     occ_prob = p if meta.negate else 1.0 - p
     occupied = occ_prob > meta.occupied_thresh

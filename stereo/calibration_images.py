@@ -16,10 +16,10 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from stereo.errors import InputFileError
+from stereo.io import read_gray_image
 
 IMAGE_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm", ".ppm"})
 
@@ -84,8 +84,6 @@ def find_pairs(folder: str | os.PathLike[str]) -> PairDiscovery:
 
 
 def read_gray(path: Path) -> np.ndarray:
-    """A grayscale uint8 image; unreadable files raise :class:`InputFileError` naming them."""
-    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
-    if img is None:
-        raise InputFileError(f"{path}: cannot read image (missing, unreadable or not an image)")
-    return img
+    """A grayscale uint8 image; unreadable, undecodable or damaged files (a truncated JPEG:
+    :func:`stereo.io.decode_image`) raise :class:`InputFileError` naming them."""
+    return read_gray_image(path)

@@ -10,16 +10,23 @@
 - KITTI disparity PNG: 16-bit grey, value = round(256·d), 0 = invalid. Metadata goes into PNG
   ``tEXt`` chunks, which KITTI's devkit and image viewers ignore.
 
-Reading a missing or malformed file raises :class:`stereo.errors.InputFileError` naming the path.
+Reading a missing or malformed file raises :class:`stereo.errors.InputFileError` naming the path;
+so does an image its decoder reports as damaged (:func:`decode_image`: a corrupt or truncated
+JPEG, whose "Corrupt JPEG data" lines libjpeg would print to stderr).
 """
 
 from __future__ import annotations
 
+import contextlib
+import logging
 import os
 import re
 import struct
+import sys
+import tempfile
+import threading
 import zlib
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 
 import cv2
@@ -44,13 +51,78 @@ def _read_bytes(path: PathLike) -> bytes:
         raise InputFileError(f"{p}: cannot read ({exc.__class__.__name__})") from None
 
 
+# --- images ----------------------------------------------------------------------------------
+
+#: What libjpeg writes to stderr when it decodes a damaged file (it still returns an image,
+#: with grey or repeated blocks where the data was): "Corrupt JPEG data: premature end of data
+#: segment", "Premature end of JPEG file", "Invalid JPEG file structure: ...". libpng and libtiff
+#: warn the same way.
+_DECODER_LINE = re.compile(r"JPEG|JFIF|Huffman|libpng|TIFF|marker 0x", re.IGNORECASE)
+#: The one libjpeg warning that loses nothing: junk between two markers.
+_HARMLESS_JPEG = re.compile(r"extraneous bytes before marker", re.IGNORECASE)
+_STDERR_LOCK = threading.Lock()
+logger = logging.getLogger(__name__)
+
+
+@contextlib.contextmanager
+def _decoder_messages() -> Iterator[list[str]]:
+    """Collect what image decoders write straight to the process's stderr (file descriptor 2)
+    while the block runs; the list holds the lines once the block ends. Lines that are not a
+    decoder's (another thread's output meanwhile) go on to stderr. Decodes are serialised."""
+    lines: list[str] = []
+    with _STDERR_LOCK:
+        try:
+            sys.stderr.flush()
+            saved = os.dup(2)
+        except (OSError, ValueError, AttributeError):  # no usable stderr: nothing to capture
+            yield lines
+            return
+        try:
+            with tempfile.TemporaryFile() as tmp:
+                os.dup2(tmp.fileno(), 2)
+                try:
+                    yield lines
+                finally:
+                    os.dup2(saved, 2)
+                    tmp.seek(0)
+                    other = []
+                    for line in tmp.read().decode("utf-8", "replace").splitlines():
+                        (lines if _DECODER_LINE.search(line) else other).append(line.strip())
+                    if other:
+                        os.write(2, "\n".join(other).encode() + b"\n")
+        finally:
+            os.close(saved)
+
+
+def decode_image(data: bytes, path: PathLike, flags: int = cv2.IMREAD_COLOR) -> np.ndarray:
+    """``cv2.imdecode`` of a file's bytes (BGR or grey, as ``flags`` asks) that never returns a
+    damaged picture: data OpenCV cannot decode, and a JPEG that libjpeg reports as corrupt or
+    truncated (it would return the image with grey blocks and print to stderr), raise
+    :class:`InputFileError` naming ``path``. The decoders' own stderr lines are kept off stderr.
+    """
+    with _decoder_messages() as messages:
+        img = cv2.imdecode(np.frombuffer(data, np.uint8), flags)
+    if img is None or img.size == 0:
+        why = f" ({messages[0]})" if messages else ""
+        raise InputFileError(f"{path}: not an image file OpenCV can decode{why}")
+    is_jpeg = data[:2] == b"\xff\xd8"
+    damaged = [m for m in messages if not (is_jpeg and _HARMLESS_JPEG.search(m))]
+    if damaged and is_jpeg:
+        raise InputFileError(f"{path}: corrupt or truncated JPEG ({damaged[0]})")
+    for m in messages:
+        logger.info("%s: %s", path, m)
+    return img
+
+
 def read_image(path: PathLike) -> np.ndarray:
     """Read an image file as (H, W, 3) uint8 RGB (grey files are replicated to 3 channels)."""
-    data = _read_bytes(path)
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)
-    if img is None:
-        raise InputFileError(f"{path}: not an image file OpenCV can decode")
+    img = decode_image(_read_bytes(path), path, cv2.IMREAD_COLOR)
     return cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
+
+
+def read_gray_image(path: PathLike) -> np.ndarray:
+    """Read an image file as (H, W) uint8 grey (colour files are converted)."""
+    return decode_image(_read_bytes(path), path, cv2.IMREAD_GRAYSCALE)
 
 
 def _encode(path: PathLike, img: np.ndarray) -> bytes:

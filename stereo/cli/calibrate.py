@@ -69,14 +69,12 @@ def _encode_preview(folder: str, path: str, result) -> bytes:
 
     from stereo.calibration_images import find_pairs
     from stereo.errors import InputFileError
+    from stereo.io import read_image
     from stereo.rectify import Rectifier
 
     name = result.report.used[0].name
     pair = next(p for p in find_pairs(folder).pairs if p.name == name)
-    images = [cv2.imread(str(p), cv2.IMREAD_COLOR) for p in (pair.left, pair.right)]
-    for p, img in zip((pair.left, pair.right), images, strict=True):
-        if img is None:
-            raise InputFileError(f"{p}: cannot read image")
+    images = [cv2.cvtColor(read_image(p), cv2.COLOR_RGB2BGR) for p in (pair.left, pair.right)]
     both = np.hstack(Rectifier(result.calibration).rectify(*images))
     for y in range(16, both.shape[0], 32):
         cv2.line(both, (0, y), (both.shape[1] - 1, y), (0, 255, 0), 1)

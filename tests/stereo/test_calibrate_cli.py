@@ -63,7 +63,7 @@ def _copy(session, folder):
 
 def _bad_image(folder):
     (folder / "left" / "view_02.png").write_bytes(b"not a png")
-    return "left/view_02.png: cannot read image"
+    return "left/view_02.png: not an image file OpenCV can decode"
 
 
 def _other_size(folder):
