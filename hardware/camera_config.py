@@ -127,13 +127,13 @@ class LiveConfig(Config):
         frame, x forward, y left, origin on the floor below the wheel axle's midpoint; its
         height above the floor and downward pitch).
     map_extent: the map covers x in [-1, map_extent] and y in [-map_extent/2, map_extent/2]
-        around the start pose, m; map_resolution: m per cell.
+        around the start pose, m (at most 100); map_resolution: m per cell (0.01 to 1).
     navigator, follower: mapping/replanning and pure-pursuit settings (planning package).
     """
 
     camera: CameraMount = CameraMount()
-    map_extent: float = pydantic.Field(8.0, gt=1)
-    map_resolution: float = pydantic.Field(0.05, gt=0)
+    map_extent: float = pydantic.Field(8.0, gt=1, le=100)
+    map_resolution: float = pydantic.Field(0.05, ge=0.01, le=1)
     navigator: NavigatorConfig = NavigatorConfig()
     follower: FollowerConfig = FollowerConfig()
 

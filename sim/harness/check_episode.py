@@ -50,7 +50,7 @@ def _believed_calibration(job: Job, spec):
 
 def run(job: Job) -> CheckResult:
     from sim.episodes.runner import run_episode
-    from sim.harness.check_stereo import matcher_config
+    from sim.harness.suite import matcher_config
     from sim.harness.world import job_scenario
 
     check: EpisodeCheck = job.check  # type: ignore[assignment]

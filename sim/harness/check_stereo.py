@@ -16,12 +16,11 @@ recall: :func:`sim.episodes.metrics.occupancy_scores`).
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import numpy as np
 
 from sim.harness.checks import HIGHER, LOWER, CheckResult
-from sim.harness.suite import Job
+from sim.harness.suite import Job, matcher_config
 from sim.scenario.suite_schema import StereoCheck
 from stereo.metrics import by_distance, depth_metrics, disparity_metrics
 
@@ -34,20 +33,6 @@ DIRECTIONS = {
 }
 #: Pixels sampled for the depth-vs-distance picture.
 _PLOT_SAMPLES = 3000
-
-
-def matcher_config(check: StereoCheck, base_dir: str):
-    """The check's MatcherConfig: a YAML file (relative to the suite), inline fields, or the
-    defaults; ``backend`` always from the check."""
-    from stereo.config import load_config, parse_config
-    from stereo.matcher_config import MatcherConfig
-
-    if isinstance(check.matcher, str):
-        path = Path(check.matcher)
-        cfg = load_config(MatcherConfig, path if path.is_absolute() else Path(base_dir) / path)
-    else:
-        cfg = parse_config(MatcherConfig, check.matcher or {}, source="suite: matcher")
-    return cfg.model_copy(update={"backend": check.backend})
 
 
 def render_frames(job: Job, n: int, drive: tuple[float, float]):

@@ -12,9 +12,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from scenarios import DIR as SCENARIOS_DIR
-from sim.scenario.suite_schema import CheckModel, SuiteScenario, SuiteSpec
+from sim.scenario.suite_schema import (
+    CheckModel,
+    EpisodeCheck,
+    StereoCheck,
+    SuiteScenario,
+    SuiteSpec,
+)
 from stereo.config import load_config
-from stereo.errors import InputFileError
+from stereo.errors import InputFileError, StereonavError
 
 #: Where suite files and baselines live (in the package data).
 SUITES_DIR = SCENARIOS_DIR / "suites"
@@ -95,11 +101,43 @@ def _resolve_scenario_ref(ref: str, base: Path) -> str:
     return ref
 
 
+def matcher_config(check: StereoCheck | EpisodeCheck, base_dir: str):
+    """The MatcherConfig of a stereo check (or a stereo-agent episode check): a YAML file
+    (relative to the suite), inline fields, or the defaults; ``backend`` always from the
+    check."""
+    from stereo.config import parse_config
+    from stereo.matcher_config import MatcherConfig
+
+    if isinstance(check.matcher, str):
+        path = Path(check.matcher)
+        cfg = load_config(MatcherConfig, path if path.is_absolute() else Path(base_dir) / path)
+    else:
+        cfg = parse_config(MatcherConfig, check.matcher or {}, source="suite: matcher")
+    return cfg.model_copy(update={"backend": check.backend})
+
+
+def _check_matchers(spec, checks: list, base: Path) -> None:
+    """Every check that runs the stereo matcher (stereo checks, stereo-agent episodes) has a
+    matcher configuration whose range fits the scenario's ``rig.resolution``: refused before
+    any job starts rather than failing in every job."""
+    from stereo.errors import ImageSizeError
+
+    w, h = spec.rig.resolution
+    for check in checks:
+        if check.kind == "stereo" or (check.kind == "episode" and check.agent == "stereo"):
+            try:
+                matcher_config(check, str(base)).check_image_size(w, h)
+            except ImageSizeError as exc:
+                raise ImageSizeError(f"check {check.label} at rig.resolution {w}x{h}: "
+                                     f"{exc}") from None
+
+
 def expand_jobs(suite: SuiteSpec, suite_path: Path, *, max_frames: int | None = None,
                 figures: bool = False) -> list[Job]:
     """Every job of a suite in a fixed order (entries, seeds, variants, checks, sweep values).
 
-    Loads each scenario once (a missing or invalid one is an error before anything runs).
+    Loads each scenario once: a missing or invalid one, or a check whose matcher range does not
+    fit the scenario's images, is an error naming the suite file before anything runs.
     """
     from sim.scenario.loading import load_scenario
 
@@ -108,7 +146,11 @@ def expand_jobs(suite: SuiteSpec, suite_path: Path, *, max_frames: int | None = 
 
     def add(entry: SuiteScenario, checks: list, sweep: tuple[str, float] | None) -> None:
         ref = _resolve_scenario_ref(entry.scenario, base)
-        spec = load_scenario(ref)
+        try:
+            spec = load_scenario(ref)
+            _check_matchers(spec, checks, base)
+        except StereonavError as exc:  # name the suite too: the scenario may be anyone's
+            raise type(exc)(f"{suite_path}: scenario {entry.scenario}: {exc}") from None
         seeds = entry.seeds if entry.seeds is not None else [spec.seed]
         for seed in seeds:
             for variant in range(entry.n_variants + 1):

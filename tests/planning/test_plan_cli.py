@@ -56,13 +56,20 @@ def test_ompl_cross_check_table(map_yaml, capsys):
 @pytest.mark.parametrize(("argv", "message"), [
     (["--goal", "0.125,0.525"], "--goal 0.125,0.525 is in an obstacle (cell row 10, col 12"),
     (["--goal", "3,0.5"], "--goal 3,0.5 is outside the map"),
-    (["--goal", "0.5,0.5", "--radius=-1"], "--radius -1 must not be negative"),
     (["--goal", "0.025,0.475", "--radius", "0.1"], "within --radius 0.1 m of an obstacle"),
 ])
 def test_bad_endpoints_one_line_exit_2(map_yaml, capsys, argv, message):
     code, out, err = run(capsys, map_yaml, "--start=-0.375,0.475", *argv)
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and message in err
+
+
+def test_a_negative_radius_is_a_one_line_usage_error(map_yaml, capsys):
+    with pytest.raises(SystemExit) as exc:
+        run(capsys, map_yaml, "--start=-0.375,0.475", "--goal", "0.5,0.5", "--radius=-1")
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and err.count("\n") == 1
+    assert "argument --radius: expected a number >= 0, got '-1'" in err
 
 
 def test_missing_or_broken_map(tmp_path, capsys):

@@ -128,13 +128,11 @@ BAD = [
       "400", "--baseline", "0.1", "--out", "{o}/d.pfm"], "use them with --rectified and "
                                                          "without --calib"),
     (["disparity", "{d}/left.png", "{d}/right.png", "--rectified", "--out", "{o}/d.pfm",
-      "--z-range", "4,1"], "--z-range: NEAR must be below FAR"),
+      "--z-range", "4,1"], "--z-range: expected 0 <= NEAR < FAR (m), got 4,1"),
     (["measure", "{d}/left.png", "{d}/right.png", "--calib", "{d}/calib.yaml", "--points",
       "2,40", "220,120"], "pixel (2, 40) has no valid disparity"),
     (["measure", "{d}/left.png", "{d}/right.png", "--calib", "{d}/calib.yaml", "--points",
       "900,40", "220,120"], "pixel (900, 40) is outside the 256x160 px image"),
-    (["measure", "{d}/left.png", "{d}/right.png", "--calib", "{d}/calib.yaml", "--points",
-      "100,40", "220,120", "--disparity-error", "0"], "--disparity-error must be positive"),
     (["measure", "{d}/left.png", "{d}/right.png", "--calib", "{d}/calib.yaml", "--points",
       "100,40", "220,120", "--backend", "bm", "--config", "{d}/bm3.yaml"],
      "bm3.yaml: file not found"),
@@ -153,6 +151,21 @@ def test_bad_input_is_one_line_exit_2_and_writes_nothing(pair_dir, tmp_path, cap
     assert len(lines) == 1 and lines[0].startswith(f"stereonav {argv[0]}: error: ")
     assert message.format(d=d, o=out_dir) in lines[0]
     assert list(out_dir.iterdir()) == []
+
+
+@pytest.mark.parametrize(("option", "value", "message"), [
+    ("--disparity-error", "0", "argument --disparity-error: expected a number > 0, got '0'"),
+    ("--radius", "-1", "argument --radius: expected a whole number >= 0, got '-1'"),
+])
+def test_out_of_range_numbers_are_one_line_usage_errors(pair_dir, capsys, option, value,
+                                                        message):
+    d, _ = pair_dir
+    with pytest.raises(SystemExit) as exc:
+        main(["measure", str(d / "left.png"), str(d / "right.png"), "--calib",
+              str(d / "calib.yaml"), "--points", "100,40", "220,120", option, value])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err and "(see stereonav measure --help)" in err
 
 
 @pytest.mark.parametrize("points", [["1;2", "3,4"], ["1,2"]])
