@@ -6,21 +6,9 @@ import argparse
 import contextlib
 import sys
 
-from stereo.cli.common import float_pair, format_table
+from stereo.cli.common import float_pair, format_table, positive_float, positive_int
 
 FAKE_PRESS_INTERVAL_S = 0.3
-
-
-def _positive(kind: type) -> object:
-    def parse(text: str):
-        try:
-            value = kind(text)
-        except ValueError:
-            value = 0
-        if not value > 0:
-            raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
-        return value
-    return parse
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -46,7 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                                      "(numbered JPEGs, index.jsonl, stream.json) until --seconds "
                                      "have passed, the button is pressed again, or Ctrl-C.")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (new)")
-    p.add_argument("--seconds", type=_positive(float), metavar="S", help="recording length")
+    p.add_argument("--seconds", type=positive_float, metavar="S", help="recording length")
     p.add_argument("--wait-button", action="store_true",
                    help="start on a button press, stop on the next (starts two Pis together)")
     p.set_defaults(func=run_stream)
@@ -56,7 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                                      "OUT/<side>/NNNN.png (never overwriting), saying whether "
                                      "the chessboard (INNER corners from the config) is visible.")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    p.add_argument("--count", type=_positive(int), metavar="N",
+    p.add_argument("--count", type=positive_int, metavar="N",
                    help="stop after N views (default: Ctrl-C)")
     p.set_defaults(func=run_calib)
 
@@ -68,7 +56,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("left", metavar="LEFT_DIR", help="the left camera's recording")
     p.add_argument("right", metavar="RIGHT_DIR", help="the right camera's recording")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (new)")
-    p.add_argument("--tolerance", type=_positive(float), metavar="S",
+    p.add_argument("--tolerance", type=positive_float, metavar="S",
                    help="largest time difference of a pair, s (default: half a frame period)")
     p.set_defaults(func=run_pair)
 
@@ -83,7 +71,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="goal in the start frame of the robot, m (x forward, y left; 3,0)")
     p.add_argument("--replay", metavar="DIR",
                    help="read a recorded folder (DIR/left, DIR/right) instead of the cameras")
-    p.add_argument("--frames", type=_positive(int), metavar="N", help="stop after N frames")
+    p.add_argument("--frames", type=positive_int, metavar="N", help="stop after N frames")
     p.add_argument("--motors", action="store_true", help="drive the motors (config: motors)")
     p.set_defaults(func=run_live)
 
@@ -289,6 +277,7 @@ def run_live(args) -> int:
                           "section (pins, wheel_base, max_wheel_speed)")
     calibration = load_calibration(args.calib)
     matcher = load_config(MatcherConfig, args.matcher) if args.matcher else None
+    _check_live_inputs(args, cfg, calibration, matcher)
     rig = _Rig(args, cfg)
     with contextlib.ExitStack() as stack:
         stack.callback(rig.close)
@@ -323,6 +312,26 @@ def run_live(args) -> int:
     if last is not None and last.command.status == "reached":
         _print("goal reached")
     return 0
+
+
+def _check_live_inputs(args, cfg, calibration, matcher) -> None:
+    """Before any camera opens: the goal lies on the live map, and the matcher's range fits the
+    calibration's image size."""
+    from hardware.live import live_grid
+    from stereo.errors import ConfigError, ImageSizeError
+    from stereo.matcher_config import MatcherConfig
+
+    x0, x1, y0, y1 = (float(v) for v in live_grid(cfg.live).extent)
+    gx, gy = args.goal
+    if not (x0 < gx < x1 and y0 < gy < y1):
+        raise ConfigError(f"--goal {gx:g},{gy:g} is outside the live map (x {x0:g}..{x1:g}, "
+                          f"y {y0:g}..{y1:g} m around the start; live.map_extent "
+                          f"{cfg.live.map_extent:g} in {args.config or 'the default config'})")
+    try:
+        (matcher or MatcherConfig()).check_image_size(*calibration.image_size)
+    except ImageSizeError as exc:
+        which = f"--matcher {args.matcher}" if args.matcher else "the default matcher"
+        raise ImageSizeError(f"{which} on the images of --calib {args.calib}: {exc}") from None
 
 
 def _exit_on_sigterm(signum, frame) -> None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from stereo.cli.common import float_pair, format_table
+from stereo.cli.common import float_pair, format_table, nonnegative_float, positive_float
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -17,17 +17,17 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "RRT*, PRM* and BIT* (exit status 1 when they disagree or no path exists).")
     p.add_argument("map", metavar="MAP.yaml", help="map_server YAML file (image beside it)")
     p.add_argument("--start", required=True, type=float_pair, metavar="X,Y",
-                   help="start position, world m (write --start=-1,2 when X is negative)")
+                   help="start position, world m (a negative X is fine: --start -1,2)")
     p.add_argument("--goal", required=True, type=float_pair, metavar="X,Y",
                    help="goal position, world m")
-    p.add_argument("--radius", type=float, default=0.0, metavar="M",
+    p.add_argument("--radius", type=nonnegative_float, default=0.0, metavar="M",
                    help="inflate obstacles by the robot's radius, m (default 0)")
     p.add_argument("--no-unknown", action="store_true",
                    help="treat unknown cells as obstacles (default: passable)")
     p.add_argument("--snap", action="store_true",
                    help="move a blocked start or goal to the nearest free cell")
     p.add_argument("--ompl", action="store_true", help="cross-check against OMPL planners")
-    p.add_argument("--time-budget", type=float, default=1.0, metavar="S",
+    p.add_argument("--time-budget", type=positive_float, default=1.0, metavar="S",
                    help="with --ompl: seconds per OMPL planner (default 1)")
     p.add_argument("--png", metavar="IMAGE", help="write a picture of the map and the paths")
     p.set_defaults(func=run_plan)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from stereo.cli.common import format_table, progress
+from stereo.cli.common import format_table, nonnegative_int, positive_int, progress
 
 EXIT_CHECK_FAILED = 1
 
@@ -23,11 +23,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="folder to write the session to")
     p.add_argument("--check", action="store_true",
                    help="calibrate the rendered session and compare with the truth")
-    p.add_argument("--seed", type=int, metavar="S",
+    p.add_argument("--seed", type=nonnegative_int, metavar="S",
                    help="scenario seed (textures, sensor noise and, unless the session sets "
                         "its own, the board poses)")
-    p.add_argument("--views", type=int, metavar="N", help="number of board poses (default: "
-                   "the scenario's calibration_session.views)")
+    p.add_argument("--views", type=positive_int, metavar="N",
+                   help="number of board poses (default: the scenario's "
+                        "calibration_session.views)")
     p.set_defaults(func=run_calib_session)
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from stereo.cli.common import format_table, progress
+from stereo.cli.common import format_table, nonnegative_int, positive_int, progress
 
 #: Columns of the per-episode table: (header, metric key).
 COLUMNS = (
@@ -25,11 +25,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("scenario", help="registry id (stereonav scenarios) or scenario YAML file")
     p.add_argument("--agent", choices=AGENTS, default="stereo",
                    help="stereo: the real stack; oracle: the same planner on the true map")
-    p.add_argument("--seed", type=int, default=None,
+    p.add_argument("--seed", type=nonnegative_int, default=None,
                    help="seed of the first episode (default: the scenario's); episode i uses "
                         "seed + i")
-    p.add_argument("--episodes", type=int, default=1, metavar="N", help="episodes to run")
-    p.add_argument("--max-steps", type=int, default=None, metavar="N",
+    p.add_argument("--episodes", type=positive_int, default=1, metavar="N",
+                   help="episodes to run")
+    p.add_argument("--max-steps", type=positive_int, default=None, metavar="N",
                    help="stop each episode after N steps (default: the scenario's time limit)")
     p.add_argument("--no-variants", action="store_true",
                    help="run the scenario file as written instead of sampling its variants")
@@ -56,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     from sim.scenario.loading import load_scenario
     from stereo.atomic import write_text_atomic
     from stereo.config import load_config
-    from stereo.errors import ConfigError
+    from stereo.errors import ConfigError, ImageSizeError
     from stereo.matcher_config import MatcherConfig
 
     if args.episodes < 1:
@@ -64,6 +65,14 @@ def run(args: argparse.Namespace) -> int:
     spec = load_scenario(args.scenario)
     first = spec.seed if args.seed is None else args.seed
     matcher = load_config(MatcherConfig, args.matcher) if args.matcher else None
+    if args.agent == "stereo":  # the range must fit the images before anything runs
+        w, h = spec.rig.resolution
+        try:
+            (matcher or spec.agent.matcher).check_image_size(w, h)
+        except ImageSizeError as exc:
+            which = f"--matcher {args.matcher}" if args.matcher else "agent.matcher"
+            raise ImageSizeError(f"{args.scenario}: {which} at rig.resolution {w}x{h}: "
+                                 f"{exc}") from None
     results = []
     with EpisodeRecording(record=args.record, video=args.video, episodes=args.episodes,
                           fps=1.0 / spec.episode.control_dt) as recording:

@@ -4,7 +4,20 @@ from __future__ import annotations
 
 import argparse
 
-from stereo.cli.common import float_pair, format_table, progress
+from stereo.cli.common import (
+    bounded_float,
+    float_pair,
+    format_table,
+    nonnegative_int,
+    positive_float,
+    positive_int,
+    progress,
+)
+
+#: The obstacle map's cell size, m, and the most cells it may have (a 1 mm map of a 5 m room
+#: has 25 million).
+MAP_RESOLUTION_RANGE = (0.001, 10.0)
+MAX_MAP_CELLS = 25_000_000
 
 RENDER_HELP = """\
 Render N stereo frames of SCENARIO (registry id or YAML file) with their exact truth into DIR:
@@ -26,18 +39,20 @@ def register(sub: argparse._SubParsersAction) -> None:
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scenario", metavar="SCENARIO",
                    help="registry id (see `stereonav scenarios`) or scenario YAML file")
-    p.add_argument("--frames", type=int, default=1, metavar="N", help="frames to render (1)")
+    p.add_argument("--frames", type=positive_int, default=1, metavar="N",
+                   help="frames to render (1)")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (empty or new)")
-    p.add_argument("--seed", type=int, metavar="S",
+    p.add_argument("--seed", type=nonnegative_int, metavar="S",
                    help="seed: draws the scenario's variants and seeds textures and noise "
                         "(default: the file as written, its own seed)")
     p.add_argument("--drive", type=float_pair, metavar="V,OMEGA",
                    help="drive this (v, ω) command while rendering (default: stand still)")
-    p.add_argument("--dt", type=float, default=0.1, metavar="S",
+    p.add_argument("--dt", type=positive_float, default=0.1, metavar="S",
                    help="simulated time between frames, s (0.1)")
     p.add_argument("--size", metavar="WxH", help="image size (default: the rig's resolution)")
-    p.add_argument("--map-resolution", type=float, default=0.05, metavar="M",
-                   help="cell size of the obstacle map, m (0.05)")
+    p.add_argument("--map-resolution", type=bounded_float(*MAP_RESOLUTION_RANGE, "m"),
+                   default=0.05, metavar="M", help="cell size of the obstacle map, m (0.05; "
+                   f"{MAP_RESOLUTION_RANGE[0]:g} to {MAP_RESOLUTION_RANGE[1]:g})")
     p.set_defaults(func=run_render)
 
     s = sub.add_parser("scenarios",
@@ -91,6 +106,15 @@ def run_render(args: argparse.Namespace) -> int:
     spec = load_scenario(args.scenario)
     if args.seed is not None:
         spec = sample_variant(spec, args.seed)
+    x0, x1, y0, y1 = spec.world.bounds
+    wall = 2 * spec.walls.thickness if spec.walls.enabled else 0.0
+    cells = (((x1 - x0 + wall) / args.map_resolution + 2)
+             * ((y1 - y0 + wall) / args.map_resolution + 2))
+    if cells > MAX_MAP_CELLS:
+        raise ConfigError(f"--map-resolution {args.map_resolution:g}: the map of world.bounds "
+                          f"[{x0:g}, {x1:g}, {y0:g}, {y1:g}] of {args.scenario} would have "
+                          f"{cells:.3g} cells (at most {MAX_MAP_CELLS:.3g}): use a coarser "
+                          "resolution")
 
     occupied, grid = truth_occupancy(spec, args.map_resolution)
     poses = []

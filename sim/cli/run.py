@@ -4,19 +4,9 @@ from __future__ import annotations
 
 import argparse
 
-from stereo.cli.common import format_table, progress
+from stereo.cli.common import format_table, nonnegative_int, positive_int, progress
 
 EXIT_REGRESSION = 1
-
-
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -31,7 +21,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "job, missed threshold and regression.")
     p.add_argument("suite", nargs="?", default="smoke",
                    help="suite name (scenarios/suites/NAME.yaml) or path (default: smoke)")
-    p.add_argument("--jobs", type=_positive_int, default=2,
+    p.add_argument("--jobs", type=positive_int, default=2,
                    help="parallel jobs (local processes, or CPUs of a local Ray cluster)")
     p.add_argument("--executor", choices=("local", "ray"), default="local",
                    help="local process pool (default) or Ray tasks")
@@ -45,7 +35,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="baseline file (default: scenarios/baselines/SUITE.json)")
     p.add_argument("--update-baseline", action="store_true",
                    help="rewrite the baseline with this run's metrics")
-    p.add_argument("--max-frames", type=_positive_int, metavar="N",
+    p.add_argument("--max-frames", type=positive_int, metavar="N",
                    help="cap stereo frames and episode steps per job (a quick, trimmed run; "
                         "calibration sessions keep their views)")
     p.add_argument("--all-metrics", action="store_true",
@@ -65,8 +55,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     t.add_argument("--out", required=True, metavar="FILE", help="best MatcherConfig, YAML")
     t.add_argument("--trials-csv", metavar="FILE",
                    help="table of trials (default: OUT with .trials.csv)")
-    t.add_argument("--trials", type=_positive_int, default=24, help="sampled configurations")
-    t.add_argument("--seed", type=int, default=0, help="search seed")
+    t.add_argument("--trials", type=positive_int, default=24, help="sampled configurations")
+    t.add_argument("--seed", type=nonnegative_int, default=0, help="search seed")
     t.add_argument("--objective", default="bad2_pct",
                    choices=OBJECTIVES,
                    help="what to minimise (missing pixels count as errors)")
@@ -74,8 +64,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="MatcherConfig YAML for the fields not searched (default: defaults)")
     t.add_argument("--backend", choices=SGBM_BACKENDS,
                    help="backend to tune (default: the base config's, sgbm+wls)")
-    t.add_argument("--jobs", type=_positive_int, default=2, help="parallel worker processes")
-    t.add_argument("--max-frames", type=_positive_int, metavar="N",
+    t.add_argument("--jobs", type=positive_int, default=2, help="parallel worker processes")
+    t.add_argument("--max-frames", type=positive_int, metavar="N",
                    help="cap frames per stereo check")
     t.set_defaults(func=cmd_tune)
 
