@@ -137,7 +137,7 @@ def save_calibration(calib: StereoCalibration, path: str | os.PathLike[str]) -> 
 
 def _open_storage(text: str, source: str) -> cv2.FileStorage:
     try:
-        return cv2.FileStorage(text, cv2.FILE_STORAGE_READ | cv2.FILE_STORAGE_MEMORY)
+        fs = cv2.FileStorage(text, cv2.FILE_STORAGE_READ | cv2.FILE_STORAGE_MEMORY)
     except (cv2.error, SystemError) as exc:
         # OpenCV names the "file" by its content in memory mode: keep only line and problem.
         detail = str(exc.__cause__ or exc).strip().splitlines()[-1]
@@ -145,6 +145,11 @@ def _open_storage(text: str, source: str) -> cv2.FileStorage:
         where, problem = (f":{m.group(1)}", m.group(2)) if m else ("", detail)
         raise InputFileError(
             f"{source}{where}: not an OpenCV FileStorage calibration file: {problem}") from None
+    if not fs.root().isMap():  # a top-level list: OpenCV would assert on every field lookup
+        fs.release()
+        raise InputFileError(f"{source}: not an OpenCV FileStorage calibration file: the top "
+                             "level is not a mapping of fields")
+    return fs
 
 
 def _is_rotation(M: np.ndarray) -> bool:
@@ -260,7 +265,11 @@ def parse_calibration(text: str, source: str = "<string>") -> StereoCalibration:
 
 def _node_text(node: cv2.FileNode) -> str:
     if node.isString():
-        return repr(node.string())
+        try:
+            text = node.string()
+        except UnicodeDecodeError:  # OpenCV hands back bytes that are not UTF-8
+            return "a string that is not UTF-8"
+        return repr(text) if len(text) <= 40 else repr(text[:37]) + "..."
     if node.isSeq():
         return f"a sequence of {node.size()}"
     if node.isMap():
