@@ -110,7 +110,24 @@ class ArgumentParser(argparse.ArgumentParser):
         text = " ".join(str(message).split())
         self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {text} (see {self.prog} --help)\n")
 
+    def parse_args(self, args=None, namespace=None):
+        """As argparse's, but arguments nobody recognised are reported by the (sub)command
+        whose line they were on: ``stereonav scenarios: error: unrecognized arguments: -x``."""
+        namespace, extras = self.parse_known_args(args, namespace)
+        where = vars(namespace).pop("_unrecognized_in", self.prog)
+        if extras:
+            text = " ".join(" ".join(extras).split())
+            self.exit(EXIT_USER_ERROR, f"{where}: error: unrecognized arguments: {text} (see "
+                                       f"{where} --help)\n")
+        return namespace
+
     def parse_known_args(self, args=None, namespace=None):
+        namespace, extras = self._parse_known_args_split(args, namespace)
+        if extras and not hasattr(namespace, "_unrecognized_in"):  # the innermost parser
+            namespace._unrecognized_in = self.prog
+        return namespace, extras
+
+    def _parse_known_args_split(self, args, namespace):
         args = list(sys.argv[1:] if args is None else args)
         multi = {opt for action in self._actions
                  if isinstance(action.nargs, int) and action.nargs > 1
