@@ -9,17 +9,25 @@ so constructing scenes and stepping physics never needs OpenGL; a missing backen
 Depth: MuJoCo renders with a reversed floating-point z-buffer (``mjDEPTH_ZEROFAR``: 0 = far);
 :meth:`OffscreenRenderer.render` linearises it to the distance along the camera's optical
 axis (z-depth, not range along the ray), in m, float32, NaN where nothing was drawn.
+
+Processes: a renderer belongs to the process that created its context. One inherited through
+``fork`` never touches its parent's context (orphaned: kept, never freed) and renders through a
+fresh one of its own, made on first use (:mod:`sim.world.gl`; a RenderError names the start
+method where the backend cannot do that).
 """
 
 from __future__ import annotations
 
 import atexit
+import os
 import weakref
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from sim.world import gl
 from sim.world.mj import load_mujoco, render_error
+from stereo.errors import RenderError
 
 if TYPE_CHECKING:
     import mujoco
@@ -35,6 +43,8 @@ class OffscreenRenderer:
     def __init__(self, model: mujoco.MjModel, width: int, height: int) -> None:
         self._gl = None
         self._con = None
+        self._pid = 0
+        self._closed = False
         mj = load_mujoco()
         self._mj = mj
         self.model = model
@@ -43,23 +53,7 @@ class OffscreenRenderer:
         if self.width > buf.offwidth or self.height > buf.offheight:
             raise ValueError(f"render size {self.width}x{self.height} exceeds the model's "
                              f"off-screen buffer {buf.offwidth}x{buf.offheight}")
-        try:
-            self._gl = mj.GLContext(self.width, self.height)
-            self._gl.make_current()
-            self._con = mj.MjrContext(model, mj.mjtFontScale.mjFONTSCALE_100.value)
-        except Exception as exc:  # the GL stack raises ImportError, RuntimeError, EGL errors...
-            _free(self._gl, self._con)
-            self._gl = self._con = None
-            raise render_error(exc) from None
-        # Frees the context when the renderer is collected, or at exit before mujoco.egl's own
-        # exit hook terminates the EGL display: atexit runs hooks last-registered first, and
-        # ours is registered after the GL context (hence mujoco.egl) exists.
-        self._finalizer = weakref.finalize(self, _free, self._gl, self._con)
-        self._finalizer.atexit = False
-        _LIVE.add(self)
-        _register_exit_hook()
-        mj.mjr_setBuffer(mj.mjtFramebuffer.mjFB_OFFSCREEN.value, self._con)
-        self._con.readDepthMap = mj.mjtDepthMap.mjDEPTH_ZEROFAR
+        self._open()
         self._scene = mj.MjvScene(model, maxgeom=max(1000, 2 * model.ngeom))
         self._option = mj.MjvOption()
         self._camera = mj.MjvCamera()
@@ -69,6 +63,33 @@ class OffscreenRenderer:
         self.near = float(np.float32(model.vis.map.znear * extent))
         self.far = float(np.float32(model.vis.map.zfar * extent))
 
+    def _open(self) -> None:
+        """Create this process's OpenGL context and MuJoCo's GPU-side resources."""
+        mj = self._mj
+        pid = os.getpid()
+        try:
+            self._gl = gl.new_context(self.width, self.height)
+            self._gl.make_current()
+            self._con = mj.MjrContext(self.model, mj.mjtFontScale.mjFONTSCALE_100.value)
+        except RenderError:
+            _free(self._gl, self._con, pid)
+            self._gl = self._con = None
+            raise
+        except Exception as exc:  # the GL stack raises ImportError, RuntimeError, EGL errors...
+            _free(self._gl, self._con, pid)
+            self._gl = self._con = None
+            raise render_error(exc) from None
+        self._pid = pid
+        # Frees the context when the renderer is collected, or at exit before any EGL display
+        # is terminated (mujoco.egl's exit hook, sim.world.gl's): atexit runs hooks
+        # last-registered first, and ours is registered again after every new context.
+        self._finalizer = weakref.finalize(self, _free, self._gl, self._con, pid)
+        self._finalizer.atexit = False
+        _LIVE.add(self)
+        _register_exit_hook()
+        mj.mjr_setBuffer(mj.mjtFramebuffer.mjFB_OFFSCREEN.value, self._con)
+        self._con.readDepthMap = mj.mjtDepthMap.mjDEPTH_ZEROFAR
+
     def render(self, data: mujoco.MjData, camera: int,
                depth: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
         """Render camera id ``camera`` as it is in ``data``.
@@ -76,8 +97,13 @@ class OffscreenRenderer:
         Returns rgb: (H, W, 3) uint8, and (when ``depth``) depth: (H, W) float32, m, z-depth
         along the camera's optical axis, NaN where no surface. Fresh arrays every call.
         """
-        if self._con is None:
+        if self._closed:
             raise RuntimeError("render called after close")
+        if self._pid != os.getpid():  # inherited through fork: a context of this process's own
+            self._finalizer()  # orphans the parent's (see _free)
+            self._gl = self._con = None
+        if self._con is None:
+            self._open()
         mj = self._mj
         self._gl.make_current()
         self._camera.fixedcamid = int(camera)
@@ -107,17 +133,17 @@ class OffscreenRenderer:
         if self._con is not None:
             self._finalizer()
         self._gl = self._con = None
+        self._closed = True
 
 
 _LIVE: weakref.WeakSet[OffscreenRenderer] = weakref.WeakSet()
-_exit_hook_registered = False
 
 
 def _register_exit_hook() -> None:
-    global _exit_hook_registered
-    if not _exit_hook_registered:
-        atexit.register(_close_live_renderers)
-        _exit_hook_registered = True
+    """(Re-)register the exit hook as the latest one: it then runs before the exit hooks of
+    the EGL displays opened so far."""
+    atexit.unregister(_close_live_renderers)
+    atexit.register(_close_live_renderers)
 
 
 def _close_live_renderers() -> None:
@@ -125,9 +151,13 @@ def _close_live_renderers() -> None:
         renderer.close()
 
 
-def _free(gl, con) -> None:
-    if con is not None and gl is not None:
-        gl.make_current()
+def _free(context, con, pid: int) -> None:
+    """Free a renderer's context; in another process than ``pid`` (a fork), orphan it."""
+    if os.getpid() != pid:
+        gl.orphan(context, con)
+        return
+    if con is not None and context is not None:
+        context.make_current()
         con.free()
-    if gl is not None:
-        gl.free()
+    if context is not None:
+        context.free()
