@@ -125,6 +125,28 @@ def check_memory(jobs: Sequence[Job], max_frames: int | None = None,
         f"pixel), over its bound of {max_bytes / gib:g} GiB; {hint}")
 
 
+def check_search_space(base, sizes: Iterable[tuple[int, int]]) -> None:
+    """Every configuration the search can draw — ``base`` and :data:`SPACE`'s largest
+    ``num_disparities`` and ``block_size`` with ``base``'s other fields — must be able to match
+    the smallest frame (:meth:`stereo.matcher_config.MatcherConfig.check_image_size`); else an
+    ImageSizeError naming the range and the size, before any trial runs."""
+    from stereo.errors import ImageSizeError
+
+    sizes = list(sizes)
+    if not sizes:
+        return
+    w, h = min(s[0] for s in sizes), min(s[1] for s in sizes)
+    widest = base.model_copy(update={"num_disparities": max(SPACE["num_disparities"][1]),
+                                     "block_size": max(SPACE["block_size"][1])})
+    for cfg, what in ((base, "the base configuration"),
+                      (widest, "the search (num_disparities and block_size up to "
+                               f"{widest.num_disparities} and {widest.block_size})")):
+        try:
+            cfg.check_image_size(w, h)
+        except ImageSizeError as exc:
+            raise ImageSizeError(f"tune: {what} on frames of {w}x{h} px: {exc}") from None
+
+
 def sample_params(rng: np.random.Generator, space: dict[str, tuple]) -> dict[str, float]:
     out: dict[str, float] = {}
     for name, (kind, *args) in space.items():
@@ -251,6 +273,7 @@ def tune(frames: list[TuneFrame], *, trials: int = 24, seed: int = 0, objective:
 
         raise ConfigError("no frames to tune on: the suite has no stereo checks outside sweeps")
     base = base or MatcherConfig()
+    check_search_space(base, [f.left.shape[:2][::-1] for f in frames])
     space = {k: v for k, v in SPACE.items() if base.backend == "sgbm+wls" or k not in WLS_ONLY}
     rng = np.random.default_rng(seed)
     pool_trials = [Trial(0, {}, base)]

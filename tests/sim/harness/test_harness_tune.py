@@ -85,3 +85,19 @@ def test_tune_command_writes_a_loadable_config_and_the_trials(suite_file, tmp_pa
     text = capsys.readouterr().out
     assert "AUC" in text and "eta^2" in text
     assert f"{cfg.block_size}" in rows[1].split(",")[4]
+
+
+def test_a_search_wider_than_the_frames_is_refused_before_any_trial():
+    # frames of 160x120: the defaults (128 disparities) fit, the search (up to 160) does not
+    rng = np.random.default_rng(0)
+    img = rng.integers(0, 256, (120, 160, 3), dtype=np.uint8)
+    frames = [tune.TuneFrame("x#0", img, img, np.zeros((120, 160), np.float32))]
+    from stereo.errors import ImageSizeError
+
+    with pytest.raises(ImageSizeError, match=r"tune: the search \(num_disparities and "
+                                             r"block_size up to 160 and 11\) on frames of "
+                                             r"160x120 px: num_disparities 160 .*at least 170"):
+        tune.tune(frames, trials=2)
+    with pytest.raises(ImageSizeError, match=r"tune: the base configuration on frames of "
+                                             r"160x120 px: num_disparities 256"):
+        tune.tune(frames, trials=2, base=MatcherConfig(num_disparities=256))
