@@ -19,6 +19,11 @@ platform missing) or with another backend (osmesa, glx, glfw: one driver state p
 :func:`new_context` raises :class:`~stereo.errors.RenderError` naming the start method and how
 to use ``spawn`` or ``forkserver`` instead. Processes started with ``spawn`` or ``forkserver``
 (the harness's pool: :mod:`sim.harness.executors`) never inherit GL state.
+
+Known limit: Mesa's own C exit handler joins the threads of every shader-cache queue it ever
+made, inherited ones included. Forked workers that end with ``os._exit`` (multiprocessing's,
+concurrent.futures') never run it; a bare ``os.fork`` child that returns through ``sys.exit``
+runs it harmlessly one fork deep, but two forks deep (both ancestors rendered) it can crash.
 """
 
 from __future__ import annotations
@@ -48,7 +53,8 @@ _own_display: Any = None
 _own_pid = 0
 #: Whether this process made a context with a backend other than EGL.
 _made_other = False
-#: (pid, display, context, draw, read) released before a fork, made current again after it.
+#: (pid, display, draw, read, context) released before a fork, made current again after it
+#: (eglMakeCurrent's arguments).
 _released: tuple | None = None
 #: Contexts of a parent process: kept alive and never freed here (freeing calls into the
 #: parent's driver state, and MjrContext's destructor would delete this process's own GL
@@ -70,9 +76,9 @@ def _before_fork() -> None:
     try:
         ctx = EGL.eglGetCurrentContext()
         if ctx:
-            _released = (os.getpid(), EGL.eglGetCurrentDisplay(),  ctx,
+            _released = (os.getpid(), EGL.eglGetCurrentDisplay(),
                          EGL.eglGetCurrentSurface(EGL.EGL_DRAW),
-                         EGL.eglGetCurrentSurface(EGL.EGL_READ))
+                         EGL.eglGetCurrentSurface(EGL.EGL_READ), ctx)
             EGL.eglMakeCurrent(megl.EGL_DISPLAY, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
                                EGL.EGL_NO_CONTEXT)
     except Exception:  # a fork must never fail here; the child checks anyway
