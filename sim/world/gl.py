@@ -123,11 +123,6 @@ def fork_error(reason: str) -> RenderError:
         f"multiprocessing.get_context('spawn')")
 
 
-def forked_after_render() -> bool:
-    """Whether this process inherited GL state from a parent that had rendered."""
-    return bool(_inherited)
-
-
 def _open_own_display(megl: Any) -> None:
     """After a fork from a process that had rendered: a surfaceless EGL display of this
     process's own, as ``mujoco.egl.EGL_DISPLAY`` (mujoco's GLContext uses it)."""
