@@ -1,0 +1,335 @@
+"""Bad values on every command: ranges, sizes, numbers that are not numbers, damaged images and
+command lines argparse refuses.
+
+Each row runs ``stereonav`` in a fresh folder and asserts the contract of
+:mod:`tests.cli_contract`: exit 2, ONE stderr line naming the culprit (no usage block, no
+libjpeg or OpenCV chatter), no traceback, nothing created or changed. The rules they hold:
+
+- a matcher range wider than the image (``num_disparities + min_disparity`` and the block
+  leave no column to match: :meth:`stereo.matcher_config.MatcherConfig.check_image_size`) is an
+  error naming the size and the range, for every caller: disparity, measure, episode (a small
+  ``rig.resolution``), pi live, and run/tune (naming the suite) — before any output;
+- every numeric argument has a range (``stereo.cli.common``'s argparse types): counts >= 1,
+  seeds >= 0, finite numbers (no nan/inf), positive times and lengths, bounded resolutions;
+- a scenario's start and goal lie inside ``world.bounds``;
+- a corrupt or truncated JPEG is an error naming the file, not "chessboard not found";
+- negative pairs are values (``--points -5,10 20,20``, ``--points=-5,10 20,20``);
+- output files must have the ending their option writes (plan --png, episode --video/--record).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from scenarios import DIR as SCENARIOS
+from tests.cli_contract import Case, check_bad_input
+
+SMALL = (32, 24)  # px: the 16-disparity matcher below fits (it needs 20 px), the default not
+
+
+def _pair(folder: Path, size=SMALL, names=("l.png", "r.png")) -> None:
+    from stereo.testing import slanted_plane_pair
+
+    p = slanted_plane_pair(size, d0=4.0, du=0.0, dv=0.0, focal=40.0)
+    for name, img in zip(names, (p.left, p.right), strict=True):
+        cv2.imwrite(str(folder / name), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+
+
+def _calib(folder: Path, size=SMALL, name="calib.yaml") -> None:
+    from stereo.stereo_calibration import save_calibration
+    from stereo.testing import example_rig
+
+    save_calibration(example_rig(size), folder / name)
+
+
+def _inputs(folder: Path) -> None:
+    """l.png, r.png (32x24), calib.yaml (their rig), m16.yaml (a matcher that fits them)."""
+    _pair(folder)
+    _calib(folder)
+    (folder / "m16.yaml").write_text("backend: sgbm\nnum_disparities: 16\nblock_size: 5\n")
+
+
+def _sized_pair(size):
+    def setup(folder: Path) -> None:
+        _pair(folder, size)
+        _calib(folder, size)
+    return setup
+
+
+def _corrupt_jpeg(size=(320, 240)) -> bytes:
+    """A JPEG libjpeg decodes with 'Corrupt JPEG data: premature end of data segment'."""
+    rng = np.random.default_rng(0)
+    img = cv2.GaussianBlur(rng.integers(0, 256, (size[1], size[0], 3), dtype=np.uint8), (5, 5), 2)
+    data = bytearray(cv2.imencode(".jpg", img)[1].tobytes())
+    data[len(data) // 2:len(data) // 2 + 50] = b"\xff" * 50
+    return bytes(data)
+
+
+def _calibration_folder(folder: Path) -> None:
+    for side in ("left", "right"):
+        (folder / "cal" / side).mkdir(parents=True)
+        (folder / "cal" / side / "view_00.jpg").write_bytes(_corrupt_jpeg())
+
+
+def _corrupt_left(folder: Path) -> None:
+    _inputs(folder)
+    (folder / "bad.jpg").write_bytes(_corrupt_jpeg())
+
+
+def _zeros_pair(size, config: str):
+    def setup(folder: Path) -> None:
+        w, h = size
+        for name in ("l.png", "r.png"):
+            cv2.imwrite(str(folder / name), np.zeros((h, w, 3), np.uint8))
+        (folder / "m.yaml").write_text(config)
+    return setup
+
+
+def _map(folder: Path) -> None:
+    from planning.grid import GridSpec, OccupancyMap
+    from planning.map_io import save_map
+
+    occ = np.zeros((20, 30), bool)  # x 0..1.5 m, y 0..1 m
+    save_map(folder / "map.yaml", OccupancyMap(GridSpec(0.05, (0.0, 0.0), occ.shape), occ,
+                                               np.zeros_like(occ)))
+
+
+def _scenario(text: str, base: str = "box_1m.yaml", name: str = "s.yaml"):
+    """A scenario extending a packaged one (by its absolute path) with ``text``."""
+    def setup(folder: Path) -> None:
+        (folder / name).write_text(f"extends: {SCENARIOS / base}\n{text}")
+    return setup
+
+
+def _suite(scenario_text: str, checks: str = "[{kind: stereo, frames: 1}]"):
+    def setup(folder: Path) -> None:
+        _scenario(scenario_text)(folder)
+        (folder / "suite.yaml").write_text(f"name: t\nchecks: {checks}\n"
+                                           "scenarios: [{scenario: s.yaml}]\n")
+    return setup
+
+
+def _matcher(text: str, name: str = "m.yaml"):
+    def setup(folder: Path) -> None:
+        (folder / name).write_text(text)
+    return setup
+
+
+def _live(size=(640, 480)):
+    def setup(folder: Path) -> None:
+        _calib(folder, size)
+    return setup
+
+
+def _both(*setups):
+    def setup(folder: Path) -> None:
+        for s in setups:
+            s(folder)
+    return setup
+
+
+RANGE = r"num_disparities 128 \+ min_disparity 0 with block_size 5 leaves no column to match"
+PAIR = ("l.png", "r.png")
+MEASURE = ("measure", *PAIR, "--calib", "calib.yaml", "--config", "m16.yaml", "--rectified")
+SMALL_RIG = "rig: {resolution: [96, 72]}\n"
+
+CASES = [
+    # -- calibrate ------------------------------------------------------------------------------
+    Case("calibrate-missing-pattern", ("calibrate", "cal", "--square", "0.025", "--out", "c.yaml"),
+         r"^stereonav calibrate: error: the following arguments are required: --pattern "
+         r"\(see stereonav calibrate --help\)$"),
+    Case("calibrate-corrupt-jpeg",
+         ("calibrate", "cal", "--pattern", "9x6", "--square", "0.025", "--out", "c.yaml"),
+         r"^stereonav calibrate: error: cal/(left|right)/view_00.jpg: corrupt or truncated JPEG "
+         r"\(Corrupt JPEG data", _calibration_folder),
+    Case("calibrate-unknown-option",
+         ("calibrate", "cal", "--pattern", "9x6", "--square", "0.025", "--out", "c.yaml", "-x"),
+         r"^stereonav calibrate: error: unrecognized arguments: -x \(see stereonav calibrate "
+         r"--help\)$", _calibration_folder),
+    # -- disparity: the matcher's range against the image ----------------------------------------
+    Case("disparity-1x1-pair", ("disparity", *PAIR, "--rectified", "--out", "d.pfm"),
+         RANGE + r" in a 1x1 px image \(needs a width of at least 132 px\)",
+         _zeros_pair((1, 1), "{}\n")),
+    Case("disparity-96x72-default-range", ("disparity", *PAIR, "--calib", "calib.yaml",
+                                           "--out", "d.pfm"),
+         RANGE + r" in a 96x72 px image", _sized_pair((96, 72))),
+    Case("disparity-1024-disparities-640x480",
+         ("disparity", *PAIR, "--rectified", "--config", "m.yaml", "--out", "d.pfm"),
+         r"num_disparities 1024 \+ min_disparity 0 .* 640x480 px image \(needs a width of at "
+         r"least 1028 px\)", _zeros_pair((640, 480), "num_disparities: 1024\n")),
+    Case("disparity-bm-would-find-nothing",
+         ("disparity", *PAIR, "--rectified", "--backend", "bm", "--out", "d.png"),
+         RANGE + r" in a 96x72 px image", _sized_pair((96, 72))),
+    Case("disparity-focal-inf", ("disparity", *PAIR, "--rectified", "--config", "m16.yaml",
+                                 "--focal", "inf", "--baseline", "0.1", "--out", "d.pfm"),
+         r"^stereonav disparity: error: argument --focal: expected a finite number, got 'inf' "
+         r"\(see stereonav disparity --help\)$", _inputs),
+    Case("disparity-baseline-negative", ("disparity", *PAIR, "--rectified", "--config",
+                                         "m16.yaml", "--focal", "40", "--baseline", "-0.1",
+                                         "--out", "d.pfm"),
+         r"argument --baseline: expected a number > 0, got '-0.1'", _inputs),
+    Case("disparity-principal-point-nan", ("disparity", *PAIR, "--rectified", "--config",
+                                           "m16.yaml", "--focal", "40", "--baseline", "0.1",
+                                           "--principal-point", "nan,3", "--out", "d.pfm"),
+         r"argument --principal-point: expected X,Y \(two finite numbers\), got 'nan,3'",
+         _inputs),
+    Case("disparity-z-range-negative", ("disparity", *PAIR, "--calib", "calib.yaml", "--config",
+                                        "m16.yaml", "--z-range=-1,4", "--out", "d.pfm"),
+         r"--z-range: expected 0 <= NEAR < FAR \(m\), got -1,4", _inputs),
+    Case("disparity-corrupt-jpeg", ("disparity", "bad.jpg", "r.png", "--rectified", "--config",
+                                    "m16.yaml", "--out", "d.pfm"),
+         r"^stereonav disparity: error: bad.jpg: corrupt or truncated JPEG \(Corrupt JPEG data: "
+         r"premature end of data segment\)$", _corrupt_left),
+    # -- measure ----------------------------------------------------------------------------------
+    Case("measure-default-range", ("measure", *PAIR, "--calib", "calib.yaml", "--points",
+                                   "10,10", "20,12"), RANGE + r" in a 32x24 px image", _inputs),
+    Case("measure-points-nan", (*MEASURE, "--points", "nan,nan", "20,12"),
+         r"argument --points: expected X,Y \(two finite numbers\), got 'nan,nan'", _inputs),
+    Case("measure-points-inf", (*MEASURE, "--points", "10,10", "inf,12"),
+         r"argument --points: expected X,Y \(two finite numbers\), got 'inf,12'", _inputs),
+    Case("measure-negative-point-after-equals", (*MEASURE, "--points=-5,10", "20,12"),
+         r"^stereonav measure: error: pixel \(-5, 10\) is outside the 32x24 px image$", _inputs),
+    Case("measure-negative-point", (*MEASURE, "--points", "-5,10", "20,12"),
+         r"^stereonav measure: error: pixel \(-5, 10\) is outside the 32x24 px image$", _inputs),
+    Case("measure-disparity-error-inf", (*MEASURE, "--points", "22,10", "24,12",
+                                         "--disparity-error", "inf"),
+         r"argument --disparity-error: expected a finite number, got 'inf'", _inputs),
+    Case("measure-one-point", (*MEASURE, "--points", "22,10"),
+         r"^stereonav measure: error: argument --points: expected 2 arguments \(see stereonav "
+         r"measure --help\)$", _inputs),
+    # -- plan -------------------------------------------------------------------------------------
+    Case("plan-negative-start", ("plan", "map.yaml", "--start", "-1,0.5", "--goal", "1,0.5"),
+         r"^stereonav plan: error: --start -1,0.5 is outside the map map.yaml \(x 0..1.5, "
+         r"y 0..1 m\)$", _map),
+    Case("plan-radius-nan", ("plan", "map.yaml", "--start", "0.2,0.5", "--goal", "1,0.5",
+                             "--radius", "nan"),
+         r"argument --radius: expected a finite number, got 'nan'", _map),
+    Case("plan-time-budget-inf", ("plan", "map.yaml", "--start", "0.2,0.5", "--goal", "1,0.5",
+                                  "--time-budget", "inf"),
+         r"argument --time-budget: expected a finite number, got 'inf'", _map),
+    Case("plan-goal-nan", ("plan", "map.yaml", "--start", "0.2,0.5", "--goal", "nan,0.5"),
+         r"argument --goal: expected X,Y \(two finite numbers\), got 'nan,0.5'", _map),
+    Case("plan-png-not-png", ("plan", "map.yaml", "--start", "0.2,0.5", "--goal", "1,0.5",
+                              "--png", "paths.jpg"),
+         r"--png paths.jpg: expected a file ending in .png", _map),
+    # -- render and scenarios ---------------------------------------------------------------------
+    Case("render-map-resolution-tiny", ("render", "box-1m-v0", "--out", "o",
+                                        "--map-resolution", "0.00001"),
+         r"^stereonav render: error: argument --map-resolution: expected a number from 0.001 to "
+         r"10 m, got '0.00001' \(see stereonav render --help\)$"),
+    Case("render-map-too-many-cells", ("render", "s.yaml", "--out", "o", "--map-resolution",
+                                       "0.002"),
+         r"--map-resolution 0.002: the map of world.bounds \[-30, 30, -30, 30\] of s.yaml would "
+         r"have 9.\d+e\+08 cells", _scenario("world: {bounds: [-30, 30, -30, 30]}\n")),
+    Case("render-dt-inf", ("render", "box-1m-v0", "--out", "o", "--dt", "inf"),
+         r"argument --dt: expected a finite number, got 'inf'"),
+    Case("render-seed-negative", ("render", "box-1m-v0", "--out", "o", "--seed", "-1"),
+         r"argument --seed: expected a whole number >= 0, got '-1'"),
+    Case("render-drive-nan", ("render", "box-1m-v0", "--out", "o", "--drive", "nan,0"),
+         r"argument --drive: expected X,Y \(two finite numbers\), got 'nan,0'"),
+    Case("render-start-outside-the-room", ("render", "s.yaml", "--out", "o"),
+         r"s.yaml.*: start: Value error, \(7, 0\) is outside world.bounds \[-1, 6, -2.5, 2.5\]",
+         _scenario("start: {x: 7.0, y: 0.0}\n")),
+    Case("scenarios-tag-without-value", ("scenarios", "--tag"),
+         r"^stereonav scenarios: error: argument --tag: expected one argument \(see stereonav "
+         r"scenarios --help\)$"),
+    # -- calib-session ----------------------------------------------------------------------------
+    Case("calib-session-seed-negative", ("calib-session", "calib-session-v0", "--out", "o",
+                                         "--seed", "-3"),
+         r"argument --seed: expected a whole number >= 0, got '-3'"),
+    Case("calib-session-start-outside-the-room", ("calib-session", "s.yaml", "--out", "o"),
+         r"start: Value error, \(0, 9\) is outside world.bounds",
+         _scenario("start: {x: 0.0, y: 9.0}\n", base="calib_session.yaml")),
+    # -- episode ----------------------------------------------------------------------------------
+    Case("episode-max-steps-negative", ("episode", "box-1m-v0", "--max-steps", "-5"),
+         r"^stereonav episode: error: argument --max-steps: expected a whole number >= 1, got "
+         r"'-5' \(see stereonav episode --help\)$"),
+    Case("episode-seed-negative", ("episode", "box-1m-v0", "--seed", "-2"),
+         r"argument --seed: expected a whole number >= 0, got '-2'"),
+    Case("episode-small-rig-resolution", ("episode", "s.yaml", "--max-steps", "2"),
+         r"^stereonav episode: error: s.yaml: agent.matcher at rig.resolution 96x72: "
+         r"num_disparities 128 .* in a 96x72 px image", _scenario(SMALL_RIG)),
+    Case("episode-matcher-wider-than-the-rig", ("episode", "box-1m-v0", "--matcher", "m.yaml"),
+         r"box-1m-v0: --matcher m.yaml at rig.resolution 640x480: num_disparities 1024",
+         _matcher("num_disparities: 1024\n")),
+    Case("episode-goal-outside-the-room", ("episode", "s.yaml", "--agent", "oracle"),
+         r"s.yaml.*: goal: Value error, \(300, 0\) is outside world.bounds",
+         _scenario("goal: {x: 300.0, y: 0.0}\n")),
+    Case("episode-video-not-mp4", ("episode", "box-1m-v0", "--video", "run.avi"),
+         r"--video run.avi: expected a file ending in .mp4"),
+    Case("episode-record-not-rrd", ("episode", "box-1m-v0", "--record", "run.txt"),
+         r"--record run.txt: expected a file ending in .rrd"),
+    # -- run and tune -----------------------------------------------------------------------------
+    Case("run-small-rig-resolution", ("run", "suite.yaml"),
+         r"^stereonav run: error: suite.yaml: scenario s.yaml: check stereo at rig.resolution "
+         r"96x72: num_disparities 128", _suite(SMALL_RIG)),
+    Case("run-bad-scenario-names-the-suite", ("run", "suite.yaml"),
+         r"^stereonav run: error: suite.yaml: scenario s.yaml: .*s.yaml.*: rig.baselin: unknown "
+         r"field", _suite("rig: {baselin: 0.06}\n")),
+    Case("run-start-outside-the-room-names-the-suite", ("run", "suite.yaml"),
+         r"suite.yaml: scenario s.yaml: .*start: Value error, \(-3, 0\) is outside",
+         _suite("start: {x: -3.0, y: 0.0}\n", checks="[{kind: planning}]")),
+    Case("run-max-frames-zero", ("run", "smoke", "--max-frames", "0"),
+         r"^stereonav run: error: argument --max-frames: expected a whole number >= 1, got '0' "
+         r"\(see stereonav run --help\)$"),
+    Case("tune-small-rig-resolution", ("tune", "suite.yaml", "--out", "t.yaml"),
+         r"suite.yaml: scenario s.yaml: check stereo at rig.resolution 96x72", _suite(SMALL_RIG)),
+    Case("tune-seed-negative", ("tune", "smoke", "--out", "t.yaml", "--seed", "-1"),
+         r"argument --seed: expected a whole number >= 0, got '-1'"),
+    Case("tune-trials-zero", ("tune", "smoke", "--out", "t.yaml", "--trials", "0"),
+         r"^stereonav tune: error: argument --trials: expected a whole number >= 1, got '0'"),
+    # -- pi ---------------------------------------------------------------------------------------
+    Case("pi-without-subcommand", ("pi",),
+         r"^stereonav pi: error: the following arguments are required: PI_COMMAND \(see "
+         r"stereonav pi --help\)$"),
+    Case("pi-stream-seconds-inf", ("pi", "stream", "--fake", "--out", "rec", "--seconds", "inf"),
+         r"^stereonav pi stream: error: argument --seconds: expected a finite number, got 'inf' "
+         r"\(see stereonav pi stream --help\)$"),
+    Case("pi-calib-count-zero", ("pi", "calib", "--fake", "--out", "stills", "--count", "0"),
+         r"^stereonav pi calib: error: argument --count: expected a whole number >= 1, got '0'"),
+    Case("pi-pair-tolerance-negative", ("pi", "pair", "a", "b", "--out", "p", "--tolerance",
+                                        "-0.01"),
+         r"^stereonav pi pair: error: argument --tolerance: expected a number > 0, got '-0.01'"),
+    Case("pi-live-matcher-wider-than-the-calibration",
+         ("pi", "live", "--fake", "--calib", "calib.yaml", "--frames", "1"),
+         r"^stereonav pi: error: the default matcher on the images of --calib calib.yaml: "
+         r"num_disparities 128 .* in a 96x72 px image", _live((96, 72))),
+    Case("pi-live-goal-outside-the-map", ("pi", "live", "--fake", "--calib", "calib.yaml",
+                                          "--goal", "300,0", "--frames", "1"),
+         r"^stereonav pi: error: --goal 300,0 is outside the live map \(x -1.025..8.025, y "
+         r"-4.025..4.025 m", _live()),
+    Case("pi-live-negative-goal", ("pi", "live", "--fake", "--calib", "calib.yaml", "--goal",
+                                   "-2,0", "--frames", "1"),
+         r"--goal -2,0 is outside the live map", _live()),
+    Case("pi-live-frames-zero", ("pi", "live", "--fake", "--calib", "calib.yaml", "--frames",
+                                 "0"),
+         r"^stereonav pi live: error: argument --frames: expected a whole number >= 1, got '0'",
+         _live()),
+    Case("pi-live-matcher-in-config-too-wide", ("pi", "live", "--fake", "--calib", "calib.yaml",
+                                                "--matcher", "m.yaml", "--frames", "1"),
+         r"--matcher m.yaml on the images of --calib calib.yaml: num_disparities 1024",
+         _both(_live(), _matcher("num_disparities: 1024\n"))),
+    # -- the dispatcher ---------------------------------------------------------------------------
+    Case("unknown-command", ("frobnicate",),
+         r"^stereonav: error: argument COMMAND: invalid choice: 'frobnicate' .*\(see stereonav "
+         r"--help\)$"),
+]
+
+
+@pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
+def test_bad_value_is_one_line_exit_2_and_writes_nothing(case: Case, tmp_path: Path) -> None:
+    check_bad_input(case, tmp_path)
+
+
+def test_the_table_covers_every_command() -> None:
+    from stereo.console import COMMANDS
+
+    covered = {c.argv[0] for c in CASES} | {f"pi {c.argv[1]}" for c in CASES
+                                            if c.argv[0] == "pi" and len(c.argv) > 1}
+    assert {c.name for c in COMMANDS} <= covered
+    assert {"pi stream", "pi calib", "pi pair", "pi live"} <= covered
+    assert len(CASES) >= 35 and len({c.id for c in CASES}) == len(CASES)
