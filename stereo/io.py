@@ -100,6 +100,8 @@ def decode_image(data: bytes, path: PathLike, flags: int = cv2.IMREAD_COLOR) -> 
     truncated (it would return the image with grey blocks and print to stderr), raise
     :class:`InputFileError` naming ``path``. The decoders' own stderr lines are kept off stderr.
     """
+    if not data:  # cv2.imdecode asserts on an empty buffer
+        raise InputFileError(f"{path}: empty file, not an image")
     with _decoder_messages() as messages:
         img = cv2.imdecode(np.frombuffer(data, np.uint8), flags)
     if img is None or img.size == 0:
@@ -280,7 +282,7 @@ def write_kitti_disparity(path: PathLike, disparity: np.ndarray,
 def read_kitti_disparity(path: PathLike) -> np.ndarray:
     """Read a KITTI disparity PNG as (H, W) float32 px, NaN where the file holds 0."""
     data = _read_bytes(path)
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED) if data else None
     if img is None or img.dtype != np.uint16 or img.ndim != 2:
         raise InputFileError(f"{path}: not a 16-bit single-channel PNG (KITTI disparity)")
     disparity = img.astype(np.float32) / np.float32(256.0)
