@@ -157,6 +157,46 @@ def test_read_errors_name_the_file(tmp_path):
         read_image(tmp_path)
 
 
+def _jpeg(size=(160, 120)) -> bytes:
+    rng = np.random.default_rng(0)
+    img = cv2.GaussianBlur(rng.integers(0, 256, (size[1], size[0], 3), dtype=np.uint8), (5, 5), 2)
+    return cv2.imencode(".jpg", img)[1].tobytes()
+
+
+@pytest.mark.parametrize(("damage", "message"), [
+    (lambda d: d[:len(d) // 2] + b"\xff" * 50 + d[len(d) // 2 + 50:],
+     r"bad.jpg: corrupt or truncated JPEG \(Corrupt JPEG data: premature end of data segment\)"),
+    (lambda d: d[:-300], r"bad.jpg: not an image file OpenCV can decode"),  # cut short
+])
+def test_a_damaged_jpeg_is_an_error_and_libjpeg_says_nothing(tmp_path, capfd, damage, message):
+    # libjpeg would decode the first with grey blocks and print "Corrupt JPEG data" to stderr
+    path = tmp_path / "bad.jpg"
+    path.write_bytes(damage(_jpeg()))
+    with pytest.raises(InputFileError, match=message):
+        read_image(path)
+    from stereo.calibration_images import read_gray
+
+    with pytest.raises(InputFileError, match=message):
+        read_gray(path)
+    assert capfd.readouterr().err == ""
+
+
+def test_harmless_jpeg_warnings_and_other_output_pass(tmp_path, capfd):
+    data = _jpeg()
+    path = tmp_path / "junk.jpg"  # libjpeg: "2 extraneous bytes before marker 0xdb", no loss
+    i = data.index(b"\xff\xdb")
+    path.write_bytes(data[:i] + b"\x00\x00" + data[i:])
+    assert read_image(path).shape == (120, 160, 3)
+    assert capfd.readouterr().err == ""
+    from stereo.io import _decoder_messages
+
+    with _decoder_messages() as lines:  # what is not a decoder's goes on to stderr
+        import os
+
+        os.write(2, b"another thread's line\n")
+    assert lines == [] and capfd.readouterr().err == "another thread's line\n"
+
+
 def test_colorized_disparity_marks_invalid_black():
     d = np.array([[np.nan, 0.0, 32.0, 64.0]], np.float32)
     rgb = colorize_disparity(d, 64)
