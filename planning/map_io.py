@@ -84,7 +84,13 @@ def load_map(yaml_path: str | os.PathLike[str]) -> OccupancyMap:
     yaml_path = Path(yaml_path)
     meta = load_config(MapMetadata, yaml_path)
     png_path = yaml_path.parent / meta.image
-    if not png_path.is_file():
+    try:
+        found = png_path.is_file()
+    except (OSError, ValueError) as exc:  # a name too long, a NUL in it
+        shown = meta.image if len(meta.image) <= 60 else meta.image[:57] + "..."
+        raise InputFileError(f"{yaml_path}: image: {shown!r} is not a usable file name "
+                             f"({getattr(exc, 'strerror', None) or exc})") from None
+    if not found:
         raise InputFileError(f"{yaml_path}: image: {png_path} not found")
     img = read_gray_image(png_path)  # undecodable or damaged: InputFileError naming it
     p = img[::-1].astype(np.float64) / 255.0

@@ -49,6 +49,9 @@ def _read_bytes(path: PathLike) -> bytes:
         raise InputFileError(f"{p}: file not found") from None
     except (IsADirectoryError, PermissionError) as exc:
         raise InputFileError(f"{p}: cannot read ({exc.__class__.__name__})") from None
+    except (OSError, ValueError) as exc:  # a name too long, a link loop, a NUL in the name
+        raise InputFileError(f"{p}: cannot read ({getattr(exc, 'strerror', None) or exc})"
+                             ) from None
 
 
 # --- images ----------------------------------------------------------------------------------
