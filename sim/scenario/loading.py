@@ -95,12 +95,15 @@ def extends_target(path: Path, name: str, tree: Path) -> Path:
         kind = "an absolute path" if Path(name).is_absolute() else "a path"
         raise ConfigError(f"{where} is {kind} outside the scenario's folder {tree} and the "
                           "packaged scenarios")
-    if candidate.is_file():
-        return candidate
-    packaged = (SCENARIOS_DIR / name).resolve()
-    if not Path(name).is_absolute() and _inside(packaged, (SCENARIOS_DIR,)) \
-            and packaged.is_file():
-        return packaged
+    try:
+        if candidate.is_file():
+            return candidate
+        packaged = (SCENARIOS_DIR / name).resolve()
+        if not Path(name).is_absolute() and _inside(packaged, (SCENARIOS_DIR,)) \
+                and packaged.is_file():
+            return packaged
+    except OSError as exc:  # a name too long
+        raise ConfigError(f"{where}: not a usable file name ({exc.strerror or exc})") from None
     raise ConfigError(f"{path}: extends: file not found: {path.parent / name} (nor among the "
                       f"packaged scenarios)")
 

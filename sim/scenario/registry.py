@@ -59,7 +59,11 @@ def resolve(path_or_id: str | os.PathLike[str]) -> Path:
     if text in _REGISTRY:
         return _REGISTRY[text].path
     path = Path(text)
-    if path.is_file() or path.suffix in (".yaml", ".yml") or os.sep in text:
+    try:
+        is_file = path.is_file()
+    except (OSError, ValueError):  # a name too long, a NUL: reading it says so
+        is_file = True
+    if is_file or path.suffix in (".yaml", ".yml") or os.sep in text:
         return path
     close = difflib.get_close_matches(text, list(_REGISTRY), n=3)
     hint = f"; did you mean {', '.join(close)}?" if close else ""
