@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
+import errno
 import os
 import shutil
 import signal
@@ -79,10 +80,17 @@ class Interrupted(KeyboardInterrupt):
 _critical = 0                 # depth of _uninterruptible blocks (main thread)
 _pending: int | None = None   # a signal that arrived inside one
 _terminating = False          # SIGTERM or SIGHUP already raised: the process is unwinding
+_owner_pid: int | None = None  # the process that installed the handlers
 
 
 def _on_signal(signum: int, frame: object) -> None:
     global _pending
+    if os.getpid() != _owner_pid:  # a forked child (a pool's worker): what it would do anyway
+        if signum == signal.SIGINT:
+            signal.default_int_handler(signum, frame)
+        signal.signal(signum, signal.SIG_DFL)
+        os.kill(os.getpid(), signum)
+        return
     if signum != signal.SIGINT and _terminating:
         return  # a second SIGTERM must not interrupt the clean-up of the first
     if _critical:
@@ -123,10 +131,11 @@ def interrupt_on_signals(signums: tuple[int, ...] = (
     gets — staged outputs discarded, workers stopped — happens for SIGTERM and SIGHUP too.
     A signal that is ignored (``nohup``) or has another handler is left alone; the previous
     handlers are restored at the end. Does nothing outside the main thread."""
-    global _pending, _terminating
+    global _pending, _terminating, _owner_pid
     if threading.current_thread() is not threading.main_thread():
         yield
         return
+    _owner_pid = os.getpid()
     previous = {}
     for s in signums:
         if signal.getsignal(s) in (signal.SIG_DFL, signal.default_int_handler):
@@ -147,6 +156,8 @@ def _mkdirs(folder: Path) -> list[Path]:
     while not p.exists() and p != p.parent:
         missing.append(p)
         p = p.parent
+    if not p.is_dir():  # mkdir would say "File exists"
+        raise NotADirectoryError(errno.ENOTDIR, os.strerror(errno.ENOTDIR), str(p))
     folder.mkdir(parents=True, exist_ok=True)
     return missing[::-1]
 
@@ -173,7 +184,13 @@ def staged_path(path: str | os.PathLike[str], suffix: str = ".tmp") -> Path:
                 return outputs._stage_file(target, suffix)
             return _new_temp_file(target, suffix)[0]
         except OSError as exc:
-            raise cannot_write(target, exc) from exc
+            raise cannot_write(_final(target), exc) from exc
+
+
+def _final(path: str | os.PathLike[str]) -> Path:
+    """Where ``path`` will be once the open OutputSet is published (errors name that)."""
+    outputs = _CURRENT.get()
+    return Path(path) if outputs is None else outputs.final_path(path)
 
 
 def publish(tmp: str | os.PathLike[str], path: str | os.PathLike[str]) -> None:
@@ -186,13 +203,17 @@ def publish(tmp: str | os.PathLike[str], path: str | os.PathLike[str]) -> None:
         try:
             os.replace(tmp, path)
         except OSError as exc:
-            raise cannot_write(path, exc) from exc
+            raise cannot_write(_final(path), exc) from exc
 
 
 def discard(tmp: str | os.PathLike[str]) -> None:
-    """Remove the temporary file if it is still there."""
-    with _uninterruptible(), contextlib.suppress(FileNotFoundError):
-        os.unlink(tmp)
+    """Remove the temporary file if it is still there (and from an open :class:`OutputSet`)."""
+    outputs = _CURRENT.get()
+    with _uninterruptible():
+        if outputs is not None:
+            outputs._forget(Path(tmp))
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
 
 
 @contextlib.contextmanager
@@ -215,7 +236,7 @@ def atomic_write(path: str | os.PathLike[str], mode: str = "wb") -> Iterator[IO]
         discard(tmp)
         if exc.filename not in (None, str(tmp)):
             raise  # not this file's write: someone else's error, raised in the block
-        raise cannot_write(path, exc) from exc
+        raise cannot_write(_final(path), exc) from exc
     except BaseException:
         discard(tmp)
         raise
@@ -308,6 +329,15 @@ class OutputSet:
         return any(is_dir and p.is_relative_to(os.path.abspath(tmp))
                    for tmp, is_dir in self._staged.values())
 
+    def final_path(self, path: str | os.PathLike[str]) -> Path:
+        """``path``, or where it will be once published if it lies in a staged folder."""
+        p = Path(os.path.abspath(path))
+        for target, (tmp, is_dir) in self._staged.items():
+            if is_dir and p.is_relative_to(os.path.abspath(tmp)):
+                final = target / p.relative_to(os.path.abspath(tmp))
+                return final.relative_to(Path.cwd()) if final.is_relative_to(Path.cwd()) else final
+        return Path(path)
+
     def _stage_file(self, target: Path, suffix: str) -> Path:
         tmp, created = _new_temp_file(target, suffix)
         self._created += created
@@ -320,6 +350,11 @@ class OutputSet:
         self._staged[key] = entry
         if old is not None:
             self._remove(*old)
+
+    def _forget(self, tmp: Path) -> None:
+        for target, (staged, _) in list(self._staged.items()):
+            if staged == tmp:
+                del self._staged[target]
 
     def _defers(self, tmp: Path, target: Path) -> bool:
         entry = self._staged.get(Path(os.path.abspath(target)))

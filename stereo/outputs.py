@@ -73,7 +73,7 @@ def _problem(out: Output) -> str | None:
             if not path.is_dir():
                 return "exists and is a file, not a folder"
             if not out.reuse and any(path.iterdir()):
-                return "exists and is not empty (choose a new folder, or empty it)"
+                return "exists and is not an empty folder (choose a new one, or empty it)"
             if not _writable(path):
                 return "cannot write in this folder (permission denied)"
             return None
