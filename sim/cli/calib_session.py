@@ -20,7 +20,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "recovered vs true; exit status 1 when a tolerance fails.")
     p.add_argument("scenario", metavar="SCENARIO", help="scenario file or registry id, e.g. "
                    "calib-session-v0")
-    p.add_argument("--out", required=True, metavar="DIR", help="folder to write the session to")
+    p.add_argument("--out", required=True, metavar="DIR",
+                   help="folder to write the session to (new or empty)")
     p.add_argument("--check", action="store_true",
                    help="calibrate the rendered session and compare with the truth")
     p.add_argument("--seed", type=nonnegative_int, metavar="S",
@@ -38,9 +39,12 @@ def run_calib_session(args: argparse.Namespace) -> int:
     from sim.scenario.loading import load_scenario
     from sim.world.calib_session import render_session, run_calibration_check
     from sim.world.rig import SimStereoRig
+    from stereo.atomic import OutputSet
     from stereo.config import parse_config
     from stereo.errors import ConfigError
+    from stereo.outputs import check_outputs, folder_output
 
+    check_outputs([folder_output("--out", args.out)])
     spec = load_scenario(args.scenario)
     session = spec.calibration_session
     if session is None:
@@ -50,14 +54,19 @@ def run_calib_session(args: argparse.Namespace) -> int:
         session = parse_config(type(session), {**session.model_dump(), "views": args.views},
                                source="--views")
         spec = spec.model_copy(update={"calibration_session": session})
-    with SimStereoRig(spec, seed=args.seed, truth=False) as rig:
-        names = render_session(rig, args.out, progress=partial(progress, desc="rendering"))
+    # The session (and --check's recovered calibration) goes to a temporary folder beside
+    # --out, renamed onto it once complete: never a mixture with an older session.
+    with OutputSet() as outputs:
+        staged = outputs.folder(args.out)
+        with SimStereoRig(spec, seed=args.seed, truth=False) as rig:
+            names = render_session(rig, staged, progress=partial(progress, desc="rendering"))
+        outcome = run_calibration_check(staged, session,
+                                        progress=partial(progress, desc="chessboards")
+                                        ) if args.check else None
     print(f"{len(names)} chessboard pairs ({session.board_cols}x{session.board_rows} inner "
           f"corners, {session.square * 1000:g} mm squares) written to {args.out}")
-    if not args.check:
+    if outcome is None:
         return 0
-    outcome = run_calibration_check(args.out, session,
-                                    progress=partial(progress, desc="chessboards"))
     report = outcome.result.report
     print(f"calibration used {len(report.used)} of {len(report.views)} detected pairs; "
           f"RMS {report.rms_stereo_px:.3f} px")

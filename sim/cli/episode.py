@@ -55,13 +55,18 @@ def run(args: argparse.Namespace) -> int:
 
     from sim.episodes.runner import EpisodeRecording, run_episode
     from sim.scenario.loading import load_scenario
-    from stereo.atomic import write_text_atomic
+    from stereo.atomic import OutputSet, write_text_atomic
     from stereo.config import load_config
     from stereo.errors import ConfigError, ImageSizeError
     from stereo.matcher_config import MatcherConfig
+    from stereo.outputs import check_outputs, file_output
 
     if args.episodes < 1:
         raise ConfigError(f"--episodes must be at least 1, got {args.episodes}")
+    check_outputs([file_output("--record", args.record, (".rrd",)),
+                   file_output("--video", args.video, (".mp4",)),
+                   file_output("--json", args.json, (".json",))],
+                  inputs=(args.scenario, args.calibration, args.matcher))
     spec = load_scenario(args.scenario)
     first = spec.seed if args.seed is None else args.seed
     matcher = load_config(MatcherConfig, args.matcher) if args.matcher else None
@@ -74,14 +79,20 @@ def run(args: argparse.Namespace) -> int:
             raise ImageSizeError(f"{args.scenario}: {which} at rig.resolution {w}x{h}: "
                                  f"{exc}") from None
     results = []
-    with EpisodeRecording(record=args.record, video=args.video, episodes=args.episodes,
-                          fps=1.0 / spec.episode.control_dt) as recording:
+    # --record, --video and --json: all of them or none
+    with OutputSet(), EpisodeRecording(record=args.record, video=args.video,
+                                       episodes=args.episodes,
+                                       fps=1.0 / spec.episode.control_dt) as recording:
         for i in progress(range(args.episodes), total=args.episodes,
                           desc=f"{spec.name} ({args.agent})"):
             results.append(run_episode(
                 spec, agent=args.agent, seed=first + i, max_steps=args.max_steps,
                 randomize=not args.no_variants, calibration=args.calibration,
                 matcher=matcher, recording=recording))
+        if args.json:
+            write_text_atomic(args.json, json.dumps(
+                [{"scenario": r.scenario, "agent": r.agent, "seed": r.seed, **r.metrics}
+                 for r in results], indent=2))
     rows = []
     for r in results:
         m = r.metrics
@@ -112,8 +123,4 @@ def run(args: argparse.Namespace) -> int:
         print(f"recording: {args.record} (open with: rerun {args.record})")
     if args.video:
         print(f"video: {args.video}")
-    if args.json:
-        write_text_atomic(args.json, json.dumps(
-            [{"scenario": r.scenario, "agent": r.agent, "seed": r.seed, **r.metrics}
-             for r in results], indent=2))
     return 0

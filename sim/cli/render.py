@@ -30,7 +30,7 @@ Render N stereo frames of SCENARIO (registry id or YAML file) with their exact t
   scenario.yaml                       the scenario as rendered (variant and seed applied)
 The robot stands still unless --drive V,OMEGA is given: then it drives that command (m/s, rad/s;
 clipped to the AGV's limits, reached under its acceleration limits), frames --dt seconds apart.
-DIR must be empty or not exist (nothing is overwritten)."""
+DIR must be empty or not exist (nothing is overwritten); it appears complete or not at all."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -86,10 +86,11 @@ def run_render(args: argparse.Namespace) -> int:
     from sim.scenario.loading import load_scenario, sample_variant
     from sim.world.rig import SimStereoRig
     from sim.world.truth_map import truth_occupancy
-    from stereo.atomic import write_text_atomic
+    from stereo.atomic import OutputSet, write_text_atomic
     from stereo.config import dump_config
-    from stereo.errors import ConfigError, InputFileError
+    from stereo.errors import ConfigError
     from stereo.io import write_image, write_pfm
+    from stereo.outputs import check_outputs, folder_output
     from stereo.stereo_calibration import save_calibration
 
     if args.frames < 1:
@@ -101,8 +102,7 @@ def run_render(args: argparse.Namespace) -> int:
                           f"{args.map_resolution}")
     width, height = _parse_size(args.size)
     out = Path(args.out)
-    if out.exists() and (not out.is_dir() or any(out.iterdir())):
-        raise InputFileError(f"{out}: exists and is not an empty folder (choose a new --out)")
+    check_outputs([folder_output("--out", out)])
     spec = load_scenario(args.scenario)
     if args.seed is not None:
         spec = sample_variant(spec, args.seed)
@@ -118,10 +118,12 @@ def run_render(args: argparse.Namespace) -> int:
 
     occupied, grid = truth_occupancy(spec, args.map_resolution)
     poses = []
-    with SimStereoRig(spec, width=width, height=height) as rig:
-        save_calibration(rig.calibration, out / "calibration.yaml")
-        save_map(out / "map.yaml", OccupancyMap(grid, occupied, np.zeros_like(occupied)))
-        write_text_atomic(out / "scenario.yaml", dump_config(spec))
+    # The frames go to a temporary folder beside --out, renamed onto it once complete.
+    with OutputSet() as outputs, SimStereoRig(spec, width=width, height=height) as rig:
+        staged = outputs.folder(out)
+        save_calibration(rig.calibration, staged / "calibration.yaml")
+        save_map(staged / "map.yaml", OccupancyMap(grid, occupied, np.zeros_like(occupied)))
+        write_text_atomic(staged / "scenario.yaml", dump_config(spec))
         if args.drive is not None:
             rig.agv.command(*args.drive)
         for i in progress(range(args.frames), total=args.frames, desc="render"):
@@ -129,15 +131,15 @@ def run_render(args: argparse.Namespace) -> int:
                 rig.step(args.dt)
             frame = rig.read()
             name = f"{i:06d}"
-            write_image(out / "left" / f"{name}.png", frame.left)
-            write_image(out / "right" / f"{name}.png", frame.right)
-            write_pfm(out / "depth" / f"{name}.pfm", frame.truth.depth)
-            write_pfm(out / "disparity" / f"{name}.pfm", frame.truth.disparity)
+            write_image(staged / "left" / f"{name}.png", frame.left)
+            write_image(staged / "right" / f"{name}.png", frame.right)
+            write_pfm(staged / "depth" / f"{name}.pfm", frame.truth.depth)
+            write_pfm(staged / "disparity" / f"{name}.pfm", frame.truth.disparity)
             x, y, yaw = (float(v) for v in frame.truth.pose)
             poses.append(json.dumps({
                 "index": frame.index, "t_left": frame.t_left, "t_right": frame.t_right,
                 "x": x, "y": y, "yaw": yaw, "T_world_cam": frame.truth.T_world_cam.tolist()}))
-    write_text_atomic(out / "poses.jsonl", "\n".join(poses) + "\n")
+        write_text_atomic(staged / "poses.jsonl", "\n".join(poses) + "\n")
     print(f"rendered {args.frames} frame(s) of {spec.name or args.scenario} "
           f"({rig.image_size[0]}x{rig.image_size[1]}) into {out}")
     return 0
