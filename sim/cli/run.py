@@ -113,7 +113,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"baseline written: {outcome.baseline_path}")
         for key in outcome.baseline_kept:
             print(f"  kept the previous entry of {key} (the job failed)")
-    elif outcome.baseline is None:
+    elif outcome.baseline is None and not args.update_baseline:
         print(f"no baseline at {outcome.baseline_path} (create it with --update-baseline)")
     else:
         from sim.harness.runner import versions
@@ -129,9 +129,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"\nFAIL: {len(problems)} problem(s)")
         for line in problems:
             print(f"  {line}")
-        return EXIT_REGRESSION
-    print("\nPASS")
-    return 0
+    elif outcome.write_error is None:
+        print("\nPASS")
+    if outcome.write_error is not None:  # the run is shown above; the files are not written
+        raise outcome.write_error
+    return EXIT_REGRESSION if problems else 0
 
 
 def cmd_tune(args: argparse.Namespace) -> int:
@@ -139,9 +141,17 @@ def cmd_tune(args: argparse.Namespace) -> int:
 
     from sim.harness import tune
     from sim.harness.suite import expand_jobs, load_suite
+    from stereo.atomic import OutputSet
     from stereo.config import load_config
     from stereo.matcher_config import MatcherConfig
+    from stereo.outputs import check_outputs, file_output
 
+    out = Path(args.out)
+    csv_path = (Path(args.trials_csv) if args.trials_csv
+                else out.with_suffix(".trials.csv") if out.suffix else None)  # else --out fails
+    check_outputs([file_output("--out", out, (".yaml", ".yml")),
+                   file_output("--trials-csv", csv_path, (".csv",))],
+                  inputs=(args.base,))
     suite, path = load_suite(args.suite)
     base = load_config(MatcherConfig, args.base) if args.base else MatcherConfig()
     if args.backend:
@@ -152,9 +162,8 @@ def cmd_tune(args: argparse.Namespace) -> int:
     result = tune.tune(frames, trials=args.trials, seed=args.seed, objective=args.objective,
                        base=base, jobs=args.jobs,
                        progress=lambda it, n: progress(it, total=n, desc="trials"))
-    out = Path(args.out)
-    csv_path = Path(args.trials_csv) if args.trials_csv else out.with_suffix(".trials.csv")
-    tune.write_outputs(result, out, csv_path)
+    with OutputSet():  # both or neither
+        tune.write_outputs(result, out, csv_path)
     headers, rows = tune.trials_table(result)
     print(format_table(headers, rows))
     print(f"\nhow much each parameter matters (share of the {result.objective} variance it "

@@ -10,6 +10,7 @@ reports); this module composes it into the one call the CLI (``stereonav run``) 
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import os
 from collections.abc import Callable, Iterable, Iterator
@@ -24,7 +25,9 @@ from sim.harness.report import write_report
 from sim.harness.runner import SuiteRun, run_suite_jobs
 from sim.harness.suite import Job, SuiteSpec, expand_jobs, load_suite
 from sim.harness.verdicts import Evaluation, evaluate
-from stereo.errors import ConfigError
+from stereo.atomic import OutputSet
+from stereo.errors import ConfigError, OutputError
+from stereo.outputs import check_outputs, file_output, folder_output
 
 T = TypeVar("T")
 Progress = Callable[[Iterable[T], int, str], Iterator[T]]
@@ -42,6 +45,9 @@ class RegressionOutcome:
     baseline_kept: list[str]   # job keys whose old baseline entries were kept (job failed)
     report_path: Path | None
     results_path: Path
+    #: The report or baseline could not be written after the run (a full disk...): nothing of
+    #: either was; the caller shows the run, then raises it.
+    write_error: OutputError | None = None
 
     @property
     def ok(self) -> bool:
@@ -83,7 +89,9 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     results_path: where results.json is kept current (default: ``<report_dir>/results.json``,
         else ``out/runs/<suite>/results.json``).
     baseline_path: default ``scenarios/baselines/<suite>.json``; ``update_baseline`` rewrites it
-        with this run's metrics (atomically, after the run).
+        with this run's metrics (after the run, together with the report: both or neither; a
+        failure to write them is the outcome's ``write_error``).
+    Every output location is checked before any job starts (an OutputError naming the option).
     max_frames: cap on frames/steps per job (trimmed runs; not for baselines of full runs).
     progress: wraps the stream of results, e.g. ``stereo.cli.common.progress``.
     On Ctrl-C the results so far are kept (results.json, and the report when asked for), then
@@ -100,6 +108,13 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
         results_path = (Path(report_dir) if report_dir else Path("out/runs") / suite.name
                         ) / "results.json"
     results_path = Path(results_path)
+    report = Path(report_dir) if report_dir is not None else None
+    check_outputs([
+        folder_output("--report", report, reuse=True),
+        file_output("--results", results_path, (".json",)),
+        *(file_output("--report", report / name) for name in ("index.html", "results.json")
+          if report is not None and report / name != results_path),
+        file_output("--baseline", base_path if update_baseline else None, (".json",))])
     run = SuiteRun(suite.name, job_list, executor,
                    meta={"suite_file": str(suite_path), "workers": jobs,
                          "max_frames": max_frames})
@@ -117,16 +132,23 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
         except KeyboardInterrupt:
             results.close()
             if report_dir is not None:
-                write_report(report_dir, suite, run, judge())
+                with contextlib.suppress(OutputError):  # the interruption is what to report
+                    write_report(report_dir, suite, run, judge())
             raise
         finally:
             results.close()
     evaluation = judge()
     kept: list[str] = []
-    written = False
-    if update_baseline:
-        kept = write_baseline(run, base_path, previous=baseline)
-        written = True
-    report_path = write_report(report_dir, suite, run, evaluation) if report_dir else None
-    return RegressionOutcome(suite, suite_path, run, evaluation, baseline, base_path, written,
-                             kept, report_path, results_path)
+    report_path = None
+    try:
+        with OutputSet():
+            if update_baseline:
+                kept = write_baseline(run, base_path, previous=baseline)
+            if report_dir:
+                report_path = write_report(report_dir, suite, run, evaluation)
+        error = None
+    except OutputError as exc:
+        kept, report_path, error = [], None, exc
+    return RegressionOutcome(suite, suite_path, run, evaluation, baseline, base_path,
+                             update_baseline and error is None, kept, report_path,
+                             results_path, error)
