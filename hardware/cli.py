@@ -138,7 +138,9 @@ def run_stream(args) -> int:
     from hardware.capture import ButtonPresses, record_stream
     from hardware.picamera import open_cameras
     from hardware.recording import ensure_new_recording
+    from stereo.outputs import check_outputs, folder_output
 
+    check_outputs([folder_output("--out", args.out, reuse=True)])  # its recordings: below
     cfg = _config(args)
     rig = _Rig(args, cfg)
     with contextlib.ExitStack() as stack:
@@ -179,7 +181,9 @@ def run_calib(args) -> int:
         stereo_grabber,
     )
     from hardware.picamera import PiStereoSource, open_cameras
+    from stereo.outputs import check_outputs, folder_output
 
+    check_outputs([folder_output("--out", args.out, reuse=True)])  # stills never overwrite
     cfg = _config(args)
     scene = None
     if args.fake:
@@ -234,10 +238,15 @@ def run_pair(args) -> int:
     import numpy as np
 
     from hardware.pairing import load_recording, pair_recordings, write_paired
+    from stereo.atomic import OutputSet
+    from stereo.outputs import check_outputs, folder_output
 
+    check_outputs([folder_output("--out", args.out)])
     left, right = load_recording(args.left), load_recording(args.right)
     result = pair_recordings(left, right, args.tolerance)
-    out = write_paired(result, left, right, args.out)
+    with OutputSet() as outputs:  # complete or not at all
+        write_paired(result, left, right, outputs.folder(args.out))
+    out = args.out
     skews = np.abs(result.skews)
     rows = [(len(left.entries), len(right.entries), len(result.pairs),
              len(result.unmatched_left), len(result.unmatched_right),

@@ -73,6 +73,9 @@ def run_plan(args: argparse.Namespace) -> int:
         import ompl  # noqa: F401
     if args.png:
         import matplotlib  # noqa: F401
+    from stereo.outputs import check_outputs, file_output
+
+    check_outputs([file_output("--png", args.png, (".png",))], inputs=(args.map,))
     occ = load_map(args.map)
     grid = occ.grid
     inflated = inflate(occ.occupied, grid, args.radius) if args.radius > 0 else occ.occupied
