@@ -16,7 +16,10 @@ A job that raises is a failed result (``run_job`` catches it); one that runs pas
 plus :data:`HARD_GRACE_S` — stuck in native code, where the worker's own alarm cannot fire — is
 killed and reported as timed out; a worker that dies fails the job it ran (when several ran, each
 is retried alone to find which). Closing an executor (or leaving its ``with`` block, also on
-Ctrl-C) stops every worker it started.
+Ctrl-C or SIGTERM) stops every worker it started: SIGTERM first, on which a running job unwinds
+(its temporary folders removed) and its worker exits, then SIGKILL after :data:`STOP_GRACE_S`
+for one stuck in native code. A local worker that gets SIGINT, SIGTERM or SIGHUP itself (sent
+to the whole process group) does the same, without a traceback.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ import importlib.util
 import logging
 import multiprocessing
 import os
+import signal
 import time
 from collections import deque
 from collections.abc import Callable, Iterator, Sequence
@@ -33,6 +37,7 @@ from concurrent.futures.process import BrokenProcessPool
 
 from sim.harness.checks import CheckResult, failed, run_job
 from sim.harness.suite import Job
+from stereo.atomic import Interrupted
 
 logger = logging.getLogger(__name__)
 
@@ -47,6 +52,8 @@ WORKER_ENV = {
 }
 #: Extra time beyond a job's own limit before its worker is killed, s.
 HARD_GRACE_S = 15.0
+#: Time a stopped worker gets to unwind its job (temporary folders...) before it is killed, s.
+STOP_GRACE_S = 2.0
 #: Packages the checks import in the workers (the ``[sim]`` extra); matplotlib too when a job
 #: draws figures for a report.
 JOB_PACKAGES = ("mujoco", "gymnasium", "ompl")
@@ -72,8 +79,38 @@ def _longest_first(jobs: Sequence[Job]) -> deque[tuple[int, Job]]:
     return deque(sorted(enumerate(jobs), key=lambda ij: -ij[1].cost))
 
 
+_busy = False      # in a worker: a job is running
+_stopping = False  # in a worker: a signal arrived; the ones after it must not cut the unwinding
+
+
+def _on_worker_signal(signum: int, frame: object) -> None:
+    """SIGINT, SIGTERM, SIGHUP in a worker (from the executor stopping it, or sent to the whole
+    process group, often both): a running job unwinds first (its temporary folders go), an idle
+    worker just exits; either way without a traceback."""
+    global _stopping
+    if _stopping:
+        return
+    _stopping = True
+    if _busy:
+        raise Interrupted(signum)
+    os._exit(128 + signum)
+
+
 def _init_worker(env: dict[str, str]) -> None:
     os.environ.update(env)
+    for signum in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(signum, _on_worker_signal)
+
+
+def _run_in_worker(task: Callable[[Job], CheckResult], job: Job) -> CheckResult:
+    global _busy
+    _busy = True
+    try:
+        return task(job)
+    except Interrupted as exc:  # unwound: now leave
+        os._exit(128 + exc.signum)
+    finally:
+        _busy = False
 
 
 def _killed(job: Job, started: float, now: float) -> CheckResult:
@@ -112,7 +149,13 @@ class LocalExecutor:
             return
         processes = list((getattr(pool, "_processes", None) or {}).values())
         pool.shutdown(wait=False, cancel_futures=True)
+        for p in processes:  # SIGTERM first: a running job cleans up after itself
+            if p.is_alive():
+                p.terminate()
+        deadline = time.monotonic() + STOP_GRACE_S
         for p in processes:
+            p.join(timeout=max(0.0, deadline - time.monotonic()))
+        for p in processes:  # stuck in native code
             if p.is_alive():
                 p.kill()
         for p in processes:
@@ -132,7 +175,8 @@ class LocalExecutor:
                     if pending[0][0] in solo and running:
                         break
                     idx, job = pending.popleft()
-                    running[pool.submit(self.task, job)] = (idx, job, time.monotonic())
+                    running[pool.submit(_run_in_worker, self.task, job)] = (
+                        idx, job, time.monotonic())
                     if idx in solo:
                         break
                 next_deadline = min(t + j.timeout_s + self.grace_s for _, j, t in running.values())
