@@ -46,7 +46,8 @@ def scalars() -> st.SearchStrategy:
         st.text(max_size=12),
         st.sampled_from(["", "nan", "inf", "-5", "1e400", "0x10", "yes", "no", "on", "null",
                          "sgbm", "bm", "box", "stereo", "left", "right", "trinary", "x" * 300,
-                         "base.yaml", "../x.yaml", "/etc/passwd", "smoke", "box-2m-v0"]),
+                         "base.yaml", "../x.yaml", "/etc/passwd", "smoke", "box-2m-v0",
+                         "a\0b", "x" * 300 + ".yaml", "\n\t", "é/ü"]),
         st.sampled_from([f"__RAW_{i}__" for i in range(len(RAW))]),
     )
 
