@@ -75,6 +75,14 @@ class Job:
 def resolve_suite_path(ref: str | os.PathLike[str]) -> Path:
     """A suite name (``smoke``) or a path to a suite file."""
     p = Path(ref)
+    try:
+        return _resolve_suite_path(ref, p)
+    except OSError as exc:  # a name too long
+        raise InputFileError(f"{p}: not a usable suite file name ({exc.strerror or exc})"
+                             ) from None
+
+
+def _resolve_suite_path(ref: str | os.PathLike[str], p: Path) -> Path:
     if p.suffix in (".yaml", ".yml") or p.exists() or os.sep in str(ref):
         if not p.is_file():
             raise InputFileError(f"{p}: suite file not found")
