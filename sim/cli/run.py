@@ -113,8 +113,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"baseline written: {outcome.baseline_path}")
         for key in outcome.baseline_kept:
             print(f"  kept the previous entry of {key} (the job failed)")
-    elif outcome.baseline is None and not args.update_baseline:
-        print(f"no baseline at {outcome.baseline_path} (create it with --update-baseline)")
+    elif outcome.baseline is None:
+        if not args.update_baseline:  # else it could not be written: raised below
+            print(f"no baseline at {outcome.baseline_path} (create it with --update-baseline)")
     else:
         from sim.harness.runner import versions
 

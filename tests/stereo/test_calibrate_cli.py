@@ -100,7 +100,8 @@ def test_bad_folders_fail_in_one_line_without_output(session, tmp_path, capsys, 
     (["--pattern", "9x6", "--square", "-0.02"], "--square: expected"),
     (["--pattern", "10x7", "--square", "0.04"],
      "10x7 inner corners found in none of the 1 pair (the pattern counts INNER"),
-    (["--pattern", "9x6", "--square", "0.04", "--preview", "x.gif"], "--preview x.gif: expected a file ending in"),
+    (["--pattern", "9x6", "--square", "0.04", "--preview", "x.gif"],
+     "--preview x.gif: expected a file ending in"),
 ])
 def test_bad_options_fail_in_one_line_without_output(one_pair, tmp_path, capsys, args, expected):
     out_yaml = tmp_path / "calib.yaml"
