@@ -26,12 +26,14 @@ ENV = {**os.environ, "MUJOCO_GL": "egl", "PYOPENGL_PLATFORM": "egl"}
 class Case:
     """One bad input. argv: the arguments after ``stereonav`` (paths relative to the folder the
     command runs in); message: a regex the one stderr line must match (search); setup: makes the
-    inputs in that folder before the run."""
+    inputs in that folder before the run; fsize: the run's RLIMIT_FSIZE in bytes, a disk that
+    fills up (a write past it fails with EFBIG, "File too large"; Python ignores SIGXFSZ)."""
 
     id: str
     argv: tuple[str, ...]
     message: str
     setup: Callable[[Path], None] | None = None
+    fsize: int | None = None
 
 
 def tree(folder: Path) -> dict[str, tuple[int, int]]:
@@ -44,11 +46,18 @@ def tree(folder: Path) -> dict[str, tuple[int, int]]:
     return out
 
 
-def run_stereonav(argv: tuple[str, ...] | list[str], cwd: Path, timeout: float = 120
-                  ) -> subprocess.CompletedProcess[str]:
-    """``stereonav ARGV`` in ``cwd`` as a separate process."""
+def run_stereonav(argv: tuple[str, ...] | list[str], cwd: Path, timeout: float = 120,
+                  fsize: int | None = None) -> subprocess.CompletedProcess[str]:
+    """``stereonav ARGV`` in ``cwd`` as a separate process (files limited to ``fsize``
+    bytes when given)."""
+    def limit() -> None:
+        import resource
+
+        resource.setrlimit(resource.RLIMIT_FSIZE, (fsize, fsize))
+
     return subprocess.run([sys.executable, "-m", "stereo.console", *argv], cwd=cwd, env=ENV,
-                          capture_output=True, text=True, timeout=timeout)
+                          capture_output=True, text=True, timeout=timeout,
+                          preexec_fn=None if fsize is None else limit)
 
 
 def check_bad_input(case: Case, folder: Path) -> str:
@@ -56,7 +65,7 @@ def check_bad_input(case: Case, folder: Path) -> str:
     if case.setup is not None:
         case.setup(folder)
     before = tree(folder)
-    proc = run_stereonav(case.argv, folder)
+    proc = run_stereonav(case.argv, folder, fsize=case.fsize)
     lines = [line for line in proc.stderr.splitlines() if line.strip()]
     assert "Traceback" not in proc.stderr, proc.stderr
     assert proc.returncode == 2, (proc.returncode, proc.stdout, proc.stderr)
