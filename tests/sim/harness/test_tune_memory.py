@@ -19,26 +19,26 @@ scenarios:
 
 @pytest.fixture
 def jobs(tmp_path):
-    (tmp_path / "box.yaml").write_text("rig: {resolution: [100, 50]}\n")
+    (tmp_path / "box.yaml").write_text("rig: {resolution: [200, 100]}\n")
     (tmp_path / "s.yaml").write_text(SUITE)
     suite, path = load_suite(tmp_path / "s.yaml")
     return expand_jobs(suite, path)
 
 
 def test_the_frame_set_size_is_frames_times_pixels_times_ten_bytes(jobs):
-    assert tune.check_memory(jobs) == (3 + 1) * 100 * 50 * 10
-    assert tune.check_memory(jobs, max_frames=2) == (2 + 1) * 100 * 50 * 10
+    assert tune.check_memory(jobs) == (3 + 1) * 200 * 100 * 10
+    assert tune.check_memory(jobs, max_frames=2) == (2 + 1) * 200 * 100 * 10
 
 
 def test_over_the_bound_names_the_suite_and_the_largest_cap_that_fits(jobs):
     with pytest.raises(ConfigError) as err:
-        tune.check_memory(jobs, max_bytes=3 * 50_000)  # 3 frames of 50 kB fit, not 4
+        tune.check_memory(jobs, max_bytes=3 * 200_000)  # 3 frames of 200 kB fit, not 4
     text = str(err.value)
     assert text.startswith("suite 'mem': tune would keep 4 frames in memory")
     assert re.search(r"--max-frames 2$", text)  # 2 + 1 frames
-    assert tune.check_memory(jobs, max_frames=2, max_bytes=3 * 50_000) == 150_000
+    assert tune.check_memory(jobs, max_frames=2, max_bytes=3 * 200_000) == 600_000
     with pytest.raises(ConfigError, match="even one frame per check is over it"):
-        tune.check_memory(jobs, max_bytes=50_000)
+        tune.check_memory(jobs, max_bytes=200_000)
 
 
 def test_collect_frames_refuses_before_rendering(jobs, monkeypatch):
