@@ -120,14 +120,19 @@ class _BoundedLoader(yaml.SafeLoader):
     """PyYAML's safe loader within :data:`MAX_YAML_DEPTH` and :data:`MAX_YAML_NODES`."""
 
     _depth = 0
+    _nodes = 0
 
     def compose_node(self, parent, index):
         self._depth += 1
+        self._nodes += 1  # nodes as written (an alias counts one): stop early on a huge file
         try:
             if self._depth > MAX_YAML_DEPTH:
                 mark = self.peek_event().start_mark
                 raise _Excessive(f"nested deeper than {MAX_YAML_DEPTH} levels at line "
                                  f"{mark.line + 1}")
+            if self._nodes > MAX_YAML_NODES:
+                raise _Excessive(f"more than {MAX_YAML_NODES} nodes (refused: too large for a "
+                                 "configuration)")
             return super().compose_node(parent, index)
         finally:
             self._depth -= 1

@@ -43,11 +43,13 @@ def test_recursive_aliases_are_refused(tmp_path, text):
         read_yaml(written(tmp_path, text))
 
 
-def test_a_document_with_too_many_nodes_is_refused(tmp_path):
+def test_a_document_with_too_many_nodes_is_refused(tmp_path, monkeypatch):
     text = "x: [" + ",".join(["1"] * (MAX_YAML_NODES + 1)) + "]\n"
-    assert len(text) < MAX_YAML_BYTES
-    with pytest.raises(ConfigError, match=f"more than {MAX_YAML_NODES} nodes"):
+    assert len(text) < MAX_YAML_BYTES  # the size bound alone would let it through
+    monkeypatch.setattr(config, "MAX_YAML_NODES", 1000)  # the same check, faster
+    with pytest.raises(ConfigError, match="more than 1000 nodes"):
         read_yaml(written(tmp_path, text))
+    assert len(read_yaml(written(tmp_path, "x: [" + ",".join(["1"] * 997) + "]\n"))["x"]) == 997
 
 
 def test_nesting_is_bounded_before_python_recursion(tmp_path):
