@@ -127,14 +127,19 @@ def matcher_config(check: StereoCheck | EpisodeCheck, base_dir: str):
 def _check_matchers(spec, checks: list, base: Path) -> None:
     """Every check that runs the stereo matcher (stereo checks, stereo-agent episodes) has a
     matcher configuration whose range fits the scenario's ``rig.resolution``: refused before
-    any job starts rather than failing in every job."""
+    any job starts rather than failing in every job. (A matcher file that does not load is
+    left to its jobs, which report it as their error.)"""
     from stereo.errors import ImageSizeError
 
     w, h = spec.rig.resolution
     for check in checks:
         if check.kind == "stereo" or (check.kind == "episode" and check.agent == "stereo"):
             try:
-                matcher_config(check, str(base)).check_image_size(w, h)
+                cfg = matcher_config(check, str(base))
+            except StereonavError:
+                continue
+            try:
+                cfg.check_image_size(w, h)
             except ImageSizeError as exc:
                 raise ImageSizeError(f"check {check.label} at rig.resolution {w}x{h}: "
                                      f"{exc}") from None

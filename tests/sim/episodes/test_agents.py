@@ -107,7 +107,7 @@ def test_oracle_plans_on_the_true_map():
 
 def test_make_agent_builds_every_agent_a_suite_may_name():
     assert {StereoAgent.name, OracleAgent.name} == set(AGENTS)
-    env = StereoNavEnv("box-1m-v0", width=64, height=48)
+    env = StereoNavEnv("box-1m-v0", width=160, height=120)  # the matcher's 128 px must fit
     env.reset(seed=0)
     try:
         for kind in AGENTS:

@@ -103,5 +103,7 @@ def test_cli_reports_bad_input_in_one_line(capsys):
     assert main(["episode", "no-such-scenario-v0"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "no-such-scenario-v0" in err
-    assert main(["episode", "box-2m-v0", "--episodes", "0"]) == 2
-    assert "--episodes" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exc:  # argparse's range: one line too
+        main(["episode", "box-2m-v0", "--episodes", "0"])
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and err.count("\n") == 1 and "--episodes" in err
