@@ -31,6 +31,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import IO
 
+from stereo.errors import OutputError
 from stereo.outputs import cannot_write
 
 # -- the umask, read without changing it ---------------------------------------------------------
@@ -234,7 +235,7 @@ def atomic_write(path: str | os.PathLike[str], mode: str = "wb") -> Iterator[IO]
         publish(tmp, path)
     except OSError as exc:
         discard(tmp)
-        if exc.filename not in (None, str(tmp)):
+        if isinstance(exc, OutputError) or exc.filename not in (None, str(tmp)):
             raise  # not this file's write: someone else's error, raised in the block
         raise cannot_write(_final(path), exc) from exc
     except BaseException:

@@ -38,6 +38,17 @@ class RenderError(StereonavError):
     """No OpenGL backend could be loaded for headless rendering."""
 
 
-class OutputError(InputFileError):
+class OutputError(InputFileError, OSError):
     """An output location is of the wrong kind or cannot be written (names the path and the
-    option or the OS reason: ``out/calib.yaml: cannot write: No space left on device``)."""
+    option or the OS reason: ``out/calib.yaml: cannot write: No space left on device``).
+
+    Also an OSError — with the OS's ``errno`` and ``strerror`` when it came from one — so code
+    that handled the OSError of a write still does; ``str()`` is the message alone."""
+
+    def __init__(self, message: str, errno: int | None = None,
+                 strerror: str | None = None) -> None:
+        super().__init__(message)
+        self.errno, self.strerror = errno, strerror
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""

@@ -54,7 +54,7 @@ def folder_output(option: str, path: str | os.PathLike[str] | None, *,
 def cannot_write(path: str | os.PathLike[str], exc: OSError) -> OutputError:
     """The error for an OSError met while writing ``path`` (the final name, never a temporary
     one): ``out/calib.yaml: cannot write: No space left on device``."""
-    return OutputError(f"{path}: cannot write: {exc.strerror or exc}")
+    return OutputError(f"{path}: cannot write: {exc.strerror or exc}", exc.errno, exc.strerror)
 
 
 def _writable(folder: Path) -> bool:
