@@ -34,9 +34,12 @@ MAX_YAML_DEPTH = 64
 
 
 class Config(pydantic.BaseModel):
-    """Base of every configuration model: frozen, unknown keys forbidden."""
+    """Base of every configuration model: frozen, unknown keys forbidden, no NaN or infinite
+    numbers (``.inf`` and ``.nan`` in YAML are errors naming the field, never values that
+    reach numpy)."""
 
-    model_config = pydantic.ConfigDict(frozen=True, extra="forbid", validate_default=True)
+    model_config = pydantic.ConfigDict(frozen=True, extra="forbid", validate_default=True,
+                                       allow_inf_nan=False)
 
 
 ConfigT = TypeVar("ConfigT", bound=pydantic.BaseModel)

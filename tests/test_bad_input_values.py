@@ -237,6 +237,9 @@ CASES = [
     Case("scenarios-tag-without-value", ("scenarios", "--tag"),
          r"^stereonav scenarios: error: argument --tag: expected one argument \(see stereonav "
          r"scenarios --help\)$"),
+    Case("render-baseline-inf-in-the-scenario", ("render", "s.yaml", "--out", "o"),
+         r"s.yaml.*: rig.baseline: Input should be a finite number \(got inf\)",
+         _scenario("rig: {baseline: .inf}\n")),
     # -- calib-session ----------------------------------------------------------------------------
     Case("calib-session-seed-negative", ("calib-session", "calib-session-v0", "--out", "o",
                                          "--seed", "-3"),
@@ -305,6 +308,10 @@ CASES = [
     Case("pi-live-negative-goal", ("pi", "live", "--fake", "--calib", "calib.yaml", "--goal",
                                    "-2,0", "--frames", "1"),
          r"--goal -2,0 is outside the live map", _live()),
+    Case("pi-live-config-inf", ("pi", "live", "--fake", "--calib", "calib.yaml", "--config",
+                                "pi.yaml", "--frames", "1"),
+         r"pi.yaml: .*live.map_extent: Input should be a finite number",
+         _both(_live(), _matcher("live: {map_extent: .inf}\n", name="pi.yaml"))),
     Case("pi-live-frames-zero", ("pi", "live", "--fake", "--calib", "calib.yaml", "--frames",
                                  "0"),
          r"^stereonav pi live: error: argument --frames: expected a whole number >= 1, got '0'",
