@@ -71,8 +71,13 @@ class Point2D(Config):
     y: float
 
 
+#: The longest side of a room, m: the true maps cover it at a few cm per cell.
+MAX_WORLD_SPAN = 100.0
+
+
 class WorldSpec(Config):
-    """bounds: room interior (x_min, x_max, y_min, y_max), m; timestep: physics step, s."""
+    """bounds: room interior (x_min, x_max, y_min, y_max), m, at most :data:`MAX_WORLD_SPAN` on
+    a side; timestep: physics step, s."""
 
     bounds: tuple[float, float, float, float] = (-1.0, 5.0, -2.5, 2.5)
     timestep: PositiveFloat = 0.004
@@ -83,6 +88,9 @@ class WorldSpec(Config):
         if not (b[0] < b[1] and b[2] < b[3]):
             raise ValueError(f"bounds must be (x_min, x_max, y_min, y_max) with min < max, "
                              f"got {list(b)}")
+        if max(b[1] - b[0], b[3] - b[2]) > MAX_WORLD_SPAN:
+            raise ValueError(f"a room of {b[1] - b[0]:g} x {b[3] - b[2]:g} m is over "
+                             f"{MAX_WORLD_SPAN:g} m on a side (its maps would not fit in memory)")
         return b
 
 

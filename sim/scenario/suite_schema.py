@@ -59,7 +59,8 @@ class StereoCheck(_CheckBase):
                                     description="edges of the depth bins, m")
     drive: tuple[float, float] = Field((0.0, 0.0),
                                        description="(v m/s, omega rad/s) between frames")
-    occupancy_resolution: float = Field(0.05, gt=0, description="m per cell of the scored map")
+    occupancy_resolution: float = Field(0.05, ge=0.01, le=1.0,
+                                        description="m per cell of the scored map")
 
 
 class CalibrationCheck(_CheckBase):
@@ -73,7 +74,7 @@ class PlanningCheck(_CheckBase):
     """A* on the true (inflated) map, cross-checked against OMPL's planners."""
 
     kind: Literal["planning"]
-    resolution: float = Field(0.05, gt=0, description="m per cell of the true map")
+    resolution: float = Field(0.05, ge=0.01, le=1.0, description="m per cell of the true map")
     time_budget_s: float = Field(1.0, gt=0, description="per OMPL planner")
     planners: list[str] | None = Field(None, description="OMPL planners (default: all three)")
 

@@ -184,3 +184,8 @@ def test_box_scenarios_sweep_the_range():
         box = spec.obstacles[0]
         face = box.pose.x - box.size[0] / 2
         assert face - spec.agv.camera.x == pytest.approx(float(dist), abs=1e-6)
+
+
+def test_a_room_over_100_m_on_a_side_is_refused():
+    with pytest.raises(ConfigError, match=r"world.bounds: .*a room of 1000 x 5 m is over 100 m"):
+        parse_config(ScenarioSpec, {"world": {"bounds": [-1, 999, -2.5, 2.5]}}, "x.yaml")
