@@ -198,6 +198,8 @@ def format_validation_error(exc: pydantic.ValidationError, source: str) -> str:
         if err["type"] == "extra_forbidden":
             msg = "unknown field (check the spelling)"
         value = err.get("input")
+        if isinstance(value, pydantic.BaseModel):  # a default: show its fields, not its repr
+            value = value.model_dump(mode="json")
         shown = "" if err["type"] == "missing" else f" (got {value!r})"
         if len(shown) > 80:
             shown = shown[:77] + "...)"

@@ -151,7 +151,7 @@ def test_start_and_goal_must_lie_inside_the_world_bounds(tmp_path, text, message
     with pytest.raises(ConfigError, match=message) as err:
         load_scenario_file(p)
     assert str(err.value).startswith(f"{p}: ")
-    assert "np." not in str(err.value)
+    assert "np." not in str(err.value) and "Pose2D(" not in str(err.value)  # plain values
 
 
 def test_start_and_goal_inside_the_bounds_load():
