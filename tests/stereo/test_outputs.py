@@ -198,6 +198,18 @@ def test_the_umask_is_read_without_changing_it_so_threads_agree(tmp_path, monkey
 
 
 # -- signals -------------------------------------------------------------------------------------
+@pytest.fixture
+def default_signals():
+    """SIGTERM and SIGHUP at their defaults for the test, as in a fresh ``stereonav`` process
+    (an earlier test's library, Ray for one, may have installed handlers of its own)."""
+    signums = (signal.SIGTERM, signal.SIGHUP)
+    previous = {s: signal.signal(s, signal.SIG_DFL) for s in signums}
+    yield
+    for s, handler in previous.items():
+        signal.signal(s, handler)
+
+
+@pytest.mark.usefixtures("default_signals")
 def test_sigterm_and_sighup_raise_interrupted_and_handlers_come_back():
     before = {s: signal.getsignal(s) for s in (signal.SIGTERM, signal.SIGHUP)}
     for signum in (signal.SIGTERM, signal.SIGHUP):
@@ -209,6 +221,7 @@ def test_sigterm_and_sighup_raise_interrupted_and_handlers_come_back():
     assert {s: signal.getsignal(s) for s in before} == before
 
 
+@pytest.mark.usefixtures("default_signals")
 def test_a_signal_waits_for_a_publish_and_a_second_sigterm_is_ignored(tmp_path):
     with pytest.raises(Interrupted), interrupt_on_signals():
         with atomic._uninterruptible():
