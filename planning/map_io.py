@@ -91,7 +91,8 @@ def load_map(yaml_path: str | os.PathLike[str]) -> OccupancyMap:
         raise InputFileError(f"{yaml_path}: image: {shown!r} is not a usable file name "
                              f"({getattr(exc, 'strerror', None) or exc})") from None
     if not found:
-        raise InputFileError(f"{yaml_path}: image: {png_path} not found")
+        shown = str(png_path) if str(png_path).isprintable() else repr(str(png_path))
+        raise InputFileError(f"{yaml_path}: image: {shown} not found")
     img = read_gray_image(png_path)  # undecodable or damaged: InputFileError naming it
     p = img[::-1].astype(np.float64) / 255.0
     occ_prob = p if meta.negate else 1.0 - p
