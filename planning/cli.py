@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from stereo.cli.common import float_pair, format_table, nonnegative_float, positive_float
+from stereo.cli.common import bounded_float, float_pair, format_table, nonnegative_float
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -27,8 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--snap", action="store_true",
                    help="move a blocked start or goal to the nearest free cell")
     p.add_argument("--ompl", action="store_true", help="cross-check against OMPL planners")
-    p.add_argument("--time-budget", type=positive_float, default=1.0, metavar="S",
-                   help="with --ompl: seconds per OMPL planner (default 1)")
+    p.add_argument("--time-budget", type=bounded_float(0.001, 600.0, "s"), default=1.0,
+                   metavar="S", help="with --ompl: seconds per OMPL planner (default 1)")
     p.add_argument("--png", metavar="IMAGE", help="write a picture of the map and the paths")
     p.set_defaults(func=run_plan)
 
@@ -62,12 +62,7 @@ def run_plan(args: argparse.Namespace) -> int:
     from planning.costmap import inflate
     from planning.map_io import load_map
     from planning.smoothing import length_m, shortcut
-    from stereo.errors import PlanningError
 
-    if args.radius < 0:
-        raise PlanningError(f"--radius {args.radius:g} must not be negative")
-    if args.time_budget <= 0:
-        raise PlanningError(f"--time-budget {args.time_budget:g} must be positive")
     # --ompl and --png need the [sim] extra: a missing package stops the command before it plans.
     if args.ompl:
         import ompl  # noqa: F401

@@ -211,6 +211,9 @@ CASES = [
     Case("plan-time-budget-inf", ("plan", "map.yaml", "--start", "0.2,0.5", "--goal", "1,0.5",
                                   "--time-budget", "inf"),
          r"argument --time-budget: expected a finite number, got 'inf'", _map),
+    Case("plan-time-budget-huge", ("plan", "map.yaml", "--start", "0.2,0.5", "--goal", "1,0.5",
+                                   "--ompl", "--time-budget", "1e9"),
+         r"argument --time-budget: expected a number from 0.001 to 600 s, got '1e9'"),
     Case("plan-goal-nan", ("plan", "map.yaml", "--start", "0.2,0.5", "--goal", "nan,0.5"),
          r"argument --goal: expected X,Y \(two finite numbers\), got 'nan,0.5'", _map),
     Case("plan-png-not-png", ("plan", "map.yaml", "--start", "0.2,0.5", "--goal", "1,0.5",
@@ -285,6 +288,10 @@ CASES = [
          r"argument --seed: expected a whole number >= 0, got '-1'"),
     Case("tune-trials-zero", ("tune", "smoke", "--out", "t.yaml", "--trials", "0"),
          r"^stereonav tune: error: argument --trials: expected a whole number >= 1, got '0'"),
+    Case("run-jobs-too-many", ("run", "smoke", "--jobs", "10000"),
+         r"argument --jobs: expected a whole number from 1 to 256, got '10000'"),
+    Case("tune-jobs-too-many", ("tune", "smoke", "--out", "t.yaml", "--jobs", "10000"),
+         r"argument --jobs: expected a whole number from 1 to 256, got '10000'"),
     # -- pi ---------------------------------------------------------------------------------------
     Case("pi-without-subcommand", ("pi",),
          r"^stereonav pi: error: the following arguments are required: PI_COMMAND \(see "

@@ -4,9 +4,17 @@ from __future__ import annotations
 
 import argparse
 
-from stereo.cli.common import format_table, nonnegative_int, positive_int, progress
+from stereo.cli.common import (
+    bounded_int,
+    format_table,
+    nonnegative_int,
+    positive_int,
+    progress,
+)
 
 EXIT_REGRESSION = 1
+#: Most worker processes a run or tune may start (each renders and matches on its own).
+MAX_JOBS = 256
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -21,7 +29,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "job, missed threshold and regression.")
     p.add_argument("suite", nargs="?", default="smoke",
                    help="suite name (scenarios/suites/NAME.yaml) or path (default: smoke)")
-    p.add_argument("--jobs", type=positive_int, default=2,
+    p.add_argument("--jobs", type=bounded_int(1, MAX_JOBS), default=2,
                    help="parallel jobs (local processes, or CPUs of a local Ray cluster)")
     p.add_argument("--executor", choices=("local", "ray"), default="local",
                    help="local process pool (default) or Ray tasks")
@@ -64,7 +72,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="MatcherConfig YAML for the fields not searched (default: defaults)")
     t.add_argument("--backend", choices=SGBM_BACKENDS,
                    help="backend to tune (default: the base config's, sgbm+wls)")
-    t.add_argument("--jobs", type=positive_int, default=2, help="parallel worker processes")
+    t.add_argument("--jobs", type=bounded_int(1, MAX_JOBS), default=2,
+                   help="parallel worker processes")
     t.add_argument("--max-frames", type=positive_int, metavar="N",
                    help="cap frames per stereo check")
     t.set_defaults(func=cmd_tune)

@@ -61,6 +61,20 @@ def positive_int(text: str) -> int:
     return _whole(text, 1)
 
 
+def bounded_int(low: int, high: int) -> Callable[[str], int]:
+    """argparse type: a whole number in [low, high] (worker counts)."""
+
+    def parse(text: str) -> int:
+        value = _whole(text, low)
+        if value > high:
+            raise argparse.ArgumentTypeError(
+                f"expected a whole number from {low} to {high}, got {text!r}")
+        return value
+
+    parse.__name__ = f"whole number in [{low}, {high}]"
+    return parse
+
+
 def nonnegative_int(text: str) -> int:
     """argparse type: a whole number >= 0 (seeds, radii in px)."""
     return _whole(text, 0)
