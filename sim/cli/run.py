@@ -42,7 +42,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--baseline", metavar="FILE",
                    help="baseline file (default: scenarios/baselines/SUITE.json)")
     p.add_argument("--update-baseline", action="store_true",
-                   help="rewrite the baseline with this run's metrics")
+                   help="rewrite the baseline with this run's metrics (refused when a job "
+                        "failed or a threshold was missed, unless --force)")
+    p.add_argument("--force", action="store_true",
+                   help="with --update-baseline: write it even when the run has problems")
     p.add_argument("--max-frames", type=positive_int, metavar="N",
                    help="cap stereo frames and episode steps per job (a quick, trimmed run; "
                         "calibration sessions keep their views)")
@@ -109,7 +112,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     outcome = run_regression(
         args.suite, executor=args.executor, jobs=args.jobs, address=args.address,
         report_dir=args.report, results_path=args.results, baseline_path=args.baseline,
-        update_baseline=args.update_baseline, max_frames=args.max_frames,
+        update_baseline=args.update_baseline, force=args.force, max_frames=args.max_frames,
         progress=lambda it, total, desc: progress(it, total=total, desc=desc))
     _print_outcome(outcome, args.all_metrics)
     run = outcome.run
@@ -122,6 +125,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"baseline written: {outcome.baseline_path}")
         for key in outcome.baseline_kept:
             print(f"  kept the previous entry of {key} (the job failed)")
+    elif outcome.baseline_refused:
+        print(f"baseline not written: {outcome.baseline_path} would record a run with the "
+              "problems below (--force writes it anyway)")
     elif outcome.baseline is None:
         if not args.update_baseline:  # else it could not be written: raised below
             print(f"no baseline at {outcome.baseline_path} (create it with --update-baseline)")

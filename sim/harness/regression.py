@@ -26,7 +26,7 @@ from sim.harness.runner import SuiteRun, run_suite_jobs
 from sim.harness.suite import Job, SuiteSpec, expand_jobs, load_suite
 from sim.harness.verdicts import Evaluation, evaluate
 from stereo.atomic import OutputSet
-from stereo.errors import ConfigError, OutputError
+from stereo.errors import ConfigError, InputFileError, OutputError
 from stereo.outputs import check_outputs, file_output, folder_output
 
 T = TypeVar("T")
@@ -48,6 +48,9 @@ class RegressionOutcome:
     #: The report or baseline could not be written after the run (a full disk...): nothing of
     #: either was; the caller shows the run, then raises it.
     write_error: OutputError | None = None
+    #: ``update_baseline`` without ``force`` on a run with failed jobs or missed thresholds:
+    #: the baseline was not written (the evaluation's problems say why).
+    baseline_refused: bool = False
 
     @property
     def ok(self) -> bool:
@@ -82,7 +85,8 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
                    address: str | None = None, report_dir: str | os.PathLike[str] | None = None,
                    results_path: str | os.PathLike[str] | None = None,
                    baseline_path: str | os.PathLike[str] | None = None,
-                   update_baseline: bool = False, max_frames: int | None = None,
+                   update_baseline: bool = False, force: bool = False,
+                   max_frames: int | None = None,
                    progress: Progress | None = None) -> RegressionOutcome:
     """Run a suite (name or path) and judge it.
 
@@ -90,7 +94,9 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
         else ``out/runs/<suite>/results.json``).
     baseline_path: default ``scenarios/baselines/<suite>.json``; ``update_baseline`` rewrites it
         with this run's metrics (after the run, together with the report: both or neither; a
-        failure to write them is the outcome's ``write_error``).
+        failure to write them is the outcome's ``write_error``), unless a job failed or a
+        threshold was missed (``baseline_refused``) and not ``force``. A ``baseline_path`` given
+        without ``update_baseline`` must exist (InputFileError before any job starts).
     Every output location is checked before any job starts (an OutputError naming the option).
     max_frames: cap on frames/steps per job (trimmed runs; not for baselines of full runs).
     progress: wraps the stream of results, e.g. ``stereo.cli.common.progress``.
@@ -103,6 +109,9 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     check_threshold_names(job_list)
     require_job_packages(job_list)  # before any file is written or worker started
     base_path = Path(baseline_path) if baseline_path else default_baseline_path(suite.name)
+    if baseline_path is not None and not update_baseline and not base_path.is_file():
+        raise InputFileError(f"--baseline {base_path}: file not found (a run compares with an "
+                             f"existing baseline; --update-baseline writes one)")
     baseline = load_baseline(base_path)
     if results_path is None:
         results_path = (Path(report_dir) if report_dir else Path("out/runs") / suite.name
@@ -138,11 +147,12 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
         finally:
             results.close()
     evaluation = judge()
+    refused = update_baseline and not force and bool(evaluation.problems())
     kept: list[str] = []
     report_path = None
     try:
         with OutputSet():
-            if update_baseline:
+            if update_baseline and not refused:
                 kept = write_baseline(run, base_path, previous=baseline)
             if report_dir:
                 report_path = write_report(report_dir, suite, run, evaluation)
@@ -150,5 +160,5 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     except OutputError as exc:
         kept, report_path, error = [], None, exc
     return RegressionOutcome(suite, suite_path, run, evaluation, baseline, base_path,
-                             update_baseline and error is None, kept, report_path,
-                             results_path, error)
+                             update_baseline and not refused and error is None, kept,
+                             report_path, results_path, error, refused)
