@@ -100,11 +100,12 @@ def run_plan(args: argparse.Namespace) -> int:
         result = cross_check(blocked, grid, paths["A*"][0], paths["A*"][-1],
                              time_budget=args.time_budget, verbose=args.debug)
         print(format_table(result.HEADERS, result.rows()))
-        verdict = "agree" if result.agrees else "DISAGREE"
+        verdict = ("agree" if result.agrees else "DISAGREE" if result.ompl_solved
+                   else "no OMPL planner solved it")
         print(f"cross-check: {verdict} (smoothed A* {result.smoothed_length:.3f} m, best OMPL "
               f"{result.best_ompl_length:.3f} m, tolerance {result.tolerance:.3f} m)")
         paths.update({p.name: p.path_xy for p in result.planners if p.solved})
-        status = 0 if result.agrees and result.ompl_solved else 1
+        status = 0 if result.agrees else 1
     if args.png:
         from planning.figures import plot_paths
 

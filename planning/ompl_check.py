@@ -53,9 +53,9 @@ class PlannerResult:
 class CrossCheckResult:
     """A* (raw and smoothed) against every OMPL planner on one problem; lengths in m, times s.
 
-    ``agrees``: A*'s paths are collision-free, every OMPL path found is collision-free, and
-    ``smoothed_length <= best_ompl_length + tolerance`` (vacuously true on that last point when
-    no OMPL planner solved it; ``ompl_solved`` says so). ``rows()`` gives a table.
+    ``agrees``: some OMPL planner solved the problem exactly, A*'s paths and every OMPL path
+    found are collision-free, and ``smoothed_length <= best_ompl_length + tolerance``; with no
+    OMPL solution there is nothing to agree with, so it is False. ``rows()`` gives a table.
     """
 
     astar_length: float
@@ -79,7 +79,7 @@ class CrossCheckResult:
 
     @property
     def agrees(self) -> bool:
-        return (self.astar_collision_free
+        return (self.ompl_solved and self.astar_collision_free
                 and all(p.collision_free for p in self.planners if p.solved)
                 and self.smoothed_length <= self.best_ompl_length + self.tolerance)
 

@@ -55,6 +55,16 @@ def test_a_too_long_astar_path_is_a_disagreement():
     assert not worse.agrees
 
 
+def test_no_ompl_solution_is_no_agreement():
+    """With nothing solved there is nothing to agree with (it used to read as agreement)."""
+    occ = room(30, 40, 2, seed=0)
+    grid = GridSpec(0.1, (0.0, 0.0), occ.shape)
+    free = grid.cell_to_world(np.argwhere(~occ))
+    r = cross_check(occ, grid, free[0], free[-1], time_budget=0.2, planners=())
+    assert r.astar_collision_free and not r.ompl_solved
+    assert not r.agrees
+
+
 def test_unreachable_goal_is_a_planning_error():
     occ = np.zeros((10, 10), bool)
     occ[:, 5] = True
