@@ -78,7 +78,7 @@ class Interrupted(KeyboardInterrupt):
         self.signum = int(signum)
 
 
-_critical = 0                 # depth of _uninterruptible blocks (main thread)
+_critical = 0                 # depth of signals_deferred blocks (main thread)
 _pending: int | None = None   # a signal that arrived inside one
 _terminating = False          # SIGTERM or SIGHUP already raised: the process is unwinding
 _owner_pid: int | None = None  # the process that installed the handlers
@@ -108,7 +108,7 @@ def _raise_interrupted(signum: int) -> None:
 
 
 @contextlib.contextmanager
-def _uninterruptible() -> Iterator[None]:
+def signals_deferred() -> Iterator[None]:
     """Signals handled by :func:`interrupt_on_signals` wait until the block ends (they are
     only ever raised in the main thread)."""
     global _critical
@@ -179,7 +179,7 @@ def staged_path(path: str | os.PathLike[str], suffix: str = ".tmp") -> Path:
     """
     target = Path(path)
     outputs = _CURRENT.get()
-    with _uninterruptible():
+    with signals_deferred():
         try:
             if outputs is not None and not outputs.holds(target):
                 return outputs._stage_file(target, suffix)
@@ -200,7 +200,7 @@ def publish(tmp: str | os.PathLike[str], path: str | os.PathLike[str]) -> None:
     outputs = _CURRENT.get()
     if outputs is not None and outputs._defers(Path(tmp), Path(path)):
         return
-    with _uninterruptible():
+    with signals_deferred():
         try:
             os.replace(tmp, path)
         except OSError as exc:
@@ -210,7 +210,7 @@ def publish(tmp: str | os.PathLike[str], path: str | os.PathLike[str]) -> None:
 def discard(tmp: str | os.PathLike[str]) -> None:
     """Remove the temporary file if it is still there (and from an open :class:`OutputSet`)."""
     outputs = _CURRENT.get()
-    with _uninterruptible():
+    with signals_deferred():
         if outputs is not None:
             outputs._forget(Path(tmp))
         with contextlib.suppress(FileNotFoundError):
@@ -313,7 +313,7 @@ class OutputSet:
         """A new, empty temporary folder beside ``path`` to fill; it is renamed onto ``path``
         (which must then be missing or an empty folder) when the set is published."""
         target = Path(path)
-        with _uninterruptible():
+        with signals_deferred():
             try:
                 self._created += _mkdirs(target.parent)
                 tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp",
@@ -370,7 +370,7 @@ class OutputSet:
             self._outer._created += self._created
             self._staged, self._created = {}, []
             return
-        with _uninterruptible():
+        with signals_deferred():
             while self._staged:
                 target, (tmp, _) = next(iter(self._staged.items()))
                 try:
@@ -383,7 +383,7 @@ class OutputSet:
 
     def discard(self) -> None:
         """Remove every staged output and the folders made for them."""
-        with _uninterruptible():
+        with signals_deferred():
             for tmp, is_dir in self._staged.values():
                 self._remove(tmp, is_dir)
             self._staged = {}

@@ -27,6 +27,7 @@ import numpy as np
 
 from sim.world import gl
 from sim.world.mj import load_mujoco, render_error
+from stereo.atomic import signals_deferred
 from stereo.errors import RenderError
 
 if TYPE_CHECKING:
@@ -68,9 +69,12 @@ class OffscreenRenderer:
         mj = self._mj
         pid = os.getpid()
         try:
-            self._gl = gl.new_context(self.width, self.height)
-            self._gl.make_current()
-            self._con = mj.MjrContext(self.model, mj.mjtFontScale.mjFONTSCALE_100.value)
+            # A SIGTERM inside the GL stack's ctypes calls would surface as their ArgumentError
+            # (a "no backend" RenderError): it waits until the context exists, then unwinds.
+            with signals_deferred():
+                self._gl = gl.new_context(self.width, self.height)
+                self._gl.make_current()
+                self._con = mj.MjrContext(self.model, mj.mjtFontScale.mjFONTSCALE_100.value)
         except RenderError:
             _free(self._gl, self._con, pid)
             self._gl = self._con = None

@@ -224,7 +224,7 @@ def test_sigterm_and_sighup_raise_interrupted_and_handlers_come_back():
 @pytest.mark.usefixtures("default_signals")
 def test_a_signal_waits_for_a_publish_and_a_second_sigterm_is_ignored(tmp_path):
     with pytest.raises(Interrupted), interrupt_on_signals():
-        with atomic._uninterruptible():
+        with atomic.signals_deferred():
             os.kill(os.getpid(), signal.SIGTERM)
             for _ in range(1000):
                 pass
