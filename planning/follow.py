@@ -65,21 +65,33 @@ class PurePursuit:
         self.config = config or FollowerConfig()
         self.reset()
 
+    @property
+    def velocity(self) -> tuple[float, float]:
+        """The last command's (v, ω), m/s and rad/s: what the acceleration limits start from."""
+        return self._v, self._omega
+
+    def restore(self, velocity: tuple[float, float]) -> None:
+        """Take back the commands since :attr:`velocity` was ``velocity`` (one that was
+        computed but not sent), keeping the path."""
+        self._v, self._omega = (float(x) for x in velocity)
+
     def reset(self, v: float = 0.0, omega: float = 0.0) -> None:
         """Forget the path; the robot currently moves at (v, omega)."""
         self._v, self._omega = float(v), float(omega)
         self._path: np.ndarray | None = None
         self._segment = 0
 
-    def command(self, pose: np.ndarray, path_xy: np.ndarray, dt: float) -> Command:
+    def command(self, pose: np.ndarray, path_xy: np.ndarray, dt: float, *,
+                speed_scale: float = 1.0) -> Command:
         """pose: (x, y, yaw) world, m and rad; path_xy: (N, 2) world waypoints, m (N = 0: no
-        safe path); dt: s since the previous command (for the acceleration limits)."""
+        safe path); dt: s since the previous command (for the acceleration limits);
+        speed_scale: fraction of ``max_v`` allowed now (e.g. near unknown space)."""
         path = np.asarray(path_xy, np.float64).reshape(-1, 2)
         x, y, yaw = (float(v) for v in pose)
         p = np.array([x, y])
         if len(path) == 0:
             self._path = None
-            return self._limited(0.0, 0.0, dt, "stopping", math.nan)
+            return self.limit(0.0, 0.0, dt, "stopping", math.nan)
         if self._path is None or self._path.shape != path.shape or not np.array_equal(
                 self._path, path):
             self._path, self._segment = path.copy(), 0
@@ -89,7 +101,7 @@ class PurePursuit:
         cfg = self.config
         if remaining <= cfg.goal_tolerance or (len(path) == 1 and np.hypot(*(path[0] - p))
                                                <= cfg.goal_tolerance):
-            return self._limited(0.0, 0.0, dt, "reached", remaining)
+            return self.limit(0.0, 0.0, dt, "reached", remaining)
         aim = self._point_at(path, cum, s_here + cfg.lookahead)
         c, s = math.cos(yaw), math.sin(yaw)
         dx, dy = aim - p
@@ -98,12 +110,12 @@ class PurePursuit:
         heading_error = math.atan2(yr, xr)
         if abs(heading_error) > cfg.rotate_threshold:
             omega = max(-lim.max_omega, min(lim.max_omega, cfg.heading_gain * heading_error))
-            return self._limited(0.0, omega, dt, "turning", remaining)
+            return self.limit(0.0, omega, dt, "turning", remaining)
         kappa = 2.0 * yr / max(xr * xr + yr * yr, 1e-12)
-        v = min(lim.max_v, math.sqrt(2.0 * lim.max_accel * remaining))
+        v = min(lim.max_v * speed_scale, math.sqrt(2.0 * lim.max_accel * remaining))
         if abs(kappa) * v > lim.max_omega:
             v = lim.max_omega / abs(kappa)
-        return self._limited(v, kappa * v, dt, "tracking", remaining)
+        return self.limit(v, kappa * v, dt, "tracking", remaining)
 
     def _progress(self, p: np.ndarray, path: np.ndarray, cum: np.ndarray) -> float:
         """Arc length of the nearest point on the path at or after the current segment."""
@@ -125,8 +137,11 @@ class PurePursuit:
         t = (s - cum[i]) / max(cum[i + 1] - cum[i], 1e-12)
         return path[i] + t * (path[i + 1] - path[i])
 
-    def _limited(self, v: float, omega: float, dt: float, status: str,
-                 remaining: float) -> Command:
+    def limit(self, v: float, omega: float, dt: float, status: str,
+              remaining: float = math.nan) -> Command:
+        """The command (v, ω) as the acceleration limits allow it ``dt`` s after the last one.
+        Anything else that commands the drive (a recovery, a safety stop) goes through here, so
+        the limits hold and the follower knows the robot's speed."""
         lim = self.limits
         dv, dw = lim.max_accel * dt, lim.max_alpha * dt
         self._v = max(self._v - dv, min(self._v + dv, v))

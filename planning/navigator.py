@@ -22,6 +22,7 @@ updates in the field of view), and a full A* on a 20 m x 20 m map at 5 cm takes 
 from __future__ import annotations
 
 import logging
+import math
 import time
 from dataclasses import dataclass
 
@@ -108,6 +109,8 @@ class Navigator:
         self._plan: Plan | None = None
         self._goal_cell: tuple[int, int] | None = None
         self._blocked: np.ndarray | None = None
+        self._flank: np.ndarray | None = None
+        self._near_unknown: np.ndarray | None = None
         self._cost: np.ndarray | None = None
         warm_up()
 
@@ -143,18 +146,89 @@ class Navigator:
         self._refresh()
         return self._blocked
 
+    @property
+    def flank(self) -> np.ndarray:
+        """(rows, cols) bool: unknown cells within ``unknown_margin`` of an occupied one (an
+        obstacle's unseen flank, the far side of a wall)."""
+        self._refresh()
+        return self._flank
+
+    @property
+    def near_unknown(self) -> np.ndarray:
+        """(rows, cols) bool: cells within the inscribed radius of an unknown cell (the robot's
+        centre there means its footprint touches unknown space)."""
+        self._refresh()
+        return self._near_unknown
+
     def _refresh(self) -> None:
         if self._blocked is not None:
             return
         occ = self.map.occupancy()
         cfg = self.config
         d = obstacle_distance(occ.occupied, self.grid)
-        blocked = d <= cfg.inflation.inscribed_radius + 1e-9
+        radius = cfg.inflation.inscribed_radius + 1e-9
+        blocked = d <= radius
         if not cfg.allow_unknown:
             blocked |= occ.unknown
-        self._blocked = blocked
-        self._cost = (planning_cost(cost_map(occ.occupied, self.grid, cfg.inflation, distance=d),
-                                    cfg.inflation.cost_weight) if cfg.use_cost else None)
+        flank = occ.unknown & (d <= cfg.unknown_margin + 1e-9)
+        self._blocked, self._flank = blocked, flank
+        self._near_unknown = obstacle_distance(occ.unknown, self.grid) <= radius
+        cost = None
+        if cfg.use_cost:
+            cost = planning_cost(cost_map(occ.occupied, self.grid, cfg.inflation, distance=d),
+                                 cfg.inflation.cost_weight)
+            if cfg.unknown_cost > 0:
+                cost += cfg.unknown_cost * occ.unknown
+            if cfg.flank_cost > 0 and flank.any():
+                cost += cfg.flank_cost * (obstacle_distance(flank, self.grid) <= radius)
+        self._cost = cost
+
+    def forget(self, pose: np.ndarray, radius: float, *, half_angle: float = math.pi,
+               min_range: float = 0.0) -> None:
+        """Forget the map (unknown again) in the wedge within ``min_range``..``radius`` m of
+        the robot at ``pose`` (x, y, yaw) and within ``half_angle`` rad of its heading (the
+        cameras' view, where the next frame maps the place anew), and the path: nav2's "clear
+        the costmap around the robot"."""
+        g = self.grid
+        x, y, yaw = (float(v) for v in np.asarray(pose, float)[:3])
+        lo = np.maximum(g.world_to_cell(np.array([x, y]) - radius), 0)
+        hi = np.minimum(g.world_to_cell(np.array([x, y]) + radius) + 1, g.shape)
+        if (hi > lo).all():
+            rr, cc = np.mgrid[lo[0]:hi[0], lo[1]:hi[1]]
+            xy = g.cell_to_world(np.stack([rr, cc], axis=-1))
+            dx, dy = xy[..., 0] - x, xy[..., 1] - y
+            rng = np.hypot(dx, dy)
+            bearing = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - yaw))))
+            inside = (rng <= radius) & (rng >= min_range) & (bearing <= half_angle)
+            self.map.log_odds[rr[inside], cc[inside]] = 0.0
+        self.invalidate()
+        self.forget_path()
+
+    def speed_limit(self, pose: np.ndarray, path_xy: np.ndarray) -> float:
+        """Fraction of the top speed the robot may keep on ``path_xy`` from ``pose``: 1, or
+        ``unknown_speed`` while its footprint swept along the next ``look_ahead`` m touches
+        unknown cells."""
+        cfg = self.config
+        if cfg.unknown_speed >= 1.0 or cfg.look_ahead <= 0 or len(path_xy) == 0:
+            return 1.0
+        xy = np.asarray(pose, float)[:2]
+        _, i = _distance_to_polyline(xy, path_xy)
+        if len(path_xy) > 1:  # from the robot's projection onto its path
+            a, b = path_xy[i], path_xy[i + 1]
+            t = float(np.clip((xy - a) @ (b - a) / max(float((b - a) @ (b - a)), 1e-18), 0, 1))
+            pts = np.vstack([a + t * (b - a), path_xy[i + 1:]])
+        else:
+            pts = path_xy
+        seg = np.hypot(*np.diff(pts, axis=0).T)
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        s = np.arange(0.0, min(cfg.look_ahead, cum[-1]) + 1e-9, self.grid.resolution / 2)
+        xy = np.column_stack([np.interp(s, cum, pts[:, 0]), np.interp(s, cum, pts[:, 1])])
+        cells = self.grid.world_to_cell(xy)
+        inside = self.grid.contains(cells)
+        cells = cells[inside]
+        if bool(self.near_unknown[cells[:, 0], cells[:, 1]].any()):
+            return cfg.unknown_speed
+        return 1.0
 
     # -- planning ------------------------------------------------------------------------------
     def plan(self, pose: np.ndarray, goal_xy: np.ndarray) -> Plan:
@@ -189,13 +263,23 @@ class Navigator:
             self._plan = None
             logger.info("replan (%s): no path from %s to %s", reason, robot, goal)
             return _empty("no_path", reason, True, elapsed)
-        smooth = shortcut(path.cells, blocked)
+        smooth = shortcut(path.cells, self._shortcut_blocked(path.cells))
         path_xy = self.grid.cell_to_world(smooth)
         length = float(np.hypot(*np.diff(path_xy, axis=0).T).sum())
         self._plan = Plan("ok", path_xy, path.cells, length, True, reason, elapsed)
         logger.debug("replan (%s): %.2f m, %d expanded, %.1f ms", reason, length,
                      path.expanded, elapsed * 1e3)
         return self._plan
+
+    def _shortcut_blocked(self, cells: np.ndarray) -> np.ndarray:
+        """Where a shortcut of the A* path ``cells`` may not pass: blocked cells, and cells
+        costlier than ``max_shortcut_cost`` that the path itself avoided (so smoothing keeps
+        A*'s clearance from obstacles and its preference for seen free space)."""
+        if self._cost is None:
+            return self._blocked
+        out = self._blocked | (self._cost > self.config.max_shortcut_cost)
+        out[cells[:, 0], cells[:, 1]] = False
+        return out
 
     def _why_replan(self, xy: np.ndarray, goal: tuple[int, int]) -> str:
         plan = self._plan

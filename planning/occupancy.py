@@ -200,6 +200,11 @@ class LogOddsMap:
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:
         """Mark the cells whose centres lie within ``radius`` m of ``center_xy`` as free at the
         clamp (e.g. the robot's own footprint: it stands there)."""
+        self.set_disc(center_xy, radius, self.config.log_odds_min)
+
+    def set_disc(self, center_xy: np.ndarray, radius: float, log_odds: float) -> None:
+        """Set the log-odds of the cells whose centres lie within ``radius`` m of
+        ``center_xy`` (world x, y, m); 0 forgets them (unknown)."""
         g = self.grid
         lo = np.maximum(g.world_to_cell(np.asarray(center_xy) - radius), 0)
         hi = np.minimum(g.world_to_cell(np.asarray(center_xy) + radius) + 1, g.shape)
@@ -208,7 +213,7 @@ class LogOddsMap:
         rr, cc = np.mgrid[lo[0]:hi[0], lo[1]:hi[1]]
         xy = g.cell_to_world(np.stack([rr, cc], axis=-1))
         inside = np.hypot(xy[..., 0] - center_xy[0], xy[..., 1] - center_xy[1]) <= radius
-        self.log_odds[rr[inside], cc[inside]] = self.config.log_odds_min
+        self.log_odds[rr[inside], cc[inside]] = log_odds
 
     @property
     def occupied(self) -> np.ndarray:

@@ -4,6 +4,8 @@ stays cheap, and a model imported from here is the one those modules use."""
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import Field, model_validator
 
 from stereo.config import Config
@@ -60,15 +62,83 @@ class InflationConfig(Config):
         return self
 
 
+#: The recovery behaviours, by name (:mod:`planning.recovery`).
+RECOVERIES = ("spin", "back_up", "clear", "wait")
+
+
+class RecoveryConfig(Config):
+    """What the robot does when it is stuck (:mod:`planning.recovery`, after nav2's recovery
+    behaviours): ``behaviours`` in the order tried, each once per round, ``rounds`` rounds
+    before it gives up and stays stopped. A recovery starts when no path exists, the goal reads
+    blocked, the safety layer stopped the robot, or the distance to the goal has not shrunk by
+    ``progress_distance`` m in ``progress_timeout`` s.
+
+    clear_radius: "clear" forgets the map (log-odds 0: unknown) within this many m of the robot,
+    where the cameras look;
+    spin_angle, spin_omega: "spin" turns in place by this angle (rad) at this rate (rad/s);
+    back_up_distance, back_up_speed: "back_up" reverses this far (m) at this speed (m/s) when
+    the map shows no obstacle behind; wait_time: "wait" holds still this long (s).
+    """
+
+    behaviours: tuple[Literal[RECOVERIES], ...] = RECOVERIES
+    rounds: int = Field(2, ge=0)
+    progress_distance: float = Field(0.1, gt=0)
+    progress_timeout: float = Field(8.0, gt=0)
+    clear_radius: float = Field(1.0, gt=0)
+    spin_angle: float = Field(6.283185307179586, gt=0)
+    spin_omega: float = Field(0.8, gt=0)
+    back_up_distance: float = Field(0.25, gt=0)
+    back_up_speed: float = Field(0.1, gt=0)
+    wait_time: float = Field(2.0, gt=0)
+
+
+class SafetyConfig(Config):
+    """The safety layer (:mod:`planning.safety`): checks each frame's depth, not the map.
+
+    enabled: run it. reaction_time: s between a frame and the command it leads to taking
+    effect (added to the braking distance); margin: m added to the stopping distance and to the
+    robot's radius; min_points: obstacle points inside the swept footprint that stop the robot
+    (fewer are noise); look_distance: m ahead (along the command's arc) over which the floor
+    must show valid depth; max_invalid: largest fraction of those floor samples with no valid
+    depth before the robot stops (a textureless wall, glare, darkness ahead).
+    """
+
+    enabled: bool = True
+    reaction_time: float = Field(0.1, ge=0)
+    margin: float = Field(0.1, ge=0)
+    min_points: int = Field(30, ge=1)
+    look_distance: float = Field(0.9, gt=0)
+    max_invalid: float = Field(0.6, gt=0, le=1)
+
+
 class NavigatorConfig(Config):
     """occupancy, inflation: the map and cost settings; allow_unknown: plan through unknown
-    cells; use_cost: add the decaying inflation cost (else uniform costs, JPS); max_deviation:
-    replan when the robot is farther than this from its path, m; clear_footprint: mark the
-    cells under the robot (within the inscribed radius) free on every pose update."""
+    cells (at ``unknown_cost``: A* cost, in cells, added on entering one, so that paths prefer
+    seen free space, as nav2's costmap does with NO_INFORMATION); unknown_margin, flank_cost:
+    unknown cells within ``unknown_margin`` m of a seen obstacle are its likely unseen flank (the
+    sides of a box seen face-on, the far side of a wall): a footprint touching one costs
+    ``flank_cost`` cells more per cell, so paths keep clear of it unless there is no other way
+    (a door seen at an angle); unknown_speed: fraction of max_v the robot keeps while its
+    footprint, swept along the next ``look_ahead`` m of path, touches unknown cells; use_cost:
+    add the decaying inflation cost (else uniform costs, JPS); max_shortcut_cost: smoothing the
+    A* path may cut through cells whose entry cost is at most this (in cells), costlier ones only
+    where A* went (so the smoothed path keeps its clearance and stays on seen floor);
+    max_deviation: replan when the
+    robot is farther than this from its path, m; clear_footprint: mark the cells under the
+    robot (within the inscribed radius) free on every pose update; recovery, safety: see
+    :class:`RecoveryConfig`, :class:`SafetyConfig`."""
 
     occupancy: OccupancyConfig = OccupancyConfig()
     inflation: InflationConfig = InflationConfig()
     allow_unknown: bool = True
+    unknown_cost: float = Field(1.0, ge=0)
+    unknown_margin: float = Field(0.3, ge=0)
+    flank_cost: float = Field(20.0, ge=0)
+    unknown_speed: float = Field(0.5, gt=0, le=1)
+    look_ahead: float = Field(1.0, ge=0)
     use_cost: bool = True
+    max_shortcut_cost: float = Field(0.5, ge=0)
     max_deviation: float = Field(0.3, gt=0)
     clear_footprint: bool = True
+    recovery: RecoveryConfig = RecoveryConfig()
+    safety: SafetyConfig = SafetyConfig()

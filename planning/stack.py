@@ -33,6 +33,9 @@ from planning.follow import Command, FollowerConfig, PurePursuit
 from planning.grid import GridSpec, OccupancyMap
 from planning.mount import CameraMount
 from planning.navigator import Navigator, Plan
+from planning.recovery import Recoveries
+from planning.safety import GO, SafetyVerdict
+from planning.safety import check as safety_check
 from planning.settings import NavigatorConfig
 from planning.transforms import pose_matrix, transform_points
 from stereo.frame import StereoFrame
@@ -154,6 +157,12 @@ class StackStep:
     heading: direction of the planned path ``lookahead`` m ahead, relative to the robot's
         heading, rad (positive = to the left); nan without a path.
     replans: the navigator's searches so far.
+    speed_scale: the fraction of the top speed the follower was allowed (near unknown space).
+    safety: the safety layer's verdict on the follower's command (:mod:`planning.safety`).
+    recovery: the recovery behaviour that commanded the drive this step ("" for none; the
+        command's status is then ``"recovery: <behaviour>"``); recoveries: attempts so far per
+        behaviour; safety_stops: steps the safety layer stopped the robot so far; gave_up: why
+        the robot stopped for good ("" while it is still trying).
     timings: seconds per stage (:data:`STAGES`, those that ran) and "total" (the whole step).
     """
 
@@ -169,6 +178,12 @@ class StackStep:
     nearest_obstacle: float
     heading: float
     replans: int
+    speed_scale: float
+    safety: SafetyVerdict
+    recovery: str
+    recoveries: dict[str, int]
+    safety_stops: int
+    gave_up: str
     timings: dict[str, float]
 
     def __str__(self) -> str:
@@ -176,6 +191,8 @@ class StackStep:
         nearest = ("none" if math.isinf(self.nearest_obstacle)
                    else f"{self.nearest_obstacle:5.2f} m")
         why = f" ({self.plan.reason})" if self.plan.replanned else ""
+        if self.safety.stop:
+            why += f", safety: {self.safety.reason}"
         return (f"frame {self.index:5d}  nearest obstacle {nearest}  heading {heading}  "
                 f"plan {self.plan.status}{why}  v {self.command.v:+.2f} m/s  "
                 f"ω {self.command.omega:+.2f} rad/s  {self.command.status}  "
@@ -190,6 +207,10 @@ class NavigationStack:
     follower: pure pursuit with the drive's limits. goal_xy: (2,) goal in that frame, m.
     T_robot_rect: (4, 4) pose of the rectified left camera in the robot frame (with a pipeline).
     frame_period: the nominal seconds between frames, the first frame's ``dt``.
+
+    After the follower, the safety layer (with perception) may stop the command, and the
+    recovery behaviours (:mod:`planning.recovery`, ``navigator.config.recovery``) take over the
+    drive when the robot is stuck; once they are exhausted the robot stays stopped.
     """
 
     def __init__(self, pipeline: StereoPipeline | None, navigator: Navigator,
@@ -205,6 +226,18 @@ class NavigationStack:
                                                                          np.float64)
         self.frame_period = float(frame_period)
         self._fixed_map = navigator.occupancy() if pipeline is None else None
+        recovery = navigator.config.recovery
+        if pipeline is None:  # a fixed (true) map is never forgotten
+            recovery = recovery.model_copy(update={"behaviours": tuple(
+                b for b in recovery.behaviours if b != "clear")})
+        view = (math.pi, 0.0)
+        if pipeline is not None:
+            w, _ = pipeline.calibration.image_size
+            fx = float(pipeline.calibration.P1[0, 0])
+            view = (math.atan2(w / 2, fx), navigator.config.occupancy.min_depth)
+        self.recoveries = Recoveries(recovery, navigator,
+                                     navigator.config.inflation.inscribed_radius, view)
+        self.safety_stops = 0
         self._t: float | None = None
         self._steps = 0
 
@@ -225,6 +258,7 @@ class NavigationStack:
         timings: dict[str, float] = {}
         stereo = T_world_cam = None
         nearest = math.inf
+        points_robot = None
         if self.pipeline is None:
             occupancy = self._fixed_map
         else:
@@ -238,23 +272,71 @@ class NavigationStack:
             nav.update(points, T_world_cam=T_world_cam, pose=pose)
             occupancy = nav.occupancy()
             band = nav.config.occupancy
-            nearest = nearest_obstacle(transform_points(self.T_robot_rect, points),
-                                       band.floor_height, band.robot_height)
+            points_robot = transform_points(self.T_robot_rect, points)
+            nearest = nearest_obstacle(points_robot, band.floor_height, band.robot_height)
             timings["occupancy"] = time.perf_counter() - t1
         t2 = time.perf_counter()
         plan = nav.plan(pose, self.goal_xy)
         t3 = time.perf_counter()
-        command = self.follower.command(pose, plan.path_xy, dt)
+        command, scale, safety, recovery = self._drive(pose, plan, dt, t, stereo, points_robot)
         t4 = time.perf_counter()
         timings["plan"], timings["follow"] = t3 - t2, t4 - t3
         heading = path_heading(pose, plan.path_xy, self.follower.config.lookahead)
         index = frame.index if frame is not None else self._steps
         self._steps += 1
         timings["total"] = time.perf_counter() - t0
+        rec = self.recoveries
         return StackStep(index=index, t=float(t), dt=dt, pose=pose, stereo=stereo,
                          occupancy=occupancy, plan=plan, command=command,
                          T_world_cam=T_world_cam, nearest_obstacle=nearest, heading=heading,
-                         replans=nav.replans, timings=timings)
+                         replans=nav.replans, speed_scale=scale, safety=safety,
+                         recovery=recovery, recoveries=rec.counts(),
+                         safety_stops=self.safety_stops, gave_up=rec.gave_up, timings=timings)
+
+    def _drive(self, pose: np.ndarray, plan: Plan, dt: float, t: float,
+               stereo: StereoOutput | None, points_robot: np.ndarray | None
+               ) -> tuple[Command, float, SafetyVerdict, str]:
+        """The command of this step: a recovery's while one is under way, else the follower's
+        unless the safety layer stops it; a stop once the recoveries gave up. Returns (command,
+        speed scale, safety verdict, recovery behaviour or "")."""
+        follower, rec = self.follower, self.recoveries
+        if rec.gave_up:
+            return follower.limit(0.0, 0.0, dt, "gave up"), 1.0, GO, ""
+        vw = rec.command(pose, t)
+        if vw is not None:
+            return follower.limit(*vw, dt, f"recovery: {rec.active}"), 1.0, GO, rec.active
+        before = follower.velocity
+        scale = self.navigator.speed_limit(pose, plan.path_xy)
+        command = follower.command(pose, plan.path_xy, dt, speed_scale=scale)
+        if command.status == "reached":
+            return command, scale, GO, ""
+        safety = GO
+        if stereo is not None:
+            cfg = self.navigator.config
+            band = cfg.occupancy
+            safety = safety_check(
+                command.v, command.omega, points_robot=points_robot,
+                disparity=stereo.disparity, P_rect=self.pipeline.calibration.P1,
+                T_robot_rect=self.T_robot_rect, radius=cfg.inflation.inscribed_radius,
+                band=(band.floor_height, band.robot_height), min_depth=band.min_depth,
+                columns=self.pipeline.matcher.config.matchable_range(stereo.disparity.shape[1]),
+                limits=follower.limits, dt=dt, config=cfg.safety)
+            if safety.stop:
+                self.safety_stops += 1
+                follower.restore(before)
+                command = follower.limit(0.0, 0.0, dt, f"safety stop: {safety.reason}",
+                                         command.distance_to_goal)
+        trigger = rec.watch(plan, command.distance_to_goal, t, safety_stop=safety.stop)
+        if not trigger:
+            return command, scale, safety, ""
+        follower.restore(before)
+        if rec.begin(trigger, pose, t):
+            vw = rec.command(pose, t)
+            if vw is not None:
+                return (follower.limit(*vw, dt, f"recovery: {rec.active}"), scale, safety,
+                        rec.active)
+        status = "gave up" if rec.gave_up else command.status
+        return follower.limit(0.0, 0.0, dt, status), scale, safety, ""
 
 
 def build_stack(grid: GridSpec, goal_xy: np.ndarray | tuple[float, float], *,

@@ -110,8 +110,13 @@ class MatcherConfig(Config):
         max_disparity`` px wide (and, for a negative ``min_disparity``, a right band of
         ``block_size // 2 - min_disparity`` px) has no complete candidates. 0 or less: nothing
         can be matched."""
+        first, stop = self.matchable_range(width)
+        return stop - first
+
+    def matchable_range(self, width: int) -> tuple[int, int]:
+        """(first, stop): the columns ``first <= u < stop`` of :meth:`matchable_columns`."""
         half = self.block_size // 2
-        return width - 2 * half - max(self.max_disparity, 0) + min(self.min_disparity, 0)
+        return half + max(self.max_disparity, 0), width - half + min(self.min_disparity, 0)
 
     def _downscaled_right_view(self) -> MatcherConfig | None:
         """The right-view matcher's range at 1/``right_downscale`` resolution, if there is one:

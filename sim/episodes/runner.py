@@ -5,11 +5,14 @@
 :class:`EpisodeResult` whose ``metrics`` are a flat ``dict[str, float]`` (NaN where a value is
 undefined, e.g. the time to goal of a failed episode):
 
-- outcome: ``success``, ``collision``, ``left_world``, ``timeout`` (1.0 or 0.0), ``steps``,
+- outcome: ``success``, ``collision``, ``left_world``, ``timeout``, ``stopped`` (1.0 or 0.0),
+  ``steps``,
   ``sim_time_s``, ``time_to_goal_s``, ``distance_to_goal_m`` (at the end), ``reward_total``;
 - path: ``path_length_m`` (driven), ``optimal_length_m`` (A* on the true map inflated by the
   robot's radius, smoothed), ``spl`` (success weighted by path length), ``min_clearance_m``
   (robot disc to the nearest true obstacle), ``replans``;
+- safety: ``safety_stops`` (steps the safety layer stopped the robot), ``recoveries`` and
+  ``recovery_<behaviour>`` (attempts, :mod:`planning.recovery`);
 - latency: ``latency_<stage>_ms`` and ``latency_<stage>_p95_ms`` for render, physics, rectify,
   match, reproject, occupancy, plan, follow, and ``latency_total_ms`` (sum of the means);
 - perception (agents that see): per frame ``epe_px``, ``bad2_pct``, ``density_pct`` of the
@@ -75,7 +78,8 @@ class EpisodeResult:
     """One episode.
 
     scenario: the scenario's name; agent: the agent's name; seed: the episode's seed;
-    termination: "goal", "collision", "left_world", "time_limit" or "max_steps";
+    termination: "goal", "collision", "left_world", "time_limit", "max_steps" or "stopped"
+    (the agent gave up after its recovery behaviours and stands still);
     collision: the first contact (what, where, when) or None; driven_xy: (N, 2) robot
     positions, m, one per step from the start; frames: per-frame perception metrics;
     metrics: the flat scores (see the module docstring); diagnosis: why a failed episode
@@ -291,6 +295,9 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
         if recording is not None:
             recording.step(env, trace, {**scalars, "distance_to_goal_m": info["distance_to_goal"],
                                         "clearance_m": info["clearance"]})
+        if trace is not None and trace.gave_up:
+            termination = "stopped"
+            break
         obs, reward, terminated, truncated, info = env.step(action)
         reward_total += reward
         steps += 1
@@ -326,6 +333,7 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
         "collision": float(termination == "collision"),
         "left_world": float(termination == "left_world"),
         "timeout": float(termination in ("time_limit", "max_steps")),
+        "stopped": float(termination == "stopped"),
         "steps": float(steps),
         "sim_time_s": float(env.sim_time),
         "time_to_goal_s": float(env.sim_time) if success else nan,
@@ -336,7 +344,11 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
         "spl": spl(success, optimal, driven_length) if math.isfinite(optimal) else 0.0,
         "min_clearance_m": float(info["min_clearance"]),
         "replans": float(trace.replans) if trace is not None else nan,
+        "safety_stops": float(trace.safety_stops) if trace is not None else nan,
     }
+    if trace is not None:
+        metrics["recoveries"] = float(sum(trace.recoveries.values()))
+        metrics.update({f"recovery_{k}": float(v) for k, v in trace.recoveries.items()})
     ordered = {s: latency[s] for s in (*LATENCY_STAGES, "act") if latency.get(s)}
     metrics.update(summarize_latency(ordered))
     metrics.update(aggregate_frames(frames))
@@ -365,7 +377,8 @@ def _diagnose(agent: str, termination: str, collision: Collision | None,
         return "stopped at the step limit before reaching the goal (not scored as a failure "\
                "of perception or planning)", False
     what = {"collision": f"collided with {collision.what}" if collision else "collided",
-            "left_world": "left the world", "time_limit": "ran out of time"}[termination]
+            "left_world": "left the world", "time_limit": "ran out of time",
+            "stopped": "stopped safely after its recovery behaviours"}[termination]
     if not perceives:
         return f"{agent} {what} on the true map: a planning or control failure", False
     recall = metrics.get("occ_recall_final", math.nan)

@@ -117,3 +117,52 @@ def test_closed_loop_reaches_the_goal_without_touching_the_obstacles():
         pytest.fail(f"goal not reached, pose {pose}")
     assert np.hypot(*(pose[:2] - goal)) < 0.15
     assert 1 <= nav.replans < 60
+
+
+def test_an_unseen_flank_is_not_cut_through():
+    # a deep box seen face-on: only its front face is mapped, its sides are unknown
+    box = np.array([[1.5, 2.3, -0.3, 0.3, 0.0, 0.3]])
+    goal = np.array([3.0, 0.0])  # straight behind it
+    truth = inflate(footprint(GRID, box), GRID, 0.18)
+
+    def crosses_the_box(**cfg):
+        nav = nav_with(box, **cfg)
+        assert nav.occupancy().unknown[GRID.world_to_cell(np.array([1.9, -0.3]))[0],
+                                       GRID.world_to_cell(np.array([1.9, -0.3]))[1]]
+        p = nav.plan(np.zeros(3), goal)
+        assert p.ok
+        return not polyline_free(truth, GRID.world_to_continuous(p.path_xy))
+
+    assert crosses_the_box(unknown_margin=0.0, unknown_cost=0.0)  # the old failure
+    assert not crosses_the_box()
+
+
+def test_unknown_space_costs_more_than_seen_free_space():
+    nav = Navigator(GRID, NavigatorConfig())
+    nav.map.log_odds[:] = 0.0  # unknown everywhere...
+    free = GRID.world_to_cell(np.array([[0.0, 0.6], [3.0, 0.6]]))
+    nav.map.log_odds[free[0, 0] - 2:free[0, 0] + 3, free[0, 1]:free[1, 1] + 1] = -1.0
+    nav.map.log_odds[GRID.world_to_cell(np.array([0.0, 0.0]))[0]:free[0, 0] + 1,
+                     free[0, 1] - 2:free[0, 1] + 3] = -1.0  # ...but an L of seen free floor
+    nav.map.log_odds[GRID.world_to_cell(np.array([3.0, 0.0]))[0]:free[0, 0] + 1,
+                     free[1, 1] - 2:free[1, 1] + 3] = -1.0
+    nav.invalidate()
+    via_free = nav.plan(np.zeros(3), np.array([3.0, 0.0]))
+    assert via_free.ok and via_free.length > 3.5  # the detour over seen floor
+    blind = Navigator(GRID, NavigatorConfig(unknown_cost=0.0))
+    blind.map.log_odds[:] = nav.map.log_odds
+    blind.invalidate()
+    assert blind.plan(np.zeros(3), np.array([3.0, 0.0])).length < 3.1  # straight through
+
+
+def test_the_robot_slows_where_its_footprint_will_touch_unknown_space():
+    nav = Navigator(GRID, NavigatorConfig(unknown_speed=0.4, look_ahead=1.0))
+    nav.map.log_odds[:] = -1.0
+    nav.invalidate()
+    path = np.array([[0.0, 0.0], [3.0, 0.0]])
+    assert nav.speed_limit(np.zeros(3), path) == 1.0
+    unknown = GRID.world_to_cell(np.array([0.9, 0.15]))
+    nav.map.log_odds[unknown[0], unknown[1]] = 0.0  # within the footprint 0.9 m ahead
+    nav.invalidate()
+    assert nav.speed_limit(np.zeros(3), path) == 0.4
+    assert nav.speed_limit(np.array([1.5, 0.0, 0.0]), path) == 1.0  # passed it

@@ -1,0 +1,130 @@
+"""The safety layer: a last check of each command against the current frame's depth, not the map.
+
+The map can be wrong (a textureless wall gives no points, glare or darkness give too few, and a
+cell may have been cleared since it was seen); the frame in hand is the freshest evidence. Before
+a command (v, ω) with v > 0 is sent, :func:`check` follows the arc it drives for the stopping
+distance (:func:`stopping_distance`: reaction plus braking at the drive's ``max_accel``, plus a
+margin) and stops the robot when
+
+- at least ``min_points`` points of the cloud between the floor and the robot's height lie
+  within the robot's radius (plus margin) of that arc ("obstacle ahead"), or
+- of the floor points sampled under the robot's footprint along the arc out to
+  ``look_distance`` that the rectified left camera sees, more than ``max_invalid`` have no valid
+  disparity ("no valid depth ahead": a textureless wall, glare or darkness in the way).
+
+Turning in place and reversing are not checked (the cameras look forward; a circular robot
+cannot hit anything by turning). The stack (:mod:`planning.stack`) counts the stops and starts a
+recovery (:mod:`planning.recovery`) after one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from planning.drive import DriveLimits
+from planning.settings import SafetyConfig
+
+#: Spacing of the samples along the arc and across the footprint, m.
+SAMPLE_STEP = 0.05
+#: Fewer visible floor samples than this say nothing about the depth ahead.
+MIN_FLOOR_SAMPLES = 8
+
+
+@dataclass(frozen=True)
+class SafetyVerdict:
+    """stop: the command must not be sent; reason: "" (go), "obstacle ahead" or "no valid
+    depth ahead"; points: obstacle points inside the swept footprint; invalid: fraction of the
+    visible floor samples ahead without valid depth (nan when too few are visible);
+    distance: the stopping distance checked, m."""
+
+    stop: bool
+    reason: str
+    points: int
+    invalid: float
+    distance: float
+
+
+GO = SafetyVerdict(False, "", 0, float("nan"), 0.0)
+
+
+def stopping_distance(v: float, limits: DriveLimits, config: SafetyConfig, dt: float) -> float:
+    """m travelled at speed v (m/s) before the robot stands: the reaction time plus one frame
+    (``dt`` s) at v, braking at ``max_accel``, and the margin."""
+    v = abs(float(v))
+    return v * (config.reaction_time + dt) + v * v / (2.0 * limits.max_accel) + config.margin
+
+
+def arc_poses(v: float, omega: float, length: float, step: float = SAMPLE_STEP) -> np.ndarray:
+    """(K, 3) robot-frame poses (x, y, yaw) every ``step`` m along the arc of constant (v, ω)
+    (v > 0) from the robot's origin, out to ``length`` m."""
+    s = np.arange(0.0, length + 1e-9, step)
+    kappa = omega / v
+    yaw = kappa * s
+    if abs(kappa) < 1e-9:
+        return np.column_stack([s, np.zeros_like(s), yaw])
+    return np.column_stack([np.sin(yaw) / kappa, (1.0 - np.cos(yaw)) / kappa, yaw])
+
+
+def _points_in_sweep(points_robot: np.ndarray, poses: np.ndarray, reach: float,
+                     band: tuple[float, float]) -> int:
+    z = points_robot[:, 2]
+    xy = points_robot[(z > band[0]) & (z <= band[1]), :2]
+    lo, hi = poses[:, :2].min(axis=0) - reach, poses[:, :2].max(axis=0) + reach
+    xy = xy[((xy >= lo) & (xy <= hi)).all(axis=1)]
+    if not len(xy):
+        return 0
+    d2 = ((xy[:, None, :] - poses[None, :, :2]) ** 2).sum(axis=-1).min(axis=1)
+    return int(np.count_nonzero(d2 <= reach * reach))
+
+
+def _invalid_floor(disparity: np.ndarray, P_rect: np.ndarray, T_robot_rect: np.ndarray,
+                   poses: np.ndarray, radius: float, min_depth: float,
+                   columns: tuple[int, int]) -> float:
+    """Fraction of the floor samples under the footprint along ``poses`` that the rectified
+    camera sees (in the image columns the matcher measures, at least ``min_depth`` away)
+    without a valid disparity."""
+    across = np.arange(-radius, radius + 1e-9, SAMPLE_STEP)
+    c, s = np.cos(poses[:, 2]), np.sin(poses[:, 2])
+    x = poses[:, 0, None] - s[:, None] * across[None, :]
+    y = poses[:, 1, None] + c[:, None] * across[None, :]
+    floor = np.column_stack([x.ravel(), y.ravel(), np.zeros(x.size), np.ones(x.size)])
+    cam = (np.linalg.inv(T_robot_rect) @ floor.T)[:3]
+    seen = cam[2] >= min_depth
+    uvw = np.asarray(P_rect, np.float64)[:, :3] @ cam[:, seen]
+    u, v = np.floor(uvw[:2] / uvw[2]).astype(np.int64)
+    h = disparity.shape[0]
+    inside = (u >= columns[0]) & (u < columns[1]) & (v >= 0) & (v < h)
+    if np.count_nonzero(inside) < MIN_FLOOR_SAMPLES:
+        return float("nan")
+    return float(np.mean(~np.isfinite(disparity[v[inside], u[inside]])))
+
+
+def check(v: float, omega: float, *, points_robot: np.ndarray, disparity: np.ndarray,
+          P_rect: np.ndarray, T_robot_rect: np.ndarray, radius: float,
+          band: tuple[float, float], min_depth: float, columns: tuple[int, int],
+          limits: DriveLimits, dt: float, config: SafetyConfig) -> SafetyVerdict:
+    """Whether the command (v, ω) (m/s, rad/s) is safe on this frame (module docstring).
+
+    points_robot: (N, 3) the frame's cloud in the robot frame, m; disparity: (H, W) float32 px,
+    NaN = invalid, of the rectified left image whose projection is P_rect ((3, 4)), the camera
+    sitting at T_robot_rect ((4, 4)) in the robot frame; radius: the robot's, m; band: (floor,
+    robot) heights, m, of obstacle points; min_depth: nearest depth the matcher measures, m;
+    columns: (first, stop) image columns where it can measure at all
+    (:meth:`stereo.matcher_config.MatcherConfig.matchable_range`); dt: s per frame.
+    """
+    if not config.enabled or v <= 1e-3:
+        return GO
+    distance = stopping_distance(v, limits, config, dt)
+    reach = radius + config.margin
+    poses = arc_poses(v, omega, distance)
+    n = _points_in_sweep(np.asarray(points_robot, np.float64), poses, reach, band)
+    ahead = arc_poses(v, omega, max(distance, config.look_distance))
+    invalid = _invalid_floor(disparity, P_rect, T_robot_rect, ahead, radius, min_depth,
+                             columns)
+    if n >= config.min_points:
+        return SafetyVerdict(True, "obstacle ahead", n, invalid, distance)
+    if invalid > config.max_invalid:
+        return SafetyVerdict(True, "no valid depth ahead", n, invalid, distance)
+    return SafetyVerdict(False, "", n, invalid, distance)
