@@ -111,6 +111,7 @@ class Navigator:
         self._blocked: np.ndarray | None = None
         self._flank: np.ndarray | None = None
         self._near_unknown: np.ndarray | None = None
+        self._near_flank: np.ndarray | None = None
         self._cost: np.ndarray | None = None
         warm_up()
 
@@ -173,6 +174,8 @@ class Navigator:
         flank = occ.unknown & (d <= cfg.unknown_margin + 1e-9)
         self._blocked, self._flank = blocked, flank
         self._near_unknown = obstacle_distance(occ.unknown, self.grid) <= radius
+        self._near_flank = (obstacle_distance(flank, self.grid) <= radius if flank.any()
+                            else np.zeros_like(flank))
         cost = None
         if cfg.use_cost:
             cost = planning_cost(cost_map(occ.occupied, self.grid, cfg.inflation, distance=d),
@@ -180,7 +183,7 @@ class Navigator:
             if cfg.unknown_cost > 0:
                 cost += cfg.unknown_cost * occ.unknown
             if cfg.flank_cost > 0 and flank.any():
-                cost += cfg.flank_cost * (obstacle_distance(flank, self.grid) <= radius)
+                cost += cfg.flank_cost * self._near_flank
         self._cost = cost
 
     def forget(self, pose: np.ndarray, radius: float, *, half_angle: float = math.pi,
@@ -204,6 +207,23 @@ class Navigator:
         self.invalidate()
         self.forget_path()
 
+    def _ahead(self, pose: np.ndarray, path_xy: np.ndarray) -> np.ndarray:
+        """(K, 2) int64 cells every half cell along the next ``look_ahead`` m of ``path_xy``
+        from the robot's projection onto it (inside the grid)."""
+        xy = np.asarray(pose, float)[:2]
+        _, i = _distance_to_polyline(xy, path_xy)
+        if len(path_xy) > 1:
+            a, b = path_xy[i], path_xy[i + 1]
+            t = float(np.clip((xy - a) @ (b - a) / max(float((b - a) @ (b - a)), 1e-18), 0, 1))
+            pts = np.vstack([a + t * (b - a), path_xy[i + 1:]])
+        else:
+            pts = path_xy
+        cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        s = np.arange(0.0, min(self.config.look_ahead, cum[-1]) + 1e-9, self.grid.resolution / 2)
+        cells = self.grid.world_to_cell(np.column_stack([np.interp(s, cum, pts[:, 0]),
+                                                         np.interp(s, cum, pts[:, 1])]))
+        return cells[self.grid.contains(cells)]
+
     def speed_limit(self, pose: np.ndarray, path_xy: np.ndarray) -> float:
         """Fraction of the top speed the robot may keep on ``path_xy`` from ``pose``: 1, or
         ``unknown_speed`` while its footprint swept along the next ``look_ahead`` m touches
@@ -211,24 +231,27 @@ class Navigator:
         cfg = self.config
         if cfg.unknown_speed >= 1.0 or cfg.look_ahead <= 0 or len(path_xy) == 0:
             return 1.0
-        xy = np.asarray(pose, float)[:2]
-        _, i = _distance_to_polyline(xy, path_xy)
-        if len(path_xy) > 1:  # from the robot's projection onto its path
-            a, b = path_xy[i], path_xy[i + 1]
-            t = float(np.clip((xy - a) @ (b - a) / max(float((b - a) @ (b - a)), 1e-18), 0, 1))
-            pts = np.vstack([a + t * (b - a), path_xy[i + 1:]])
-        else:
-            pts = path_xy
-        seg = np.hypot(*np.diff(pts, axis=0).T)
-        cum = np.concatenate([[0.0], np.cumsum(seg)])
-        s = np.arange(0.0, min(cfg.look_ahead, cum[-1]) + 1e-9, self.grid.resolution / 2)
-        xy = np.column_stack([np.interp(s, cum, pts[:, 0]), np.interp(s, cum, pts[:, 1])])
-        cells = self.grid.world_to_cell(xy)
-        inside = self.grid.contains(cells)
-        cells = cells[inside]
-        if bool(self.near_unknown[cells[:, 0], cells[:, 1]].any()):
-            return cfg.unknown_speed
-        return 1.0
+        cells = self._ahead(pose, path_xy)
+        return cfg.unknown_speed if bool(self.near_unknown[cells[:, 0], cells[:, 1]].any()) \
+            else 1.0
+
+    def flank_ahead(self, pose: np.ndarray, path_xy: np.ndarray) -> np.ndarray | None:
+        """(2,) world x, y (m) of the unseen flank the footprint will touch first along the next
+        ``look_ahead`` m of ``path_xy`` (the mean of the flank cells within reach of that
+        point), or None when it touches none."""
+        if self.config.look_ahead <= 0 or len(path_xy) == 0:
+            return None
+        self._refresh()
+        cells = self._ahead(pose, path_xy)
+        touching = self._near_flank[cells[:, 0], cells[:, 1]]
+        if not touching.any():
+            return None
+        first = self.grid.cell_to_world(cells[int(np.argmax(touching))])
+        rc = np.argwhere(self._flank)
+        xy = self.grid.cell_to_world(rc)
+        reach = self.config.inflation.inscribed_radius + self.grid.resolution
+        near = np.hypot(*(xy - first).T) <= reach
+        return xy[near].mean(axis=0) if near.any() else first
 
     # -- planning ------------------------------------------------------------------------------
     def plan(self, pose: np.ndarray, goal_xy: np.ndarray) -> Plan:

@@ -46,6 +46,8 @@ from stereo.stereo_calibration import StereoCalibration
 #: The stages a step times, in loop order (``latency_<stage>_ms`` in episode metrics); a step's
 #: timings also hold ``"total"``.
 STAGES = ("rectify", "match", "reproject", "occupancy", "plan", "follow")
+#: A flank the robot looks at counts as in view within this fraction of the half field of view.
+LOOK_FRACTION = 0.6
 #: Decimal places (of a second) at which frame times are differenced: 1 µs. Finer digits are
 #: clock noise; the simulator's frame times, sums of physics steps, differ from its control
 #: period in the 17th digit only.
@@ -208,9 +210,11 @@ class NavigationStack:
     T_robot_rect: (4, 4) pose of the rectified left camera in the robot frame (with a pipeline).
     frame_period: the nominal seconds between frames, the first frame's ``dt``.
 
-    After the follower, the safety layer (with perception) may stop the command, and the
-    recovery behaviours (:mod:`planning.recovery`, ``navigator.config.recovery``) take over the
-    drive when the robot is stuck; once they are exhausted the robot stays stopped.
+    Before the follower, the robot turns its cameras toward an unseen flank its path will pass
+    (:meth:`planning.navigator.Navigator.flank_ahead`, command status "looking"); after it, the
+    safety layer (with perception) may stop the command, and the recovery behaviours
+    (:mod:`planning.recovery`, ``navigator.config.recovery``) take over the drive when the robot
+    is stuck; once they are exhausted the robot stays stopped.
     """
 
     def __init__(self, pipeline: StereoPipeline | None, navigator: Navigator,
@@ -238,6 +242,7 @@ class NavigationStack:
         self.recoveries = Recoveries(recovery, navigator,
                                      navigator.config.inflation.inscribed_radius, view)
         self.safety_stops = 0
+        self._looked: set[tuple[int, int]] = set()
         self._t: float | None = None
         self._steps = 0
 
@@ -293,6 +298,31 @@ class NavigationStack:
                          recovery=recovery, recoveries=rec.counts(),
                          safety_stops=self.safety_stops, gave_up=rec.gave_up, timings=timings)
 
+    def _look(self, pose: np.ndarray, plan: Plan, dt: float) -> Command | None:
+        """Turn the cameras toward the unseen flank the path will pass (once per flank) while
+        it is out of view and far enough to be measured; None when there is nothing to look at.
+        """
+        nav = self.navigator
+        if self.pipeline is None or not plan.ok:
+            return None
+        target = nav.flank_ahead(pose, plan.path_xy)
+        if target is None:
+            return None
+        key = tuple(int(v) for v in nav.grid.world_to_cell(target))
+        if key in self._looked:
+            return None
+        cam = (pose_matrix(pose) @ self.T_robot_rect)[:2, 3]
+        dx, dy = target - cam
+        bearing = math.remainder(math.atan2(dy, dx) - float(pose[2]), math.tau)
+        if (abs(bearing) <= LOOK_FRACTION * self.recoveries.view[0]
+                or math.hypot(dx, dy) < nav.config.occupancy.min_depth):
+            self._looked.add(key)  # in view now (or too near to be seen): mapped if visible
+            return None
+        follower = self.follower
+        omega = max(-follower.limits.max_omega,
+                    min(follower.limits.max_omega, follower.config.heading_gain * bearing))
+        return follower.limit(0.0, omega, dt, "looking")
+
     def _drive(self, pose: np.ndarray, plan: Plan, dt: float, t: float,
                stereo: StereoOutput | None, points_robot: np.ndarray | None
                ) -> tuple[Command, float, SafetyVerdict, str]:
@@ -305,6 +335,9 @@ class NavigationStack:
         vw = rec.command(pose, t)
         if vw is not None:
             return follower.limit(*vw, dt, f"recovery: {rec.active}"), 1.0, GO, rec.active
+        look = self._look(pose, plan, dt)
+        if look is not None:
+            return look, 1.0, GO, ""
         before = follower.velocity
         scale = self.navigator.speed_limit(pose, plan.path_xy)
         command = follower.command(pose, plan.path_xy, dt, speed_scale=scale)

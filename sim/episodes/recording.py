@@ -11,7 +11,9 @@ Everything is logged on two timelines, ``sim_time`` (simulated seconds) and ``st
 - ``images/{left,right}``: the raw pair; ``images/disparity/{estimate,truth}`` colour-mapped
   disparity (turbo over [0, max disparity], black = invalid), all JPEG-compressed;
   ``images/depth/{estimate,truth}`` depth images (16-bit mm PNG, 0 = no surface).
-- ``metrics/<name>``: one scalar time series per metric.
+- ``metrics/<name>``: one scalar time series per metric; ``events``: a text log of the
+  recovery behaviours started, safety stops and giving up (:func:`sim.episodes.runner
+  .step_event`).
 
 The file is written beside its destination under a temporary name and renamed onto it only when
 the recording is closed without error, so a crash never leaves a half-written ``.rrd``.
@@ -114,7 +116,8 @@ class EpisodeRecorder(StagedOutput):
                  points_world: np.ndarray | None = None, colors: np.ndarray | None = None,
                  occupancy: OccupancyMap | None = None, planned_xy: np.ndarray | None = None,
                  driven_xy: np.ndarray | None = None,
-                 scalars: Mapping[str, float] | None = None, prefix: str = "") -> None:
+                 scalars: Mapping[str, float] | None = None, event: str = "",
+                 prefix: str = "") -> None:
         """Log one step at simulated time ``t`` (s).
 
         pose: (x, y, yaw) robot pose, m and rad. frame: the raw pair and, when present, its
@@ -168,6 +171,8 @@ class EpisodeRecorder(StagedOutput):
         for name, value in (scalars or {}).items():
             if value is not None and np.isfinite(value):
                 rec.log(f"{prefix}metrics/{name}", rr.Scalars([float(value)]))
+        if event:
+            rec.log(f"{prefix}events", rr.TextLog(event, level="WARN"))
 
     def _jpeg(self, rgb: np.ndarray):
         ok, buf = cv2.imencode(".jpg", np.ascontiguousarray(rgb[..., ::-1]),

@@ -149,9 +149,11 @@ class EpisodeRecording(StagedOutput):
         self.episodes = episodes
         self._prefix = ""
         self._video_size: tuple[int, int] | None = None
+        self._last: StackStep | None = None
 
     def begin(self, env: StereoNavEnv, seed: int, max_disparity: float) -> None:
         self._prefix = f"seed_{seed}/" if self.episodes > 1 else ""
+        self._last = None
         if self.recorder is not None:
             task = env.task
             self.recorder.log_setup(truth_map=task.truth_map, goal_xy=task.goal_xy,
@@ -160,6 +162,8 @@ class EpisodeRecording(StagedOutput):
 
     def step(self, env: StereoNavEnv, trace: StackStep | None,
              scalars: dict[str, float]) -> None:
+        event = step_event(trace, self._last)
+        self._last = trace
         planned = trace.plan.path_xy if trace is not None and len(trace.plan.path_xy) else None
         estimate = trace.occupancy if trace is not None and trace.stereo is not None else None
         if self.recorder is not None:
@@ -176,7 +180,8 @@ class EpisodeRecording(StagedOutput):
                 disparity=None if stereo is None else stereo.disparity,
                 depth=None if stereo is None else stereo.depth, points_world=points,
                 colors=colors, occupancy=estimate, planned_xy=planned,
-                driven_xy=np.asarray(env.driven), scalars=scalars, prefix=self._prefix)
+                driven_xy=np.asarray(env.driven), scalars=scalars, event=event,
+                prefix=self._prefix)
         if self.video is not None:
             import cv2
 
@@ -187,6 +192,9 @@ class EpisodeRecording(StagedOutput):
             cam = cv2.resize(left, (round(left.shape[1] * scale), top.shape[0]),
                              interpolation=cv2.INTER_AREA)
             picture = np.hstack([top, cam])
+            if trace is not None and trace.command.status not in ("tracking", "turning"):
+                cv2.putText(picture, trace.command.status, (8, picture.shape[0] - 10),
+                            cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 0), 1, cv2.LINE_AA)
             if self._video_size is None:
                 self._video_size = (picture.shape[1], picture.shape[0])
             elif (picture.shape[1], picture.shape[0]) != self._video_size:
@@ -205,6 +213,22 @@ class EpisodeRecording(StagedOutput):
         if self.video is not None:
             self.video.abort()
 
+
+
+def step_event(trace: StackStep | None, previous: StackStep | None) -> str:
+    """What changed in the stack's behaviour at this step, in words ("" for nothing): a
+    recovery behaviour started, a safety stop began, or the robot gave up."""
+    if trace is None:
+        return ""
+    before = previous.recoveries if previous is not None else {}
+    started = [k for k, n in trace.recoveries.items() if n > before.get(k, 0)]
+    if started:
+        return f"recovery {started[0]} started ({trace.plan.status}, {trace.command.status})"
+    if trace.safety.stop and (previous is None or not previous.safety.stop):
+        return f"safety stop: {trace.safety.reason}"
+    if trace.gave_up and (previous is None or not previous.gave_up):
+        return f"gave up after the recovery behaviours (trigger: {trace.gave_up})"
+    return ""
 
 
 def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "stereo", *,

@@ -166,3 +166,18 @@ def test_the_robot_slows_where_its_footprint_will_touch_unknown_space():
     nav.invalidate()
     assert nav.speed_limit(np.zeros(3), path) == 0.4
     assert nav.speed_limit(np.array([1.5, 0.0, 0.0]), path) == 1.0  # passed it
+
+
+def test_flank_ahead_points_at_the_unseen_side_the_path_will_pass():
+    nav = Navigator(GRID, NavigatorConfig(look_ahead=1.0))
+    nav.map.log_odds[:] = -1.0  # seen free, but for a wall's end and the unknown behind it
+    wall = GRID.world_to_cell(np.array([[1.0, 0.3], [1.0, 1.5]]))
+    nav.map.log_odds[wall[0, 0]:wall[1, 0], wall[0, 1]] = 2.0
+    nav.map.log_odds[wall[0, 0]:wall[1, 0], wall[0, 1] + 1:wall[0, 1] + 8] = 0.0
+    nav.invalidate()
+    past_the_end = np.array([[0.0, 0.15], [1.3, 0.15]])  # its footprint grazes the unknown
+    target = nav.flank_ahead(np.array([0.0, 0.15, 0.0]), past_the_end)
+    assert target is not None and nav.flank[tuple(GRID.world_to_cell(target))]
+    assert 1.0 < target[0] < 1.5 and 0.25 < target[1] < 0.7
+    assert nav.flank_ahead(np.zeros(3), np.array([[0.0, -0.5], [1.3, -0.5]])) is None
+    assert nav.flank_ahead(np.zeros(3), np.array([[0.0, 0.15], [0.5, 0.15]])) is None  # short
