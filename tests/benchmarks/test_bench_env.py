@@ -4,9 +4,10 @@
   scenario's default matcher: SGBM 3-way) in ``box-2m-v0`` — render, physics, rectify, match,
   reproject, occupancy, plan, follow — each against a bare ``cv2.StereoSGBM.compute`` on the
   same pair with the same parameters, timed interleaved in the same rounds.
-- ``env.stereo_step.budget``: the whole step (agent + env) against the 5 steps/s floor (200 ms),
-  target <= 1; ``env.stereo_step.cpu``: its CPU time (all threads) against the 2 cores x 200 ms
-  the floor allows, the same figure without the wall-clock noise of a shared machine.
+- ``env.stereo_step.budget``: the whole step (agent + env, the safety layer and recoveries
+  included) against the 100 ms budget (10 steps/s), target <= 1; ``env.stereo_step.cpu``: its
+  CPU time (all threads) against the 2 cores x 100 ms the budget allows, the same figure without
+  the wall-clock noise of a shared machine.
 - ``env.step_320``: ``StereoNavEnv.step`` without an agent at 320x240 against the bare rig doing
   the same work (physics for one control period, then the stereo pair with truth) on the same
   OpenGL context: the env's own overhead (contacts, observations, reward), target <= 1.3.
@@ -23,7 +24,7 @@ from sim.envs.env import StereoNavEnv
 from sim.episodes.agents import StereoAgent
 from stereo.matching import create_sgbm
 
-STEREO_FLOOR_S = 1 / 5
+STEREO_FLOOR_S = 1 / 10
 ENV_FLOOR_S = 1 / 30
 
 
@@ -65,7 +66,7 @@ def test_stereo_agent_step_640x480(report, timings):
     report("env.stereo_step.budget", 1e3 * total, "ms", 1e3 * STEREO_FLOOR_S, target=1.0)
     report("env.stereo_step.cpu", 1e3 * statistics.median(cpu[-30:]), "ms",
            2e3 * STEREO_FLOOR_S, target=1.0)
-    print(f"env.stereo_step: {1 / total:.2f} steps/s (floor 5)")
+    print(f"env.stereo_step: {1 / total:.2f} steps/s (floor 10)")
 
 
 def test_env_step_without_agent_320x240(report, timings):
