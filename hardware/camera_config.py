@@ -12,9 +12,8 @@ from typing import Literal
 import pydantic
 
 from planning.drive import DriveLimits
-from planning.follow import FollowerConfig
 from planning.mount import CameraMount
-from planning.settings import NavigatorConfig
+from planning.settings import AgentConfig
 from stereo.chessboard import check_pattern
 from stereo.config import Config, load_config
 from stereo.errors import ConfigError
@@ -119,8 +118,10 @@ class MotorConfig(Config):
         return self
 
 
-class LiveConfig(Config):
-    """The robot as the live stack sees it.
+class LiveConfig(AgentConfig):
+    """The robot as the live stack sees it: its agent settings (``matcher``, ``navigator``,
+    ``follower``: :class:`planning.settings.AgentConfig`, the model of a scenario's ``agent:``
+    section, with the same defaults; ``stereonav pi live --matcher`` overrides the matcher) and:
 
     camera: where the rig sits, as the simulator's ``agv.camera``
         (:class:`planning.mount.CameraMount`: the LEFT camera's optical centre in the robot
@@ -128,14 +129,13 @@ class LiveConfig(Config):
         height above the floor and downward pitch).
     map_extent: the map covers x in [-1, map_extent] and y in [-map_extent/2, map_extent/2]
         around the start pose, m (at most 100); map_resolution: m per cell (0.01 to 1).
-    navigator, follower: mapping/replanning and pure-pursuit settings (planning package).
+    The navigator's ``inflation.inscribed_radius`` is the robot's radius, as written (the
+    simulator sets it from the AGV's footprint).
     """
 
     camera: CameraMount = CameraMount()
     map_extent: float = pydantic.Field(8.0, gt=1, le=100)
     map_resolution: float = pydantic.Field(0.05, ge=0.01, le=1)
-    navigator: NavigatorConfig = NavigatorConfig()
-    follower: FollowerConfig = FollowerConfig()
 
 
 class PiConfig(Config):

@@ -66,7 +66,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                                      "nearest obstacle and the planned heading per frame; "
                                      "--motors drives the robot.")
     p.add_argument("--calib", required=True, metavar="YAML", help="stereo calibration file")
-    p.add_argument("--matcher", metavar="YAML", help="matcher configuration (MatcherConfig)")
+    p.add_argument("--matcher", metavar="YAML",
+                   help="matcher configuration (MatcherConfig) instead of live.matcher")
     p.add_argument("--goal", type=float_pair, default=(3.0, 0.0), metavar="X,Y",
                    help="goal in the start frame of the robot, m (x forward, y left; 3,0)")
     p.add_argument("--replay", metavar="DIR",
@@ -328,7 +329,6 @@ def _check_live_inputs(args, cfg, calibration, matcher) -> None:
     calibration's image size."""
     from hardware.live import live_grid
     from stereo.errors import ConfigError, ImageSizeError
-    from stereo.matcher_config import MatcherConfig
 
     x0, x1, y0, y1 = (float(v) for v in live_grid(cfg.live).extent)
     gx, gy = args.goal
@@ -337,9 +337,10 @@ def _check_live_inputs(args, cfg, calibration, matcher) -> None:
                           f"y {y0:g}..{y1:g} m around the start; live.map_extent "
                           f"{cfg.live.map_extent:g} in {args.config or 'the default config'})")
     try:
-        (matcher or MatcherConfig()).check_image_size(*calibration.image_size)
+        cfg.live.resolve(matcher=matcher).matcher.check_image_size(*calibration.image_size)
     except ImageSizeError as exc:
-        which = f"--matcher {args.matcher}" if args.matcher else "the default matcher"
+        which = (f"--matcher {args.matcher}" if args.matcher
+                 else f"live.matcher of {args.config or 'the default config'}")
         raise ImageSizeError(f"{which} on the images of --calib {args.calib}: {exc}") from None
 
 

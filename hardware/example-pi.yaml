@@ -43,6 +43,8 @@ live:                   # `stereonav pi live`: where the rig sits, and the map
     pitch: 0.0          # rad, positive = looking down
   map_extent: 8.0             # map x in [-1, 8], y in [-4, 4] m around the start
   map_resolution: 0.05
+  # the agent settings, as a scenario's `agent:` section (default: the simulator's agent)
+  matcher: {backend: sgbm, confidence: false, min_texture: 0.1}   # --matcher overrides it
   navigator:
     inflation: {inscribed_radius: 0.18, inflation_radius: 0.5}  # robot radius, m
   follower: {lookahead: 0.35, goal_tolerance: 0.08}

@@ -37,10 +37,11 @@ def live_grid(cfg: LiveConfig) -> GridSpec:
 class LiveLoop:
     """One robot's stack with a pose source and (optionally) a drive.
 
-    calibration: what the stack believes; cfg: the mount, map and planner settings;
+    calibration: what the stack believes; cfg: the mount, map and agent settings;
     goal_xy: the goal in the poses' frame, m; frame_period: the nominal seconds between frames
-    (1/fps; the first frame's interval). matcher: the matcher's parameters (default
-    MatcherConfig()); limits: the drive's (default DriveLimits()); drive: None to observe
+    (1/fps; the first frame's interval). matcher: an explicit override of ``cfg.matcher``
+    (:meth:`planning.settings.AgentConfig.resolve`, as a scenario's agent); limits: the
+    drive's (default DriveLimits()); drive: None to observe
     only; pose_source: where the robot was at each frame (default: dead reckoning from the
     commands sent to ``drive``); grid: the map (default :func:`live_grid`, around the start).
     """
@@ -54,12 +55,14 @@ class LiveLoop:
             pose_source = DeadReckoning(drive)
             drive = pose_source if drive is not None else None
         self.cfg = cfg
+        self.agent = cfg.resolve(matcher=matcher)
         self.pose_source = pose_source
         self.drive = drive
         self.stack = build_stack(
             live_grid(cfg) if grid is None else grid, goal_xy,
-            limits=limits or DriveLimits(), frame_period=frame_period, navigator=cfg.navigator,
-            follower=cfg.follower, calibration=calibration, matcher=matcher, mount=cfg.camera)
+            limits=limits or DriveLimits(), frame_period=frame_period,
+            navigator=self.agent.navigator, follower=self.agent.follower,
+            calibration=calibration, matcher=self.agent.matcher, mount=cfg.camera)
 
     def step(self, frame: StereoFrame) -> StackStep:
         """Run the stack on one frame and send its command to the drive."""

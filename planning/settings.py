@@ -1,13 +1,20 @@
 """Settings of the planning stack as frozen models, apart from the modules that compile
 kernels (numba) or load scipy: reading a configuration (a scenario's agent, a Pi's live config)
-stays cheap, and a model imported from here is the one those modules use."""
+stays cheap, and a model imported from here is the one those modules use.
+
+:class:`AgentConfig` is what a robot's stack runs with (matcher, navigator, follower): the
+scenario's ``agent:`` section and the Pi's ``live:`` section both are one, and
+:meth:`AgentConfig.resolve` is the one rule that turns it and explicit overrides into the
+settings an episode or a live run uses.
+"""
 
 from __future__ import annotations
 
 from pydantic import Field, model_validator
 
+from planning.follow import FollowerConfig
 from stereo.config import Config
-from stereo.geometry import DEFAULT_Z_RANGE
+from stereo.matcher_config import DEFAULT_Z_RANGE, MatcherConfig
 
 
 class OccupancyConfig(Config):
@@ -72,3 +79,42 @@ class NavigatorConfig(Config):
     use_cost: bool = True
     max_deviation: float = Field(0.3, gt=0)
     clear_footprint: bool = True
+
+
+#: The matcher an agent runs unless told otherwise: semi-global matching (3-way) without the WLS
+#: post-filter, 128 disparities, the fastest SGBM variant that keeps a step at 640x480 above 5
+#: steps/s on two CPU cores, with blocks that have no texture at all (``min_texture: 0.1`` grey
+#: levels/px) invalidated: semi-global smoothing would fill a textureless surface with its
+#: surroundings' disparities and put false obstacles behind it.
+AGENT_MATCHER = MatcherConfig(backend="sgbm", confidence=False, min_texture=0.1)
+
+#: How far beyond the robot's radius the decaying inflation cost reaches at least, m.
+INFLATION_MARGIN = 0.3
+
+
+class AgentConfig(Config):
+    """What a robot's stack runs with: matcher (:class:`stereo.matcher_config.MatcherConfig`,
+    default :data:`AGENT_MATCHER`), navigator (mapping, inflation, replanning) and follower
+    (pure pursuit). Every field has a default, so ``{}`` is today's agent."""
+
+    matcher: MatcherConfig = AGENT_MATCHER
+    navigator: NavigatorConfig = NavigatorConfig()
+    follower: FollowerConfig = FollowerConfig()
+
+    def resolve(self, *, matcher: MatcherConfig | None = None,
+                navigator: NavigatorConfig | None = None, follower: FollowerConfig | None = None,
+                robot_radius: float | None = None) -> AgentConfig:
+        """The settings a run uses: each given section replaces this config's (an explicit
+        override: a suite check's, a command line's); None keeps this config's. With
+        ``robot_radius`` (m; the simulator knows the robot's geometry) the obstacles are inflated
+        by it: ``inscribed_radius`` = the radius, ``inflation_radius`` at least the radius plus
+        :data:`INFLATION_MARGIN`. Returns a plain :class:`AgentConfig`."""
+        nav = navigator or self.navigator
+        if robot_radius is not None:
+            inflation = InflationConfig.model_validate({
+                **nav.inflation.model_dump(), "inscribed_radius": robot_radius,
+                "inflation_radius": max(nav.inflation.inflation_radius,
+                                        robot_radius + INFLATION_MARGIN)})
+            nav = nav.model_copy(update={"inflation": inflation})
+        return AgentConfig(matcher=matcher or self.matcher, navigator=nav,
+                           follower=follower or self.follower)

@@ -19,9 +19,7 @@ import cv2
 import numpy as np
 
 from stereo.errors import StereonavError
-
-DEFAULT_Z_RANGE = (0.3, 4.5)
-"""Default depth range kept in point clouds, m: the range the DE-CV report's AGV worked in."""
+from stereo.matcher_config import DEFAULT_Z_RANGE
 
 DEFAULT_DISPARITY_ERROR = 0.25
 """Default disparity uncertainty (1 σ) for the depth-error model, px: SGBM's typical sub-pixel

@@ -23,6 +23,10 @@ SGBM_BACKENDS = tuple(b for b in BACKENDS if b != "bm")
 #: OpenCV's SGBM modes by name.
 SGBM_MODES = ("sgbm", "hh", "hh4", "3way")
 
+DEFAULT_Z_RANGE = (0.3, 4.5)
+"""Default depth range kept in point clouds, m: the range the DE-CV report's AGV worked in
+(here, apart from :mod:`stereo.geometry`, so that settings models can name it without OpenCV)."""
+
 
 class MatcherConfig(Config):
     """Parameters of a stereo matcher (YAML: ``load_config(MatcherConfig, "stereo.yaml")``).

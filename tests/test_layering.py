@@ -39,9 +39,10 @@ SIM_LAYERS = ("sim.scenario", "sim.world", "sim.envs", "sim.episodes", "sim.harn
 #: The models of scenario and suite files.
 SCHEMA = {"sim.scenario.schema", "sim.scenario.suite_schema"}
 #: The cheap pure modules the schema builds on: configuration models and YAML reading, errors,
-#: and the numpy-only frame math of the camera mount (planning.transforms).
+#: the numpy-only frame math of the camera mount (planning.transforms), and the agent's settings
+#: (planning.settings, with the follower's model in the numpy-only planning.follow).
 PURE_CONFIG = {"stereo.config", "stereo.errors", "stereo.matcher_config", "planning.drive",
-               "planning.mount", "planning.transforms"}
+               "planning.mount", "planning.transforms", "planning.settings", "planning.follow"}
 #: module -> what it may import besides the standard library.
 MAY_IMPORT = {
     **dict.fromkeys(SCHEMA, {"pydantic", "numpy"} | SCHEMA | PURE_CONFIG),

@@ -1,4 +1,7 @@
-"""``stereonav episode``: closed-loop episodes with the stereo or the oracle agent."""
+"""``stereonav episode``: closed-loop episodes with the stereo or the oracle agent, run with the
+scenario's ``agent:`` settings (``--matcher`` overrides its matcher), as a suite's episode check
+runs them; a failed episode is classified against the oracle's rerun
+(:mod:`sim.episodes.diagnosis`)."""
 
 from __future__ import annotations
 
@@ -6,11 +9,13 @@ import argparse
 
 from stereo.cli.common import format_table, nonnegative_int, positive_int, progress
 
-#: Columns of the per-episode table: (header, metric key).
+#: Columns of the per-episode table: (header, metric key); the first three are the seed, the
+#: termination and the failure class.
 COLUMNS = (
-    ("seed", "seed"), ("result", None), ("steps", "steps"), ("time s", "sim_time_s"),
-    ("path m", "path_length_m"), ("SPL", "spl"), ("clear m", "min_clearance_m"),
-    ("replans", "replans"), ("occ recall", "occ_recall_mean"), ("EPE px", "epe_px_mean"),
+    ("seed", None), ("result", None), ("failure", None), ("steps", "steps"),
+    ("time s", "sim_time_s"), ("path m", "path_length_m"), ("SPL", "spl"),
+    ("clear m", "min_clearance_m"), ("replans", "replans"), ("occ recall", "occ_recall_mean"),
+    ("EPE px", "epe_px_mean"),
     ("step ms", "latency_total_ms"),
 )
 
@@ -38,7 +43,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="calibration the stereo agent uses (default: the scenario's, else the "
                         "true one)")
     p.add_argument("--matcher", metavar="YAML", default=None,
-                   help="matcher configuration (stereo.matching.MatcherConfig) for the agent")
+                   help="matcher configuration (stereo.matcher_config.MatcherConfig) for the "
+                        "stereo agent, instead of the scenario's agent.matcher")
     p.add_argument("--record", metavar="OUT.rrd", default=None,
                    help="write a Rerun recording (open it with `rerun OUT.rrd`)")
     p.add_argument("--video", metavar="OUT.mp4", default=None,
@@ -53,6 +59,7 @@ def run(args: argparse.Namespace) -> int:
 
     import numpy as np
 
+    from sim.episodes.diagnosis import FAILURE_METRICS
     from sim.episodes.runner import EpisodeRecording, run_episode
     from sim.scenario.loading import load_scenario
     from stereo.atomic import OutputSet, write_text_atomic
@@ -73,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
     if args.agent == "stereo":  # the range must fit the images before anything runs
         w, h = spec.rig.resolution
         try:
-            (matcher or spec.agent.matcher).check_image_size(w, h)
+            spec.agent.resolve(matcher=matcher).matcher.check_image_size(w, h)
         except ImageSizeError as exc:
             which = f"--matcher {args.matcher}" if args.matcher else "agent.matcher"
             raise ImageSizeError(f"{args.scenario}: {which} at rig.resolution {w}x{h}: "
@@ -91,14 +98,16 @@ def run(args: argparse.Namespace) -> int:
                 matcher=matcher, recording=recording))
         if args.json:
             write_text_atomic(args.json, json.dumps(
-                [{"scenario": r.scenario, "agent": r.agent, "seed": r.seed, **r.metrics}
+                [{"scenario": r.scenario, "agent": r.agent, "seed": r.seed,
+                  "termination": r.termination, "failure": r.failure or None,
+                  "oracle_termination": r.oracle.termination if r.oracle else None,
+                  "diagnosis": r.diagnosis, **r.metrics}
                  for r in results], indent=2))
     rows = []
     for r in results:
         m = r.metrics
-        rows.append([r.termination if key is None else m.get(key, float("nan"))
-                     for _, key in COLUMNS])
-        rows[-1][0] = r.seed
+        rows.append([m.get(key, float("nan")) if key else "" for _, key in COLUMNS])
+        rows[-1][:3] = [r.seed, r.termination, r.failure or "-"]
     print(format_table([h for h, _ in COLUMNS], rows))
     for r in results:
         if r.collision is not None:
@@ -112,6 +121,8 @@ def run(args: argparse.Namespace) -> int:
     summary = {
         "episodes": len(ms), "success rate": success,
         "collision rate": float(np.mean([m["collision"] for m in ms])),
+        **{f"{cls} failures": float(np.mean([m[key] for m in ms]))
+           for cls, key in FAILURE_METRICS.items()},
         "mean SPL": float(np.mean([m["spl"] for m in ms])),
         "mean path m": float(np.mean([m["path_length_m"] for m in ms])),
         "mean step ms": float(np.nanmean([m.get("latency_total_ms", np.nan) for m in ms]))

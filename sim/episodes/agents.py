@@ -32,7 +32,7 @@ import numpy as np
 
 from planning.follow import FollowerConfig
 from planning.navigator import Navigator
-from planning.settings import InflationConfig, NavigatorConfig
+from planning.settings import AgentConfig, NavigatorConfig
 from planning.stack import NavigationStack, StackStep, build_stack
 from sim.envs.env import Task, velocity_action
 from sim.scenario.registry import SCENARIOS_DIR
@@ -50,15 +50,15 @@ class Agent(Protocol):
     def reset(self) -> None: ...
 
 
-def navigator_config(task: Task, base: NavigatorConfig | None = None) -> NavigatorConfig:
-    """The navigator settings for the task's robot: obstacles inflated by its radius (cost
-    decaying over a further 0.3 m)."""
-    base = base or NavigatorConfig()
-    r = task.robot_radius
-    inflation = InflationConfig.model_validate({
-        **base.inflation.model_dump(), "inscribed_radius": r,
-        "inflation_radius": max(base.inflation.inflation_radius, r + 0.3)})
-    return base.model_copy(update={"inflation": inflation})
+def agent_config(task: Task, *, matcher: MatcherConfig | None = None,
+                 navigator: NavigatorConfig | None = None,
+                 follower: FollowerConfig | None = None) -> AgentConfig:
+    """The settings an agent runs the task with: the scenario's ``agent:`` section, each given
+    section an explicit override, obstacles inflated by the task's robot radius
+    (:meth:`planning.settings.AgentConfig.resolve`). ``stereonav episode``, a suite's episode
+    check and :func:`make_agent` all come through here."""
+    return task.scenario.agent.resolve(matcher=matcher, navigator=navigator, follower=follower,
+                                       robot_radius=task.robot_radius)
 
 
 def resolve_calibration(calibration: StereoCalibration | str | os.PathLike[str] | None,
@@ -85,11 +85,9 @@ class _StackAgent:
 
     name = "agent"
 
-    def __init__(self, task: Task, navigator: NavigatorConfig | None = None,
-                 follower: FollowerConfig | None = None) -> None:
+    def __init__(self, task: Task, config: AgentConfig) -> None:
         self.task = task
-        self._nav_config = navigator_config(task, navigator)
-        self._follower_config = follower
+        self.config = config
         self.trace: StackStep | None = None
         self.reset()
 
@@ -102,7 +100,8 @@ class _StackAgent:
         task = self.task
         self.stack: NavigationStack = build_stack(
             task.truth_map.grid, task.goal_xy, limits=task.limits, frame_period=task.control_dt,
-            navigator=self._nav_config, follower=self._follower_config, **self._perception())
+            navigator=self.config.navigator, follower=self.config.follower,
+            **self._perception())
         self.trace = None
         self._steps = 0
 
@@ -125,9 +124,16 @@ class _StackAgent:
 
 
 class OracleAgent(_StackAgent):
-    """The navigator and follower on the true obstacle map (no perception)."""
+    """The navigator and follower on the true obstacle map (no perception).
+
+    task: the episode; navigator, follower: explicit overrides of the scenario's ``agent:``
+    sections (see :func:`agent_config`)."""
 
     name = "oracle"
+
+    def __init__(self, task: Task, *, navigator: NavigatorConfig | None = None,
+                 follower: FollowerConfig | None = None) -> None:
+        super().__init__(task, agent_config(task, navigator=navigator, follower=follower))
 
     def _perception(self) -> dict[str, Any]:
         return {"known_occupied": self.task.truth_map.occupied}
@@ -137,9 +143,8 @@ class StereoAgent(_StackAgent):
     """The stereo stack, mapping, replanning and following, one step per frame.
 
     task: the episode (``env.unwrapped.task``). calibration: what the stack believes (see
-    :func:`resolve_calibration`). matcher: the matcher's parameters (default: the scenario's
-    ``agent.matcher``). navigator, follower: planning settings (defaults: the robot's radius,
-    :class:`planning.follow.FollowerConfig`).
+    :func:`resolve_calibration`). matcher, navigator, follower: explicit overrides of the
+    scenario's ``agent:`` sections (None: the scenario's; see :func:`agent_config`).
     """
 
     name = "stereo"
@@ -149,20 +154,28 @@ class StereoAgent(_StackAgent):
                  matcher: MatcherConfig | None = None, navigator: NavigatorConfig | None = None,
                  follower: FollowerConfig | None = None) -> None:
         self.calibration = resolve_calibration(calibration, task)
-        self.matcher_config = matcher or task.scenario.agent.matcher
-        super().__init__(task, navigator, follower)
+        super().__init__(task, agent_config(task, matcher=matcher, navigator=navigator,
+                                            follower=follower))
+
+    @property
+    def matcher_config(self) -> MatcherConfig:
+        return self.config.matcher
 
     def _perception(self) -> dict[str, Any]:
-        return {"calibration": self.calibration, "matcher": self.matcher_config,
+        return {"calibration": self.calibration, "matcher": self.config.matcher,
                 "mount": self.task.scenario.agv.camera}
 
 
 def make_agent(kind: str, task: Task, *,
                calibration: StereoCalibration | str | os.PathLike[str] | None = None,
-               matcher: MatcherConfig | None = None) -> StereoAgent | OracleAgent:
-    """The agent of one of :data:`sim.scenario.suite_schema.AGENTS` for the task."""
+               matcher: MatcherConfig | None = None, navigator: NavigatorConfig | None = None,
+               follower: FollowerConfig | None = None) -> StereoAgent | OracleAgent:
+    """The agent of one of :data:`sim.scenario.suite_schema.AGENTS` for the task; matcher,
+    navigator, follower: explicit overrides of the scenario's ``agent:`` section (the oracle has
+    no matcher and ignores it)."""
     if kind == StereoAgent.name:
-        return StereoAgent(task, calibration=calibration, matcher=matcher)
+        return StereoAgent(task, calibration=calibration, matcher=matcher, navigator=navigator,
+                           follower=follower)
     if kind == OracleAgent.name:
-        return OracleAgent(task)
+        return OracleAgent(task, navigator=navigator, follower=follower)
     raise ValueError(f"agent must be one of {', '.join(AGENTS)}, got {kind!r}")

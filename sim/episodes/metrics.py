@@ -54,26 +54,32 @@ def spl(success: bool, optimal_length: float, actual_length: float) -> float:
     return 1.0 if denom <= 0.0 else float(optimal_length / denom)
 
 
-def optimal_path_length(occupied: np.ndarray, grid: GridSpec, start_xy: np.ndarray,
-                        goal_xy: np.ndarray, robot_radius: float) -> float:
-    """Shortest collision-free path length for the robot's centre from start to goal, m.
+def optimal_path(occupied: np.ndarray, grid: GridSpec, start_xy: np.ndarray,
+                 goal_xy: np.ndarray, robot_radius: float) -> np.ndarray | None:
+    """Shortest collision-free path for the robot's centre from start to goal: (N, 2) world
+    x, y, m, from the exact start to the exact goal; None when no path exists.
 
     occupied: (rows, cols) bool ground truth. The map is inflated by ``robot_radius``
     (:func:`planning.costmap.inflate`), A* (8-connected, no corner cutting) runs from the start
-    cell to the goal cell (snapped to the nearest free cell when the inflation covers them),
-    the path is shortened by line-of-sight smoothing and measured from the exact start to the
-    exact goal. Returns +inf when no path exists.
+    cell to the goal cell (snapped to the nearest free cell when the inflation covers them) and
+    the path is shortened by line-of-sight smoothing.
     """
     blocked = costmap.inflate(np.asarray(occupied, bool), grid, robot_radius)
     start, goal = (tuple(int(v) for v in grid.world_to_cell(np.asarray(p, np.float64)))
                    for p in (start_xy, goal_xy))
     path = astar(blocked, start, goal, snap=True)
     if path is None:
-        return float("inf")
+        return None
     cells = shortcut(path.cells, blocked)
-    xy = np.vstack([np.asarray(start_xy, np.float64)[None, :2], grid.cell_to_world(cells)[1:-1],
-                    np.asarray(goal_xy, np.float64)[None, :2]])
-    return path_length(xy)
+    return np.vstack([np.asarray(start_xy, np.float64)[None, :2],
+                      grid.cell_to_world(cells)[1:-1], np.asarray(goal_xy, np.float64)[None, :2]])
+
+
+def optimal_path_length(occupied: np.ndarray, grid: GridSpec, start_xy: np.ndarray,
+                        goal_xy: np.ndarray, robot_radius: float) -> float:
+    """Length of :func:`optimal_path`, m; +inf when no path exists."""
+    xy = optimal_path(occupied, grid, start_xy, goal_xy, robot_radius)
+    return float("inf") if xy is None else path_length(xy)
 
 
 def summarize_latency(samples: Mapping[str, Iterable[float]]) -> dict[str, float]:
@@ -150,6 +156,14 @@ def fov_mask(grid: GridSpec, K: np.ndarray, image_size: tuple[int, int],
     return ok.reshape(len(xy), len(hs)).any(axis=1).reshape(grid.shape)
 
 
+def near(cells: np.ndarray, tolerance_cells: int) -> np.ndarray:
+    """(rows, cols) bool: cells within ``tolerance_cells`` (Chebyshev) of a True cell."""
+    cells = np.asarray(cells, bool)
+    if tolerance_cells <= 0:
+        return cells
+    return ndimage.binary_dilation(cells, np.ones((2 * tolerance_cells + 1,) * 2, bool))
+
+
 def occupancy_scores(estimated: np.ndarray, truth: np.ndarray, mask: np.ndarray, *,
                      tolerance_cells: int = 1) -> dict[str, float]:
     """Occupancy map quality inside ``mask`` (all (rows, cols) bool).
@@ -160,12 +174,7 @@ def occupancy_scores(estimated: np.ndarray, truth: np.ndarray, mask: np.ndarray,
     """
     est = np.asarray(estimated, bool) & mask
     tru = np.asarray(truth, bool) & mask
-    if tolerance_cells > 0:
-        kernel = np.ones((2 * tolerance_cells + 1,) * 2, bool)
-        near_truth = ndimage.binary_dilation(np.asarray(truth, bool), kernel)
-        near_est = ndimage.binary_dilation(np.asarray(estimated, bool), kernel)
-    else:
-        near_truth, near_est = np.asarray(truth, bool), np.asarray(estimated, bool)
+    near_truth, near_est = near(truth, tolerance_cells), near(estimated, tolerance_cells)
     n_est, n_tru, n_union = int(est.sum()), int(tru.sum()), int((est | tru).sum())
     nan = float("nan")
     return {

@@ -18,9 +18,12 @@ undefined, e.g. the time to goal of a failed episode):
   camera's field of view (visible cells only, 1-cell match tolerance), aggregated as
   ``<name>_mean/_min/_max``; ``occ_precision_final`` and ``occ_recall_final`` average the last
   second before the episode ended;
-- ``perception_failure``: 1.0 when a failed stereo episode's final map was poor (recall or
-  precision below :data:`PERCEPTION_FAILURE_BELOW`): the failure is the perception's, not the
-  planner's. :attr:`EpisodeResult.diagnosis` says so in words.
+- failure class (:mod:`sim.episodes.diagnosis`): ``failure_perception``, ``failure_planning``
+  (planning or control), ``failure_calibration``, 1.0 for the class of a failed episode, else
+  0.0 (all 0.0 on success and at the step cap). A failed episode of an agent that sees is
+  rerun with the oracle on the same seed (:attr:`EpisodeResult.oracle`) to tell them apart;
+  :attr:`EpisodeResult.failure` names the class and :attr:`EpisodeResult.diagnosis` says why
+  in words, with the evidence.
 
 Disparity and depth are scored only when the agent believes the true calibration (otherwise its
 rectified frame is not the truth's); the occupancy scores are in the world frame and always apply.
@@ -32,16 +35,19 @@ import math
 import os
 import time
 from collections import defaultdict
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from planning.follow import FollowerConfig
 from planning.grid import OccupancyMap
+from planning.settings import NavigatorConfig
 from planning.stack import StackStep
 from sim.envs.env import Collision, StereoNavEnv
 from sim.episodes.agents import make_agent
+from sim.episodes.diagnosis import FAILURE_METRICS, classify, map_evidence, route_ahead
 from sim.episodes.metrics import (
     aggregate_frames,
     fov_mask,
@@ -60,9 +66,8 @@ from stereo.stereo_calibration import StereoCalibration
 
 #: Depth-error bins, m (edges), for the per-frame AbsRel.
 DEPTH_BINS = (0.3, 1.0, 2.0, 4.5)
-#: A failed stereo episode whose final occupancy recall or precision in view is below this is
-#: a perception failure.
-PERCEPTION_FAILURE_BELOW = 0.5
+#: Image size of the oracle's rerun of a failed episode (it does not look at the images).
+ORACLE_RERUN_SIZE = (64, 48)
 #: Seconds before the end over which the ``*_final`` occupancy scores are averaged.
 FINAL_WINDOW_S = 1.0
 #: Latency stages reported, in loop order.
@@ -79,7 +84,9 @@ class EpisodeResult:
     collision: the first contact (what, where, when) or None; driven_xy: (N, 2) robot
     positions, m, one per step from the start; frames: per-frame perception metrics;
     metrics: the flat scores (see the module docstring); diagnosis: why a failed episode
-    failed, in words ("" on success).
+    failed, in words ("" on success); failure: its class, "perception", "planning/control" or
+    "calibration" ("" on success or at the step cap); oracle: the oracle's rerun of the same
+    seed when a failed agent that sees was diagnosed, else None.
     """
 
     scenario: str
@@ -91,6 +98,8 @@ class EpisodeResult:
     frames: tuple[dict[str, float], ...]
     metrics: dict[str, float]
     diagnosis: str
+    failure: str = ""
+    oracle: EpisodeResult | None = None
 
     @property
     def success(self) -> bool:
@@ -207,7 +216,8 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
                 seed: int | None = None, max_steps: int | None = None,
                 randomize: bool = True,
                 calibration: StereoCalibration | str | os.PathLike[str] | None = None,
-                matcher: MatcherConfig | None = None, width: int | None = None,
+                matcher: MatcherConfig | None = None, navigator: NavigatorConfig | None = None,
+                follower: FollowerConfig | None = None, width: int | None = None,
                 height: int | None = None, record: str | os.PathLike[str] | None = None,
                 recording: EpisodeRecording | None = None) -> EpisodeResult:
     """Run one episode and score it.
@@ -218,16 +228,21 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
     scored).
     seed: the episode's seed (default: the scenario's). max_steps: stop after that many steps
     (termination "max_steps"). randomize: sample the scenario's variants from the seed (False:
-    the file as written). calibration, matcher: the stereo agent's (see
-    :class:`sim.episodes.agents.StereoAgent`). width, height: image size (default the scenario's).
+    the file as written). calibration: what the stereo agent believes; matcher, navigator,
+    follower: explicit overrides of the scenario's ``agent:`` section (None: the scenario's;
+    :func:`sim.episodes.agents.agent_config`). width, height: image size (default the
+    scenario's). A failed episode of an agent that sees is rerun with the oracle (same seed,
+    navigator and follower) to classify the failure (:mod:`sim.episodes.diagnosis`).
     record: write a Rerun recording of this episode there; recording: or log into an open
     :class:`EpisodeRecording` (several episodes, video).
     """
     env = StereoNavEnv(scenario, truth=True, render_mode="rgb_array", width=width,
                        height=height, randomize=randomize)
     own = EpisodeRecording(record=record) if record is not None and recording is None else None
+    overrides = {"navigator": navigator, "follower": follower}
     try:
-        return _run(env, agent, seed, max_steps, calibration, matcher, own or recording)
+        result, evidence = _run(env, agent, seed, max_steps, calibration,
+                                {"matcher": matcher, **overrides}, own or recording)
     except BaseException:
         if own is not None:
             own.abort()
@@ -236,15 +251,24 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
         if own is not None:
             own.close()
         env.close()
+    if evidence is None:
+        return result
+    w, h = ORACLE_RERUN_SIZE
+    oracle = run_episode(scenario, "oracle", seed=result.seed, max_steps=max_steps,
+                         randomize=randomize, width=w, height=h, **overrides)
+    return _diagnosed(result, oracle, *evidence)
 
 
 def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
-         calibration, matcher, recording: EpisodeRecording | None) -> EpisodeResult:
+         calibration, overrides: dict, recording: EpisodeRecording | None
+         ) -> tuple[EpisodeResult, tuple | None]:
+    """The episode, and for a failed agent that sees (what :func:`_diagnosed` needs, or None):
+    the evidence of its map and whether it believed a calibration other than the rig's."""
     seed = env.base_scenario.seed if seed is None else int(seed)
     obs, info = env.reset(seed=seed)
     task = env.task
     if isinstance(agent, str):
-        agent = make_agent(agent, task, calibration=calibration, matcher=matcher)
+        agent = make_agent(agent, task, calibration=calibration, **overrides)
     elif hasattr(agent, "reset"):
         agent.reset()
     name = getattr(agent, "name", type(agent).__name__)
@@ -266,6 +290,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
     reward_total = 0.0
     termination = "time_limit"
     trace: StackStep | None = None
+    ever_occupied = np.zeros(task.truth_map.grid.shape, bool)
     limit = max_steps if max_steps is not None else math.inf
     steps = 0
     while True:
@@ -280,6 +305,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
             for stage, seconds in trace.timings.items():
                 latency[stage].append(seconds)
             if trace.stereo is not None:
+                ever_occupied |= trace.occupancy.occupied
                 scalars = frame_metrics(trace, env.frame.truth, task.truth_map,
                                         score_stereo=score_stereo, depth_range=depth_range,
                                         heights=heights)
@@ -306,8 +332,15 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
     if recording is not None:
         recording.step(env, trace, {"distance_to_goal_m": info["distance_to_goal"],
                                     "clearance_m": info["clearance"]})
-    return _result(env, name, seed, termination, info, reward_total, steps, latency, frames,
-                   frame_times, trace)
+    result = _result(env, name, seed, termination, info, reward_total, steps, latency, frames,
+                     frame_times, trace)
+    if not frames or termination in ("goal", "max_steps"):
+        return result, None
+    ahead = route_ahead(task.truth_map.occupied, task.truth_map.grid, result.driven_xy[-1],
+                        task.goal_xy, task.robot_radius, depth_range[1])
+    evidence = map_evidence(trace.occupancy.occupied, ever_occupied, task.truth_map.occupied,
+                            task.truth_map.grid, result.driven_xy, ahead, task.robot_radius)
+    return result, (evidence, not score_stereo)
 
 
 def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dict,
@@ -348,37 +381,48 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
             v = np.array([f[key] for f in last], np.float64)
             v = v[np.isfinite(v)]
             metrics[f"{key}_final"] = float(v.mean()) if v.size else nan
-    diagnosis, perception = _diagnose(name, termination, env.collision, metrics, bool(frames))
-    metrics["perception_failure"] = float(perception)
+    failure, diagnosis = _undiagnosed(name, termination, env.collision, bool(frames))
+    metrics.update({key: float(cls == failure) for cls, key in FAILURE_METRICS.items()})
     return EpisodeResult(
         scenario=task.scenario.name, agent=name, seed=seed, termination=termination,
         collision=env.collision, driven_xy=driven, frames=tuple(frames), metrics=metrics,
-        diagnosis=diagnosis)
+        diagnosis=diagnosis, failure=failure)
 
 
-def _diagnose(agent: str, termination: str, collision: Collision | None,
-              metrics: dict[str, float], perceives: bool) -> tuple[str, bool]:
-    """(why the episode failed, in words; whether perception is to blame)."""
-    if termination == "goal":
-        return "", False
-    if termination == "max_steps":
-        return "stopped at the step limit before reaching the goal (not scored as a failure "\
-               "of perception or planning)", False
-    what = {"collision": f"collided with {collision.what}" if collision else "collided",
+def _what(termination: str, collision: Collision | None) -> str:
+    return {"collision": f"collided with {collision.what}" if collision else "collided",
             "left_world": "left the world", "time_limit": "ran out of time"}[termination]
-    if not perceives:
-        return f"{agent} {what} on the true map: a planning or control failure", False
-    recall = metrics.get("occ_recall_final", math.nan)
-    precision = metrics.get("occ_precision_final", math.nan)
-    bad = [f"{label} {value:.2f}" for label, value in (("recall", recall),
-                                                       ("precision", precision))
-           if math.isfinite(value) and value < PERCEPTION_FAILURE_BELOW]
-    scores = f"occupancy recall {recall:.2f}, precision {precision:.2f} in view"
-    if bad:
-        missed = ("obstacles in view were missing from its map" if any(
-            b.startswith("recall") for b in bad) else "its map held obstacles that are not there")
-        return (f"perception failure: the stereo agent {what}; {missed} ({scores} over the last "
-                f"{FINAL_WINDOW_S:g} s)"), True
-    return (f"the stereo agent {what} although its map was good ({scores}): a planning or "
-            f"control failure"), False
 
+
+def _undiagnosed(agent: str, termination: str, collision: Collision | None,
+                 perceives: bool) -> tuple[str, str]:
+    """(failure class, diagnosis) of an episode before any oracle rerun: final unless a failed
+    agent that sees is still to be diagnosed (:func:`_diagnosed`)."""
+    if termination == "goal":
+        return "", ""
+    if termination == "max_steps":
+        return "", ("stopped at the step limit before reaching the goal (not scored as a "
+                    "failure of perception or planning)")
+    if not perceives:
+        return ("planning/control", f"{agent} {_what(termination, collision)} on the true map: "
+                                    "a planning or control failure")
+    return "", ""
+
+
+def _diagnosed(result: EpisodeResult, oracle: EpisodeResult, evidence,
+               calibration_differs: bool) -> EpisodeResult:
+    """A failed episode of an agent that sees, classified against the oracle's rerun."""
+    failure = classify(oracle_success=oracle.success, calibration_differs=calibration_differs,
+                       map_wrong=evidence.wrong)
+    oracle_did = ("reached the goal" if oracle.success
+                  else f"failed too ({_what(oracle.termination, oracle.collision)})")
+    why = {"perception": "its map was wrong where it mattered",
+           "calibration": "the stack believes a calibration that differs from the rig's",
+           "planning/control": "the same planner fails on the true map" if not oracle.success
+           else "its map was right where it mattered"}[failure]
+    diagnosis = (f"{failure} failure: the {result.agent} agent "
+                 f"{_what(result.termination, result.collision)}; the oracle on the true map "
+                 f"(same seed) {oracle_did}; {why}: {evidence.describe()}")
+    metrics = {**result.metrics,
+               **{key: float(cls == failure) for cls, key in FAILURE_METRICS.items()}}
+    return replace(result, metrics=metrics, diagnosis=diagnosis, failure=failure, oracle=oracle)

@@ -8,6 +8,13 @@ it was not told about becomes driving failures. Metrics are means over the episo
 :func:`sim.episodes.runner.run_episode`'s scores, outcomes as rates (``success_rate``,
 ``collision_rate``, ...); its per-step latencies become this check's timings per stage
 (seconds over all episodes), since wall-clock figures are never compared.
+
+The agents run with the scenario's ``agent:`` settings, as ``stereonav episode`` runs them; the
+check's ``matcher``, ``navigator`` and ``follower`` are explicit overrides
+(:func:`sim.harness.suite.agent_overrides`). A failed episode is classified against the oracle's
+rerun (:mod:`sim.episodes.diagnosis`): ``failure_perception_rate``, ``failure_planning_rate``
+(planning or control) and ``failure_calibration_rate``, the diagnoses in words in the
+``diagnoses`` artifact (the report lists them), the oracle's reruns drawn beside the driven paths.
 """
 
 from __future__ import annotations
@@ -16,17 +23,19 @@ import math
 
 import numpy as np
 
+from sim.episodes.diagnosis import FAILURE_METRICS
 from sim.harness.checks import HIGHER, LOWER, CheckResult
 from sim.harness.suite import Job
 from sim.scenario.suite_schema import EpisodeCheck
 
 _RATES = {"success": "success_rate", "collision": "collision_rate",
           "left_world": "left_world_rate", "timeout": "timeout_rate",
-          "perception_failure": "perception_failure_rate"}
+          **{key: f"{key}_rate" for key in FAILURE_METRICS.values()}}
 
 DIRECTIONS = {
     "success_rate": HIGHER, "collision_rate": LOWER, "left_world_rate": LOWER,
-    "timeout_rate": LOWER, "perception_failure_rate": LOWER, "spl": HIGHER,
+    "timeout_rate": LOWER, **{f"{key}_rate": LOWER for key in FAILURE_METRICS.values()},
+    "spl": HIGHER,
     "time_to_goal_s": LOWER, "distance_to_goal_m": LOWER, "min_clearance_m": HIGHER,
     "path_length_m": LOWER, "reward_total": HIGHER,
     "epe_px_mean": LOWER, "bad2_pct_mean": LOWER, "density_pct_mean": HIGHER,
@@ -50,18 +59,18 @@ def _believed_calibration(job: Job, spec):
 
 def run(job: Job) -> CheckResult:
     from sim.episodes.runner import run_episode
-    from sim.harness.suite import matcher_config
+    from sim.harness.suite import agent_overrides
     from sim.harness.world import job_scenario
 
     check: EpisodeCheck = job.check  # type: ignore[assignment]
     spec = job_scenario(job)
     calibration = _believed_calibration(job, spec) if check.agent == "stereo" else None
-    matcher = matcher_config(check, job.base_dir) if check.agent == "stereo" else None
     max_steps = check.max_steps
     if job.max_frames is not None:
         max_steps = min(max_steps or job.max_frames, job.max_frames)
+    overrides = agent_overrides(check, spec.agent, job.base_dir)
     results = [run_episode(spec, check.agent, seed=job.seed + i, max_steps=max_steps,
-                           randomize=False, calibration=calibration, matcher=matcher)
+                           randomize=False, calibration=calibration, **overrides)
                for i in range(check.episodes)]
     names = sorted({k for r in results for k in r.metrics})
     metrics, timings = {}, {}
@@ -75,8 +84,11 @@ def run(job: Job) -> CheckResult:
             continue
         finite = values[np.isfinite(values)]
         metrics[_RATES.get(name, name)] = float(finite.mean()) if finite.size else math.nan
-    return CheckResult(job.key, metrics=metrics, timings=timings,
-                       artifacts={"paths": _paths(spec, results)})
+    artifacts = {"paths": _paths(spec, results)}
+    diagnoses = [f"seed {r.seed}: {r.diagnosis}" for r in results if r.failure]
+    if diagnoses:
+        artifacts["diagnoses"] = diagnoses
+    return CheckResult(job.key, metrics=metrics, timings=timings, artifacts=artifacts)
 
 
 def _paths(spec, results) -> dict:
@@ -88,5 +100,8 @@ def _paths(spec, results) -> dict:
     occupied, grid = truth_occupancy(spec, 0.05)
     goal = (spec.goal.x, spec.goal.y) if spec.goal is not None else (math.nan, math.nan)
     return {"occupied": inflate(occupied, grid, robot_radius(spec.agv)), "extent": grid.extent,
-            "paths": {f"driven, seed {r.seed} ({r.termination})": r.driven_xy for r in results},
+            "paths": {**{f"driven, seed {r.seed} ({r.termination})": r.driven_xy
+                         for r in results},
+                      **{f"oracle rerun, seed {r.seed} ({r.oracle.termination})":
+                         r.oracle.driven_xy for r in results if r.oracle is not None}},
             "start": (spec.start.x, spec.start.y), "goal": goal}

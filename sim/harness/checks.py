@@ -123,9 +123,10 @@ def run_job(job: Job) -> CheckResult:
                       time.perf_counter() - t0)
     timings = dict(result.timings)
     if job.figures:
-        from sim.harness.figures import draw_artifacts
+        from sim.harness.figures import FIGURES, draw_artifacts
 
         t1 = time.perf_counter()
-        result = replace(result, artifacts=draw_artifacts(result.artifacts, job.key))
+        kept = {k: v for k, v in result.artifacts.items() if k not in FIGURES}  # words
+        result = replace(result, artifacts={**kept, **draw_artifacts(result.artifacts, job.key)})
         timings["figures"] = time.perf_counter() - t1
     return replace(result, timings={**timings, "total": time.perf_counter() - t0})

@@ -163,6 +163,14 @@ def render_html(suite: SuiteSpec, run: SuiteRun, evaluation: Evaluation) -> str:
                          f"{html.escape(result.error or '')}</summary>"
                          f"<pre>{html.escape(result.traceback or '')}</pre></details>")
 
+    diagnosed = [(j, r.artifacts["diagnoses"]) for j, r in pairs if r.artifacts.get("diagnoses")]
+    if diagnosed:
+        parts.append("<h2>Failed episodes</h2><p>Each classified against the oracle's rerun of "
+                     "the same seed: perception, planning/control or calibration.</p><ul>")
+        parts += [f"<li><b>{html.escape(j.key)}</b>: {html.escape(d)}</li>"
+                  for j, ds in diagnosed for d in ds]
+        parts.append("</ul>")
+
     parts.append("<h2>Time per check</h2>")
     parts.append(_latency_section(pairs))
     parts.append(_sweep_section(suite, pairs))

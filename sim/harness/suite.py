@@ -11,6 +11,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from planning.settings import AgentConfig
 from scenarios import DIR as SCENARIOS_DIR
 from sim.scenario.suite_schema import (
     CheckModel,
@@ -109,10 +110,10 @@ def _resolve_scenario_ref(ref: str, base: Path) -> str:
     return ref
 
 
-def matcher_config(check: StereoCheck | EpisodeCheck, base_dir: str):
-    """The MatcherConfig of a stereo check (or a stereo-agent episode check): a YAML file
-    (relative to the suite), inline fields, or the defaults; ``backend`` always from the
-    check."""
+def matcher_config(check: StereoCheck, base_dir: str):
+    """The MatcherConfig of a stereo check: a YAML file (relative to the suite), inline fields, or
+    the defaults; ``backend`` always from the check (a stereo check measures a matcher; an
+    episode check runs the scenario's agent: :func:`agent_overrides`)."""
     from stereo.config import parse_config
     from stereo.matcher_config import MatcherConfig
 
@@ -122,6 +123,30 @@ def matcher_config(check: StereoCheck | EpisodeCheck, base_dir: str):
     else:
         cfg = parse_config(MatcherConfig, check.matcher or {}, source="suite: matcher")
     return cfg.model_copy(update={"backend": check.backend})
+
+
+def agent_overrides(check: EpisodeCheck, agent: AgentConfig, base_dir: str) -> dict:
+    """The explicit overrides of an episode check, as keyword arguments of
+    :meth:`planning.settings.AgentConfig.resolve` (and of :func:`sim.episodes.runner
+    .run_episode`): for each of the check's ``matcher``, ``navigator`` and ``follower`` that is
+    set, a YAML file of the whole section (relative to the suite) or inline fields laid over
+    ``agent``'s section (the scenario's). Unset sections are left out: the scenario's apply."""
+    from sim.scenario.loading import deep_merge
+    from stereo.config import parse_config
+
+    out = {}
+    for name, info in AgentConfig.model_fields.items():
+        value = getattr(check, name)
+        if value is None:
+            continue
+        model = info.annotation
+        if isinstance(value, str):
+            path = Path(value)
+            out[name] = load_config(model, path if path.is_absolute() else Path(base_dir) / path)
+        else:
+            out[name] = parse_config(model, deep_merge(getattr(agent, name).model_dump(), value),
+                                     source=f"suite: check {check.label}: {name}")
+    return out
 
 
 def _check_matchers(spec, checks: list, base: Path) -> None:
@@ -135,7 +160,8 @@ def _check_matchers(spec, checks: list, base: Path) -> None:
     for check in checks:
         if check.kind == "stereo" or (check.kind == "episode" and check.agent == "stereo"):
             try:
-                cfg = matcher_config(check, str(base))
+                cfg = (matcher_config(check, str(base)) if check.kind == "stereo" else
+                       spec.agent.resolve(**agent_overrides(check, spec.agent, str(base))).matcher)
             except StereonavError:
                 continue
             try:

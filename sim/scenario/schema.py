@@ -29,8 +29,8 @@ from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from planning.drive import DriveLimits
 from planning.mount import CameraMount
+from planning.settings import AgentConfig
 from stereo.config import Config
-from stereo.matcher_config import MatcherConfig
 
 PositiveFloat = Annotated[float, Field(gt=0)]
 Unit = Annotated[float, Field(ge=0, le=1)]
@@ -382,26 +382,25 @@ class RewardConfig(Config):
     goal: float = Field(10.0, ge=0.0, description="on the step that reaches the goal (≥ 0)")
 
 
-class AgentSpec(Config):
-    """The ``agent:`` section: what the stereo agent runs with.
-
-    The ``agent:`` section of a scenario: what the stereo agent runs with.
+class AgentSpec(AgentConfig):
+    """The ``agent:`` section of a scenario: what the agents run with, wherever the episode runs
+    (``stereonav episode``, a suite's episode check, the Gymnasium env's agents); a suite check
+    or ``stereonav episode --matcher`` may override a section explicitly
+    (:meth:`planning.settings.AgentConfig.resolve`).
 
     calibration: a calibration YAML (``stereonav calibrate`` output, or a calibration session's) the
         stereo stack uses instead of the rig's true calibration, so calibration error propagates
         into driving; a relative path is looked up from the working directory, then from
         ``scenarios/``. None: the true calibration.
-    matcher: the stereo matcher's parameters (:class:`stereo.matching.MatcherConfig`); the default
-        is semi-global matching (3-way) without the WLS post-filter, 128 disparities, the fastest
-        SGBM variant that keeps a step at 640x480 above 5 steps/s on two CPU cores, with blocks
-        that have no texture at all (``min_texture: 0.1`` grey levels/px) invalidated: semi-global
-        smoothing would fill a textureless surface with its surroundings' disparities and put false
-        obstacles behind it.
+    matcher: the stereo agent's matcher (:class:`stereo.matcher_config.MatcherConfig`); default
+        :data:`planning.settings.AGENT_MATCHER` (SGBM 3-way without WLS, ``min_texture: 0.1``).
+    navigator: mapping, inflation and replanning (:class:`planning.settings.NavigatorConfig`);
+        the oracle uses it too. ``inflation.inscribed_radius`` is always the AGV's radius (its
+        footprint's) and ``inflation_radius`` at least that plus 0.3 m.
+    follower: pure pursuit (:class:`planning.follow.FollowerConfig`); the oracle's too.
     """
 
     calibration: str | None = Field(None, description="calibration YAML; None = the truth")
-    matcher: MatcherConfig = MatcherConfig(backend="sgbm", confidence=False,
-                                           min_texture=0.1)
 
 
 class VariantChoices(Config):

@@ -48,7 +48,13 @@ class _CheckBase(Config):
 
 
 class StereoCheck(_CheckBase):
-    """Stereo accuracy on rendered frames against the true disparity and depth."""
+    """Stereo accuracy on rendered frames against the true disparity and depth.
+
+    It measures a matcher, not the agent: its matcher is ``matcher`` (a YAML path relative to
+    the suite, or inline fields; default :class:`stereo.matcher_config.MatcherConfig`'s) with
+    ``backend`` always from the check (default ``sgbm+wls``), whatever the scenario's
+    ``agent.matcher`` says. An episode check runs the scenario's agent instead.
+    """
 
     kind: Literal["stereo"]
     frames: int = Field(2, ge=1)
@@ -84,15 +90,21 @@ AGENTS = ("stereo", "oracle")
 
 
 class EpisodeCheck(_CheckBase):
-    """Closed-loop episodes with a given agent."""
+    """Closed-loop episodes with a given agent, run with the scenario's ``agent:`` settings
+    (as ``stereonav episode`` runs them). ``matcher``, ``navigator``, ``follower``: explicit
+    overrides, each None (the scenario's section), a YAML file of the whole section (relative
+    to the suite) or inline fields laid over the scenario's section."""
 
     kind: Literal["episode"]
     agent: Literal[AGENTS] = "stereo"
     episodes: int = Field(1, ge=1)
     max_steps: int | None = Field(None, ge=1, description="cap on steps per episode")
-    backend: Backend = "sgbm+wls"
     matcher: str | dict | None = Field(
-        None, description="the stereo agent's MatcherConfig: YAML path or inline fields")
+        None, description="the stereo agent's MatcherConfig (None: the scenario's)")
+    navigator: str | dict | None = Field(
+        None, description="planning.settings.NavigatorConfig (None: the scenario's)")
+    follower: str | dict | None = Field(
+        None, description="planning.follow.FollowerConfig (None: the scenario's)")
 
 
 #: Any check model; a check's ``kind`` picks its model in a suite file.

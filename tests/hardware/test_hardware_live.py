@@ -15,7 +15,7 @@ from hardware.replay import FolderSource
 from planning.mount import CameraMount
 from planning.testing import RecordingDrive
 from sim.envs.env import StereoNavEnv
-from sim.episodes.agents import StereoAgent, navigator_config
+from sim.episodes.agents import StereoAgent, agent_config
 from stereo.console import main
 from stereo.io import write_image
 from stereo.matcher_config import MatcherConfig
@@ -116,10 +116,11 @@ def test_live_loop_on_a_recorded_episode_sends_the_stereo_agents_commands(tmp_pa
     env.close()
     assert env.driven[-1][0] > 0.3 and agent.trace.replans >= 3  # it drove, and replanned
 
-    cfg = LiveConfig(camera=task.scenario.agv.camera, navigator=navigator_config(task))
+    cfg = LiveConfig(camera=task.scenario.agv.camera, **dict(agent_config(task)))
+    assert cfg.resolve() == agent.config  # the Pi's live config runs the scenario's agent
     drive = RecordingDrive()
     loop = LiveLoop(agent.calibration, cfg, task.goal_xy, frame_period=task.control_dt,
-                    matcher=task.scenario.agent.matcher, limits=task.limits, drive=drive,
+                    limits=task.limits, drive=drive,
                     pose_source=ReplayedPoses(poses), grid=task.truth_map.grid)
     with FolderSource(tmp_path, fps=1 / task.control_dt) as source:
         steps = list(run_live(source, loop))

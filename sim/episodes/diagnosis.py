@@ -1,0 +1,140 @@
+"""Why a failed episode failed: perception, planning/control or calibration (pure functions: no
+simulator, no renderer).
+
+When an agent that sees (the stereo agent) fails — a collision, leaving the world, the time
+limit; not the step cap of a trimmed run — :func:`sim.episodes.runner.run_episode` reruns the
+same seed with the oracle (the same navigator and follower on the true map) and
+:func:`classify` decides, in this order:
+
+1. ``planning/control`` when the oracle fails too: the planner fails without any perception
+   error;
+2. ``calibration`` when the stack believes a calibration that differs from the rig's (a sweep's
+   rig error it was not told about, or the scenario's ``agent.calibration``) and the oracle
+   succeeds;
+3. ``perception`` when the agent's map was wrong where it mattered (:func:`map_evidence`);
+4. ``planning/control`` otherwise: the map was right where it mattered.
+
+Where it mattered (:func:`map_evidence`, on the true map's grid, one-cell match tolerance as
+:func:`sim.episodes.metrics.occupancy_scores`):
+
+- missed obstacles that were hit: true obstacle cells within the robot's radius of the driven
+  path (the disc it swept) that the agent's map never held occupied at any step. Any step, since
+  the navigator clears the cells under the robot on every pose update: at a collision its final
+  map has forgotten what it ran into.
+- false obstacles that blocked: cells the agent's final map holds occupied with no true obstacle
+  near, within the robot's radius of the route ahead (:func:`route_ahead`: the shortest path on
+  the true map from where the robot ended toward the goal, its first stretch as long as the
+  map's depth range). One such cell is enough: the planner, which inflates every occupied cell
+  by the robot's radius, could not take that route.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from planning import costmap
+from planning.grid import GridSpec
+from sim.episodes.metrics import near, optimal_path
+
+#: The failure classes, and the per-episode metric that is 1.0 for each.
+FAILURE_METRICS = {"perception": "failure_perception", "planning/control": "failure_planning",
+                   "calibration": "failure_calibration"}
+
+
+def swept(grid: GridSpec, path_xy: np.ndarray, radius: float) -> np.ndarray:
+    """(rows, cols) bool: cells whose centre lies within ``radius`` m of the polyline
+    ``path_xy`` ((N, 2) world x, y, m; sampled every half cell, so no cell it crosses is
+    skipped). Empty for an empty path."""
+    path = np.asarray(path_xy, np.float64).reshape(-1, 2)
+    mask = np.zeros(grid.shape, bool)
+    if len(path) == 0:
+        return mask
+    step = grid.resolution / 2
+    seg = np.diff(path, axis=0)
+    n = np.maximum(1, np.ceil(np.hypot(*seg.T) / step).astype(np.int64))
+    first = np.repeat(np.arange(len(seg)), n)
+    t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
+    points = np.vstack([path[first] + t[:, None] * seg[first], path[-1:]])
+    rc = grid.world_to_cell(points)
+    inside = ((rc >= 0) & (rc < np.asarray(grid.shape))).all(axis=1)
+    mask[rc[inside, 0], rc[inside, 1]] = True
+    return costmap.inflate(mask, grid, radius)
+
+
+def route_ahead(truth_occupied: np.ndarray, grid: GridSpec, from_xy: np.ndarray,
+                goal_xy: np.ndarray, robot_radius: float, length: float) -> np.ndarray:
+    """The first ``length`` m of the shortest path on the true map from ``from_xy`` to the goal
+    (:func:`sim.episodes.metrics.optimal_path`), (M, 2) world x, y, m; empty when the true map
+    has no path."""
+    path = optimal_path(truth_occupied, grid, from_xy, goal_xy, robot_radius)
+    if path is None:
+        return np.zeros((0, 2))
+    cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    if cum[-1] <= length:
+        return path
+    i = int(np.searchsorted(cum, length, side="right"))  # path[i] is the first beyond
+    t = (length - cum[i - 1]) / (cum[i] - cum[i - 1])
+    return np.vstack([path[:i], path[i - 1] + t * (path[i] - path[i - 1])])
+
+
+@dataclass(frozen=True)
+class MapEvidence:
+    """What the agent's map got wrong where it mattered (see the module docstring).
+
+    missed_hit: true obstacle cells in the robot's swept path its map never held;
+    false_blocking: cells its final map held occupied, no true obstacle near, on the route
+    ahead; missed_at, false_at: the mean world (x, y) of those cells, m (None when none).
+    """
+
+    missed_hit: int
+    false_blocking: int
+    missed_at: tuple[float, float] | None
+    false_at: tuple[float, float] | None
+
+    @property
+    def wrong(self) -> bool:
+        """The map was wrong where it mattered."""
+        return self.missed_hit > 0 or self.false_blocking > 0
+
+    def describe(self) -> str:
+        def where(at: tuple[float, float] | None) -> str:
+            return "" if at is None else f" around ({at[0]:.2f}, {at[1]:.2f}) m"
+
+        return (f"{self.missed_hit} true obstacle cells in its swept path were never in its "
+                f"map{where(self.missed_at)}, {self.false_blocking} false obstacle cells lay on "
+                f"the route ahead{where(self.false_at)}")
+
+
+def map_evidence(final_occupied: np.ndarray, ever_occupied: np.ndarray,
+                 truth_occupied: np.ndarray, grid: GridSpec, driven_xy: np.ndarray,
+                 ahead_xy: np.ndarray, robot_radius: float, *,
+                 tolerance_cells: int = 1) -> MapEvidence:
+    """The agent's map against the true map where it mattered (all maps (rows, cols) bool on
+    ``grid``): final_occupied, its map at the end; ever_occupied, cells it held occupied at any
+    step; driven_xy: (N, 2) robot positions, m; ahead_xy: the route ahead (:func:`route_ahead`);
+    robot_radius: m."""
+    truth = np.asarray(truth_occupied, bool)
+    missed = (truth & ~near(ever_occupied, tolerance_cells)
+              & swept(grid, driven_xy, robot_radius))
+    false = (np.asarray(final_occupied, bool) & ~near(truth, tolerance_cells)
+             & swept(grid, ahead_xy, robot_radius))
+
+    def centre(cells: np.ndarray) -> tuple[float, float] | None:
+        if not cells.any():
+            return None
+        x, y = grid.cell_to_world(np.argwhere(cells)).mean(axis=0)
+        return float(x), float(y)
+
+    return MapEvidence(int(missed.sum()), int(false.sum()), centre(missed), centre(false))
+
+
+def classify(*, oracle_success: bool, calibration_differs: bool, map_wrong: bool) -> str:
+    """The failure class of a failed episode of an agent that sees (the rule of the module
+    docstring); one of :data:`FAILURE_METRICS`."""
+    if not oracle_success:
+        return "planning/control"
+    if calibration_differs:
+        return "calibration"
+    return "perception" if map_wrong else "planning/control"
