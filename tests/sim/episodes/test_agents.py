@@ -43,22 +43,39 @@ def test_stereo_agent_reaches_the_goal_in_easy_scenarios(scenario):
     for stage in ("render", "rectify", "match", "reproject", "occupancy", "plan", "follow"):
         assert m[f"latency_{stage}_ms"] > 0
     assert len(result.frames) == m["steps"]
-    assert result.diagnosis == "" and m["perception_failure"] == 0.0
+    assert result.diagnosis == "" and result.failure == "" and result.oracle is None
+    assert m["failure_perception"] == m["failure_planning"] == m["failure_calibration"] == 0.0
 
 
 def test_textureless_wall_fails_as_a_perception_failure():
-    spec = load_scenario("textureless-wall-v0")
-    spec = spec.model_copy(update={"episode": spec.episode.model_copy(update={"time_limit": 5.0})})
-    stereo = run_episode(spec, "stereo", seed=0, randomize=False, width=320, height=240)
-    assert not stereo.success
+    """The panel has no texture: the agent's map never holds it and the robot drives into it,
+    while the oracle's rerun of the same seed drives around it."""
+    stereo = run_episode("textureless-wall-v0", "stereo", seed=0, randomize=False, width=320,
+                         height=240)
+    assert stereo.termination == "collision"
     m = stereo.metrics
-    assert m["perception_failure"] == 1.0
+    assert stereo.failure == "perception" and m["failure_perception"] == 1.0
+    assert m["failure_planning"] == m["failure_calibration"] == 0.0
     assert m["occ_recall_final"] < 0.5  # the panel is not in the map
-    assert "perception failure" in stereo.diagnosis and "recall" in stereo.diagnosis
-    # The same planner on the true map gets there (in its full time): not a planning failure.
-    oracle = run_episode("textureless-wall-v0", "oracle", seed=0, randomize=False, width=64,
-                         height=48)
-    assert oracle.success
+    assert stereo.oracle is not None and stereo.oracle.success
+    assert stereo.oracle.agent == "oracle" and stereo.oracle.seed == stereo.seed
+    assert stereo.diagnosis.startswith("perception failure: the stereo agent collided")
+    assert "never in its map" in stereo.diagnosis
+
+
+def test_a_goal_nobody_can_reach_fails_as_planning_or_control():
+    """A wall across the room: the stereo agent sees it and stops, the oracle cannot get
+    through either, so the failure is not perception's however good or bad the map was."""
+    spec = load_scenario("box-2m-v0")
+    _, _, y0, y1 = spec.world.bounds
+    wall = {"type": "box", "pose": {"x": 2.3, "y": 0.0}, "size": [0.2, y1 - y0, 0.6]}
+    spec = spec.model_validate({**spec.model_dump(), "obstacles": [wall],
+                                "episode": {**spec.episode.model_dump(), "time_limit": 2.0}})
+    stereo = run_episode(spec, "stereo", seed=0, randomize=False, width=160, height=120)
+    assert stereo.termination == "time_limit"
+    assert stereo.failure == "planning/control" and stereo.metrics["failure_planning"] == 1.0
+    assert stereo.oracle is not None and stereo.oracle.termination == "time_limit"
+    assert "the oracle on the true map (same seed) failed too" in stereo.diagnosis
 
 
 def test_stereo_agent_believes_the_calibration_the_scenario_names(tmp_path):
