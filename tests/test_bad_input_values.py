@@ -306,7 +306,8 @@ CASES = [
          r"^stereonav pi pair: error: argument --tolerance: expected a number > 0, got '-0.01'"),
     Case("pi-live-matcher-wider-than-the-calibration",
          ("pi", "live", "--fake", "--calib", "calib.yaml", "--frames", "1"),
-         r"^stereonav pi: error: the default matcher on the images of --calib calib.yaml: "
+         r"^stereonav pi: error: live.matcher of the default config on the images of --calib "
+         r"calib.yaml: "
          r"num_disparities 128 .* in a 96x72 px image", _live((96, 72))),
     Case("pi-live-goal-outside-the-map", ("pi", "live", "--fake", "--calib", "calib.yaml",
                                           "--goal", "300,0", "--frames", "1"),

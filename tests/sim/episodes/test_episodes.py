@@ -81,8 +81,8 @@ def test_cli_runs_episodes_with_recording_and_video(tmp_path, capsys):
                    "--json", str(out)])
     assert status == 0
     text = capsys.readouterr().out
-    assert re.search(r"^\s+3\s+max_steps\s+4\s", text, re.M)
-    assert re.search(r"^\s+4\s+max_steps\s+4\s", text, re.M)
+    assert re.search(r"^\s+3\s+max_steps\s+-\s+4\s", text, re.M)  # no failure class
+    assert re.search(r"^\s+4\s+max_steps\s+-\s+4\s", text, re.M)
     assert "success rate" in text and f"rerun {rrd}" in text
     rows = rows_per_entity(rrd)
     for seed in (3, 4):
