@@ -78,6 +78,25 @@ def test_a_goal_nobody_can_reach_fails_as_planning_or_control():
     assert "the oracle on the true map (same seed) failed too" in stereo.diagnosis
 
 
+def test_a_calibration_the_rig_does_not_have_fails_as_calibration():
+    """A stack that believes a baseline 40 % short sees everything nearer than it is (false
+    obstacles in front of it) and never gets there; the oracle's rerun does: the class is
+    calibration, the map's evidence still reported."""
+    spec = load_scenario("box-1m-v0")
+    spec = spec.model_copy(update={"episode": spec.episode.model_copy(update={"time_limit": 12.0})})
+    env = StereoNavEnv(spec, width=320, height=240, randomize=False)
+    env.reset(seed=0)
+    t = env.task.calibration
+    env.close()
+    short = StereoCalibration.from_rig(t.image_size, t.K1, t.D1, t.K2, t.D2, t.R, t.T * 0.6)
+    stereo = run_episode(spec, "stereo", seed=0, randomize=False, width=320, height=240,
+                         calibration=short)
+    assert not stereo.success and stereo.oracle is not None and stereo.oracle.success
+    assert stereo.failure == "calibration" and stereo.metrics["failure_calibration"] == 1.0
+    assert stereo.metrics["failure_perception"] == stereo.metrics["failure_planning"] == 0.0
+    assert "differs from the rig's" in stereo.diagnosis and "false obstacle" in stereo.diagnosis
+
+
 def test_stereo_agent_believes_the_calibration_the_scenario_names(tmp_path):
     env = StereoNavEnv("box-2m-v0", width=160, height=120, randomize=False)
     obs, _ = env.reset(seed=0)
