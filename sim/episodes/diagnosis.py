@@ -8,9 +8,10 @@ same seed with the oracle (the same navigator and follower on the true map) and
 
 1. ``planning/control`` when the oracle fails too: the planner fails without any perception
    error;
-2. ``calibration`` when the stack believes a calibration that differs from the rig's (a sweep's
-   rig error it was not told about, or the scenario's ``agent.calibration``) and the oracle
-   succeeds;
+2. ``calibration`` when the stack believes a calibration whose rectification differs from the
+   rig's (a sweep's ``baseline_error``, ``camera_yaw`` or ``principal_point`` it was not told
+   about, or the scenario's ``agent.calibration``) and the oracle succeeds; a ``capture_skew``
+   is a timing error, not a calibration one: its failures fall to the rules below;
 3. ``perception`` when the agent's map was wrong where it mattered (:func:`map_evidence`);
 4. ``planning/control`` otherwise: the map was right where it mattered.
 

@@ -232,7 +232,8 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
     follower: explicit overrides of the scenario's ``agent:`` section (None: the scenario's;
     :func:`sim.episodes.agents.agent_config`). width, height: image size (default the
     scenario's). A failed episode of an agent that sees is rerun with the oracle (same seed,
-    navigator and follower) to classify the failure (:mod:`sim.episodes.diagnosis`).
+    navigator and follower, the scenario's full time) to classify the failure
+    (:mod:`sim.episodes.diagnosis`).
     record: write a Rerun recording of this episode there; recording: or log into an open
     :class:`EpisodeRecording` (several episodes, video).
     """
@@ -253,9 +254,9 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
         env.close()
     if evidence is None:
         return result
-    w, h = ORACLE_RERUN_SIZE
-    oracle = run_episode(scenario, "oracle", seed=result.seed, max_steps=max_steps,
-                         randomize=randomize, width=w, height=h, **overrides)
+    w, h = ORACLE_RERUN_SIZE  # no step cap: the failed episode ended before its cap did
+    oracle = run_episode(scenario, "oracle", seed=result.seed, randomize=randomize, width=w,
+                         height=h, **overrides)
     return _diagnosed(result, oracle, *evidence)
 
 
