@@ -159,6 +159,7 @@ class StereoAgent(_StackAgent):
 
     @property
     def matcher_config(self) -> MatcherConfig:
+        """The matcher the stack runs (``config.matcher``)."""
         return self.config.matcher
 
     def _perception(self) -> dict[str, Any]:

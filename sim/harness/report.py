@@ -82,9 +82,10 @@ def _latency_section(pairs: Sequence[tuple[Job, CheckResult]]) -> str:
 
 
 #: What a sweep's plot shows, where the jobs produced it: depth bias and disparity error,
-#: occupancy against the true map, and the closed loop's outcome.
+#: occupancy against the true map, and the closed loop's outcome and its failures' classes.
 SWEEP_METRICS = ("depth_bias_pct", "epe_px", "bad2_pct", "occ_iou", "occ_precision",
-                 "occ_recall", "success_rate", "collision_rate", "spl")
+                 "occ_recall", "success_rate", "collision_rate", "spl",
+                 "failure_calibration_rate", "failure_perception_rate", "failure_planning_rate")
 
 
 def _sweep_section(suite: SuiteSpec, pairs: Sequence[tuple[Job, CheckResult]]) -> str:
