@@ -18,15 +18,17 @@ same seed with the oracle (the same navigator and follower on the true map) and
 Where it mattered (:func:`map_evidence`, on the true map's grid, one-cell match tolerance as
 :func:`sim.episodes.metrics.occupancy_scores`):
 
-- missed obstacles that were hit: true obstacle cells within the robot's radius of the driven
-  path (the disc it swept) that the agent's map never held occupied at any step. Any step, since
+- missed obstacles that were hit: true obstacle cells inside the disc the robot swept along its
+  driven path (its radius less one cell diagonal, so that grid rounding never counts an obstacle
+  the disc only came near) that the agent's map never held occupied at any step. Any step, since
   the navigator clears the cells under the robot on every pose update: at a collision its final
   map has forgotten what it ran into.
-- false obstacles that blocked: cells the agent's final map holds occupied with no true obstacle
-  near, within the robot's radius of the route ahead (:func:`route_ahead`: the shortest path on
-  the true map from where the robot ended toward the goal, its first stretch as long as the
-  map's depth range). One such cell is enough: the planner, which inflates every occupied cell
-  by the robot's radius, could not take that route.
+- false obstacles that blocked: the cells the agent's final map holds occupied with no true
+  obstacle near cut the robot off: from where it ended the true map has a path to the goal for
+  the robot's radius, the true map with those cells added has none.
+
+Both are yes/no questions about the episode, not thresholds: noise that thickens an obstacle by a
+cell or two is common in successful episodes and counts only when it closes the way.
 """
 
 from __future__ import annotations
@@ -64,63 +66,54 @@ def swept(grid: GridSpec, path_xy: np.ndarray, radius: float) -> np.ndarray:
     return costmap.inflate(mask, grid, radius)
 
 
-def route_ahead(truth_occupied: np.ndarray, grid: GridSpec, from_xy: np.ndarray,
-                goal_xy: np.ndarray, robot_radius: float, length: float) -> np.ndarray:
-    """The first ``length`` m of the shortest path on the true map from ``from_xy`` to the goal
-    (:func:`sim.episodes.metrics.optimal_path`), (M, 2) world x, y, m; empty when the true map
-    has no path."""
-    path = optimal_path(truth_occupied, grid, from_xy, goal_xy, robot_radius)
-    if path is None:
-        return np.zeros((0, 2))
-    cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
-    if cum[-1] <= length:
-        return path
-    i = int(np.searchsorted(cum, length, side="right"))  # path[i] is the first beyond
-    t = (length - cum[i - 1]) / (cum[i] - cum[i - 1])
-    return np.vstack([path[:i], path[i - 1] + t * (path[i] - path[i - 1])])
-
-
 @dataclass(frozen=True)
 class MapEvidence:
     """What the agent's map got wrong where it mattered (see the module docstring).
 
-    missed_hit: true obstacle cells in the robot's swept path its map never held;
-    false_blocking: cells its final map held occupied, no true obstacle near, on the route
-    ahead; missed_at, false_at: the mean world (x, y) of those cells, m (None when none).
+    missed_hit: true obstacle cells inside the robot's swept disc its map never held;
+    false_cells: cells its final map held occupied with no true obstacle near; blocked: those
+    cut the robot off from the goal (a true path exists, none with them); missed_at, false_at:
+    the mean world (x, y) of those cells, m (None when none).
     """
 
     missed_hit: int
-    false_blocking: int
+    false_cells: int
+    blocked: bool
     missed_at: tuple[float, float] | None
     false_at: tuple[float, float] | None
 
     @property
     def wrong(self) -> bool:
         """The map was wrong where it mattered."""
-        return self.missed_hit > 0 or self.false_blocking > 0
+        return self.missed_hit > 0 or self.blocked
 
     def describe(self) -> str:
         def where(at: tuple[float, float] | None) -> str:
             return "" if at is None else f" around ({at[0]:.2f}, {at[1]:.2f}) m"
 
+        cut = ("cut it off from the goal" if self.blocked
+               else "left a way to the goal open")
         return (f"{self.missed_hit} true obstacle cells in its swept path were never in its "
-                f"map{where(self.missed_at)}, {self.false_blocking} false obstacle cells lay on "
-                f"the route ahead{where(self.false_at)}")
+                f"map{where(self.missed_at)}; {self.false_cells} false obstacle cells in its "
+                f"final map{where(self.false_at)} {cut}")
 
 
 def map_evidence(final_occupied: np.ndarray, ever_occupied: np.ndarray,
                  truth_occupied: np.ndarray, grid: GridSpec, driven_xy: np.ndarray,
-                 ahead_xy: np.ndarray, robot_radius: float, *,
+                 goal_xy: np.ndarray, robot_radius: float, *,
                  tolerance_cells: int = 1) -> MapEvidence:
     """The agent's map against the true map where it mattered (all maps (rows, cols) bool on
     ``grid``): final_occupied, its map at the end; ever_occupied, cells it held occupied at any
-    step; driven_xy: (N, 2) robot positions, m; ahead_xy: the route ahead (:func:`route_ahead`);
+    step; driven_xy: (N, 2) robot positions, m, the last where it ended; goal_xy: m;
     robot_radius: m."""
     truth = np.asarray(truth_occupied, bool)
-    missed = (truth & ~near(ever_occupied, tolerance_cells)
-              & swept(grid, driven_xy, robot_radius))
-    false = (np.asarray(final_occupied, bool) & ~near(truth, tolerance_cells)
-             & swept(grid, ahead_xy, robot_radius))
+    driven = np.asarray(driven_xy, np.float64).reshape(-1, 2)
+    disc = max(robot_radius - np.sqrt(2.0) * grid.resolution, 0.0)
+    missed = truth & ~near(ever_occupied, tolerance_cells) & swept(grid, driven, disc)
+    false = np.asarray(final_occupied, bool) & ~near(truth, tolerance_cells)
+    blocked = bool(false.any()) and (
+        optimal_path(truth, grid, driven[-1], goal_xy, robot_radius) is not None
+        and optimal_path(truth | false, grid, driven[-1], goal_xy, robot_radius) is None)
 
     def centre(cells: np.ndarray) -> tuple[float, float] | None:
         if not cells.any():
@@ -128,7 +121,8 @@ def map_evidence(final_occupied: np.ndarray, ever_occupied: np.ndarray,
         x, y = grid.cell_to_world(np.argwhere(cells)).mean(axis=0)
         return float(x), float(y)
 
-    return MapEvidence(int(missed.sum()), int(false.sum()), centre(missed), centre(false))
+    return MapEvidence(int(missed.sum()), int(false.sum()), blocked, centre(missed),
+                       centre(false))
 
 
 def classify(*, oracle_success: bool, calibration_differs: bool, map_wrong: bool) -> str:

@@ -47,7 +47,7 @@ from planning.settings import NavigatorConfig
 from planning.stack import StackStep
 from sim.envs.env import Collision, StereoNavEnv
 from sim.episodes.agents import make_agent
-from sim.episodes.diagnosis import FAILURE_METRICS, classify, map_evidence, route_ahead
+from sim.episodes.diagnosis import FAILURE_METRICS, classify, map_evidence
 from sim.episodes.metrics import (
     aggregate_frames,
     fov_mask,
@@ -337,10 +337,9 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
                      frame_times, trace)
     if not frames or termination in ("goal", "max_steps"):
         return result, None
-    ahead = route_ahead(task.truth_map.occupied, task.truth_map.grid, result.driven_xy[-1],
-                        task.goal_xy, task.robot_radius, depth_range[1])
     evidence = map_evidence(trace.occupancy.occupied, ever_occupied, task.truth_map.occupied,
-                            task.truth_map.grid, result.driven_xy, ahead, task.robot_radius)
+                            task.truth_map.grid, result.driven_xy, task.goal_xy,
+                            task.robot_radius)
     return result, (evidence, not score_stereo)
 
 

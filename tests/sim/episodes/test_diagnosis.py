@@ -10,14 +10,7 @@ from hypothesis import strategies as st
 
 from planning.grid import GridSpec
 from planning.testing import footprint
-from sim.episodes.diagnosis import (
-    FAILURE_METRICS,
-    classify,
-    map_evidence,
-    route_ahead,
-    swept,
-)
-from sim.episodes.metrics import path_length
+from sim.episodes.diagnosis import FAILURE_METRICS, classify, map_evidence, swept
 
 GRID = GridSpec.covering((0.0, 6.0), (-2.0, 2.0), 0.05)
 RADIUS = 0.2
@@ -51,52 +44,52 @@ def test_swept_is_every_cell_within_the_radius_of_the_polyline(points, radius):
     assert not mask[d > radius + GRID.resolution].any()
 
 
-def test_route_ahead_is_the_start_of_the_true_maps_shortest_path():
-    start = np.array([0.5, 0.0])
-    full = route_ahead(TRUTH, GRID, start, GOAL, RADIUS, 100.0)
-    assert np.allclose(full[0], start) and np.allclose(full[-1], GOAL)
-    assert path_length(full) > 5.0  # around the box, not through it
-    short = route_ahead(TRUTH, GRID, start, GOAL, RADIUS, 1.5)
-    assert path_length(short) == pytest.approx(1.5)
-    assert np.allclose(short[:-1], full[:len(short) - 1])
-    walled = TRUTH | footprint(GRID, np.array([[4.0, 4.2, -2.0, 2.0, 0.0, 0.5]]))
-    assert len(route_ahead(walled, GRID, start, GOAL, RADIUS, 2.0)) == 0
-
-
-def _evidence(final, ever, driven, ahead):
-    return map_evidence(final, ever, TRUTH, GRID, np.asarray(driven, float),
-                        np.asarray(ahead, float), RADIUS)
+def _evidence(final, ever, driven):
+    return map_evidence(final, ever, TRUTH, GRID, np.asarray(driven, float), GOAL, RADIUS)
 
 
 def test_an_obstacle_the_map_never_held_and_the_robot_drove_into_is_missed_and_hit():
     driven = [[0.5, 0.0], [3.1, 0.0]]  # into the box
     empty = np.zeros(GRID.shape, bool)
-    missed = _evidence(empty, empty, driven, [])
-    assert missed.wrong and missed.missed_hit > 0 and missed.false_blocking == 0
+    missed = _evidence(empty, empty, driven)
+    assert missed.wrong and missed.missed_hit > 0 and not missed.blocked
     assert missed.missed_at[0] == pytest.approx(3.0, abs=0.15)
     # the map held the box at some step (then the footprint clearing erased it): not missed
-    held = _evidence(empty, TRUTH, driven, [])
-    assert not held.wrong
+    assert not _evidence(empty, TRUTH, driven).wrong
     # held a cell too near (stereo's depth error): still found
-    near = np.roll(TRUTH, -1, axis=1)
-    assert not _evidence(empty, near, driven, []).wrong
+    assert not _evidence(empty, np.roll(TRUTH, -1, axis=1), driven).wrong
     # a true obstacle the robot never came near does not matter, seen or not
-    assert not _evidence(empty, empty, [[0.5, 0.0], [2.0, 1.5]], []).wrong
+    assert not _evidence(empty, empty, [[0.5, 0.0], [2.0, 1.5]]).wrong
 
 
-def test_a_false_obstacle_matters_on_the_route_ahead_only():
-    ahead = route_ahead(TRUTH, GRID, np.array([1.0, 0.0]), GOAL, RADIUS, 4.5)
+@pytest.mark.parametrize(("gap", "hit"), [(0.01, False), (-0.12, True)])
+def test_only_an_obstacle_inside_the_robots_disc_was_hit(gap, hit):
+    """Driving past the box's side with the disc's edge ``gap`` m from it: grazing it by grid
+    rounding is no hit, overlapping it by half the robot is."""
+    y = 0.3 + RADIUS + gap
+    empty = np.zeros(GRID.shape, bool)
+    assert _evidence(empty, empty, [[0.5, y], [5.0, y]]).wrong is hit
+
+
+def test_false_obstacles_matter_when_they_cut_the_robot_off():
     driven = [[0.5, 0.0], [1.0, 0.0]]
-    phantom = footprint(GRID, np.array([[1.5, 1.6, -1.0, 1.0, 0.0, 0.5]]))  # across the room
-    blocked = _evidence(TRUTH | phantom, TRUTH, driven, ahead)
-    assert blocked.wrong and blocked.false_blocking > 0 and blocked.missed_hit == 0
+    phantom = footprint(GRID, np.array([[1.5, 1.6, -2.0, 2.0, 0.0, 0.5]]))  # across the room
+    blocked = _evidence(TRUTH | phantom, TRUTH, driven)
+    assert blocked.wrong and blocked.blocked and blocked.missed_hit == 0
+    assert blocked.false_cells == int(phantom.sum())
     assert blocked.false_at[0] == pytest.approx(1.55, abs=0.05)
-    aside = footprint(GRID, np.array([[1.5, 1.6, 1.5, 1.9, 0.0, 0.5]]))  # far off the route
-    assert not _evidence(TRUTH | aside, TRUTH, driven, ahead).wrong
-    # the true obstacle itself, or its rim a cell too wide, is not a false one
-    rim = np.roll(TRUTH, 1, axis=1) | TRUTH
-    assert not _evidence(rim, TRUTH, driven, ahead).wrong
-    assert "false obstacle cells lay on the route ahead around (1.5" in blocked.describe()
+    assert "false obstacle cells in its final map around (1.5" in blocked.describe()
+    assert "cut it off from the goal" in blocked.describe()
+    # a false obstacle the robot can go around: wrong, but not where it mattered
+    aside = footprint(GRID, np.array([[1.5, 1.6, -0.5, 0.5, 0.0, 0.5]]))
+    open_way = _evidence(TRUTH | aside, TRUTH, driven)
+    assert open_way.false_cells > 0 and not open_way.blocked and not open_way.wrong
+    # the true obstacle drawn a cell too wide is not a false one
+    assert _evidence(np.roll(TRUTH, 1, axis=1) | TRUTH, TRUTH, driven).false_cells == 0
+    # a goal the true map cannot reach either: the false obstacles are not what stopped it
+    walled = footprint(GRID, np.array([[4.0, 4.2, -2.0, 2.0, 0.0, 0.5]]))
+    assert not map_evidence(TRUTH | walled | phantom, TRUTH | walled, TRUTH | walled, GRID,
+                            np.asarray(driven, float), GOAL, RADIUS).blocked
 
 
 @pytest.mark.parametrize(("oracle", "calibration", "wrong", "expected"), [
