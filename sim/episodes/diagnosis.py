@@ -91,11 +91,11 @@ class MapEvidence:
         def where(at: tuple[float, float] | None) -> str:
             return "" if at is None else f" around ({at[0]:.2f}, {at[1]:.2f}) m"
 
-        cut = ("cut it off from the goal" if self.blocked
-               else "left a way to the goal open")
+        cut = (f"{where(self.false_at)} cut it off from the goal" if self.blocked
+               else " left a way to the goal open")
         return (f"{self.missed_hit} true obstacle cells in its swept path were never in its "
                 f"map{where(self.missed_at)}; {self.false_cells} false obstacle cells in its "
-                f"final map{where(self.false_at)} {cut}")
+                f"final map{cut}")
 
 
 def map_evidence(final_occupied: np.ndarray, ever_occupied: np.ndarray,
