@@ -18,11 +18,12 @@ same seed with the oracle (the same navigator and follower on the true map) and
 Where it mattered (:func:`map_evidence`, on the true map's grid, one-cell match tolerance as
 :func:`sim.episodes.metrics.occupancy_scores`):
 
-- missed obstacles that were hit: true obstacle cells inside the disc the robot swept along its
-  driven path (its radius less one cell diagonal, so that grid rounding never counts an obstacle
-  the disc only came near) that the agent's map never held occupied at any step. Any step, since
-  the navigator clears the cells under the robot on every pose update: at a collision its final
-  map has forgotten what it ran into.
+- missed obstacles that were hit: true obstacle cells at the collision's contact point (within
+  two cells) or inside the disc the robot swept along its driven path (its radius less one cell
+  diagonal, so that grid rounding never counts an obstacle the disc only came near; the body's
+  corners touch things the disc barely overlaps, hence the contact point) that the agent's map
+  never held occupied at any step. Any step, since the navigator clears the cells under the
+  robot on every pose update: at a collision its final map has forgotten what it ran into.
 - false obstacles that blocked: the cells the agent's final map holds occupied with no true
   obstacle near cut the robot off: from where it ended the true map has a path to the goal for
   the robot's radius, the true map with those cells added has none.
@@ -70,7 +71,8 @@ def swept(grid: GridSpec, path_xy: np.ndarray, radius: float) -> np.ndarray:
 class MapEvidence:
     """What the agent's map got wrong where it mattered (see the module docstring).
 
-    missed_hit: true obstacle cells inside the robot's swept disc its map never held;
+    missed_hit: true obstacle cells at the contact point or inside the robot's swept disc its map
+    never held;
     false_cells: cells its final map held occupied with no true obstacle near; blocked: those
     cut the robot off from the goal (a true path exists, none with them); missed_at, false_at:
     the mean world (x, y) of those cells, m (None when none).
@@ -101,15 +103,19 @@ class MapEvidence:
 def map_evidence(final_occupied: np.ndarray, ever_occupied: np.ndarray,
                  truth_occupied: np.ndarray, grid: GridSpec, driven_xy: np.ndarray,
                  goal_xy: np.ndarray, robot_radius: float, *,
+                 contact_xy: tuple[float, float] | None = None,
                  tolerance_cells: int = 1) -> MapEvidence:
     """The agent's map against the true map where it mattered (all maps (rows, cols) bool on
     ``grid``): final_occupied, its map at the end; ever_occupied, cells it held occupied at any
     step; driven_xy: (N, 2) robot positions, m, the last where it ended; goal_xy: m;
-    robot_radius: m."""
+    robot_radius: m; contact_xy: where it collided, m (None: no collision)."""
     truth = np.asarray(truth_occupied, bool)
     driven = np.asarray(driven_xy, np.float64).reshape(-1, 2)
     disc = max(robot_radius - np.sqrt(2.0) * grid.resolution, 0.0)
-    missed = truth & ~near(ever_occupied, tolerance_cells) & swept(grid, driven, disc)
+    hit = swept(grid, driven, disc)
+    if contact_xy is not None:
+        hit |= swept(grid, np.asarray(contact_xy, np.float64), 2 * grid.resolution)
+    missed = truth & ~near(ever_occupied, tolerance_cells) & hit
     false = np.asarray(final_occupied, bool) & ~near(truth, tolerance_cells)
     blocked = bool(false.any()) and (
         optimal_path(truth, grid, driven[-1], goal_xy, robot_radius) is not None

@@ -339,7 +339,8 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
         return result, None
     evidence = map_evidence(trace.occupancy.occupied, ever_occupied, task.truth_map.occupied,
                             task.truth_map.grid, result.driven_xy, task.goal_xy,
-                            task.robot_radius)
+                            task.robot_radius,
+                            contact_xy=env.collision.where if env.collision else None)
     return result, (evidence, not score_stereo)
 
 

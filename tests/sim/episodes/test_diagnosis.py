@@ -71,6 +71,19 @@ def test_only_an_obstacle_inside_the_robots_disc_was_hit(gap, hit):
     assert _evidence(empty, empty, [[0.5, y], [5.0, y]]).wrong is hit
 
 
+def test_what_the_body_touched_at_the_contact_point_counts_as_hit():
+    """The disc along the path stays clear of the box, a corner of the body touched its face:
+    the face's cells there were never in the map (missed and hit), or they were (not)."""
+    y = 0.3 + RADIUS + 0.01
+    driven = np.array([[0.5, y], [3.2, y]])
+    empty = np.zeros(GRID.shape, bool)
+    kwargs = {"contact_xy": (3.2, 0.3)}
+    missed = map_evidence(empty, empty, TRUTH, GRID, driven, GOAL, RADIUS, **kwargs)
+    assert missed.wrong and 0 < missed.missed_hit <= 15  # the cells within 2 cells of it
+    assert missed.missed_at[1] == pytest.approx(0.25, abs=0.06)
+    assert not map_evidence(empty, TRUTH, TRUTH, GRID, driven, GOAL, RADIUS, **kwargs).wrong
+
+
 def test_false_obstacles_matter_when_they_cut_the_robot_off():
     driven = [[0.5, 0.0], [1.0, 0.0]]
     phantom = footprint(GRID, np.array([[1.5, 1.6, -2.0, 2.0, 0.0, 0.5]]))  # across the room
