@@ -48,9 +48,9 @@ FAILURE_METRICS = {"perception": "failure_perception", "planning/control": "fail
 
 
 def swept(grid: GridSpec, path_xy: np.ndarray, radius: float) -> np.ndarray:
-    """(rows, cols) bool: cells whose centre lies within ``radius`` m of the polyline
-    ``path_xy`` ((N, 2) world x, y, m; sampled every half cell, so no cell it crosses is
-    skipped). Empty for an empty path."""
+    """(rows, cols) bool: cells whose centre lies within ``radius`` m of the centre of a cell the
+    polyline ``path_xy`` crosses ((N, 2) world x, y, m; sampled every half cell), i.e. within
+    ``radius`` of the polyline up to a cell. Empty for an empty path."""
     path = np.asarray(path_xy, np.float64).reshape(-1, 2)
     mask = np.zeros(grid.shape, bool)
     if len(path) == 0:
