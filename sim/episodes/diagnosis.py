@@ -95,8 +95,8 @@ class MapEvidence:
 
         cut = (f"{where(self.false_at)} cut it off from the goal" if self.blocked
                else " left a way to the goal open")
-        return (f"{self.missed_hit} true obstacle cells in its swept path were never in its "
-                f"map{where(self.missed_at)}; {self.false_cells} false obstacle cells in its "
+        return (f"{self.missed_hit} true obstacle cells it ran into or swept were never in "
+                f"its map{where(self.missed_at)}; {self.false_cells} false obstacle cells in its "
                 f"final map{cut}")
 
 
