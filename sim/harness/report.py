@@ -82,9 +82,10 @@ def _latency_section(pairs: Sequence[tuple[Job, CheckResult]]) -> str:
 
 
 #: What a sweep's plot shows, where the jobs produced it: depth bias and disparity error,
-#: occupancy against the true map, and the closed loop's outcome.
+#: occupancy against the true map, and the closed loop's outcome and its failures' classes.
 SWEEP_METRICS = ("depth_bias_pct", "epe_px", "bad2_pct", "occ_iou", "occ_precision",
-                 "occ_recall", "success_rate", "collision_rate", "spl")
+                 "occ_recall", "success_rate", "collision_rate", "spl",
+                 "failure_calibration_rate", "failure_perception_rate", "failure_planning_rate")
 
 
 def _sweep_section(suite: SuiteSpec, pairs: Sequence[tuple[Job, CheckResult]]) -> str:
@@ -162,6 +163,14 @@ def render_html(suite: SuiteSpec, run: SuiteRun, evaluation: Evaluation) -> str:
             parts.append(f"<details><summary>{html.escape(job.key)}: "
                          f"{html.escape(result.error or '')}</summary>"
                          f"<pre>{html.escape(result.traceback or '')}</pre></details>")
+
+    diagnosed = [(j, r.artifacts["diagnoses"]) for j, r in pairs if r.artifacts.get("diagnoses")]
+    if diagnosed:
+        parts.append("<h2>Failed episodes</h2><p>Each classified against the oracle's rerun of "
+                     "the same seed: perception, planning/control or calibration.</p><ul>")
+        parts += [f"<li><b>{html.escape(j.key)}</b>: {html.escape(d)}</li>"
+                  for j, ds in diagnosed for d in ds]
+        parts.append("</ul>")
 
     parts.append("<h2>Time per check</h2>")
     parts.append(_latency_section(pairs))
