@@ -186,6 +186,19 @@ class Navigator:
                 cost += cfg.flank_cost * self._near_flank
         self._cost = cost
 
+    def mark_occupied(self, xy_world: np.ndarray) -> None:
+        """Mark the cells holding the (K, 2) world points (m) occupied, as one hit would
+        (later frames that see the floor there clear them), and replan."""
+        cells = self.grid.world_to_cell(np.asarray(xy_world, float).reshape(-1, 2))
+        cells = cells[self.grid.contains(cells)]
+        if not len(cells):
+            return
+        occ = self.config.occupancy
+        lo = self.map.log_odds
+        lo[cells[:, 0], cells[:, 1]] = np.maximum(lo[cells[:, 0], cells[:, 1]], occ.log_odds_hit)
+        self.invalidate()
+        self.forget_path()
+
     def forget(self, pose: np.ndarray, radius: float, *, half_angle: float = math.pi,
                min_range: float = 0.0) -> None:
         """Forget the map (unknown again) in the wedge within ``min_range``..``radius`` m of

@@ -13,13 +13,15 @@ margin) and stops the robot when
   disparity ("no valid depth ahead": a textureless wall, glare or darkness in the way).
 
 Turning in place and reversing are not checked (the cameras look forward; a circular robot
-cannot hit anything by turning). The stack (:mod:`planning.stack`) counts the stops and starts a
-recovery (:mod:`planning.recovery`) after one.
+cannot hit anything by turning). The stack (:mod:`planning.stack`) counts the stops, marks the
+floor it could not see as obstacle in the map (so the planner goes round what hides it: a
+textureless wall gives no points, only this) and starts a recovery (:mod:`planning.recovery`)
+after a stop.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -37,13 +39,15 @@ class SafetyVerdict:
     """stop: the command must not be sent; reason: "" (go), "obstacle ahead" or "no valid
     depth ahead"; points: obstacle points inside the swept footprint; invalid: fraction of the
     visible floor samples ahead without valid depth (nan when too few are visible);
-    distance: the stopping distance checked, m."""
+    distance: the stopping distance checked, m; blind_xy: (K, 2) robot-frame x, y (m) of those
+    samples without valid depth, where whatever hides the floor stands (or nearer)."""
 
     stop: bool
     reason: str
     points: int
     invalid: float
     distance: float
+    blind_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
 
 
 GO = SafetyVerdict(False, "", 0, float("nan"), 0.0)
@@ -79,12 +83,13 @@ def _points_in_sweep(points_robot: np.ndarray, poses: np.ndarray, reach: float,
     return int(np.count_nonzero(d2 <= reach * reach))
 
 
-def _invalid_floor(disparity: np.ndarray, P_rect: np.ndarray, T_robot_rect: np.ndarray,
-                   poses: np.ndarray, radius: float, min_depth: float,
-                   columns: tuple[int, int]) -> float:
-    """Fraction of the floor samples under the footprint along ``poses`` that the rectified
-    camera sees (in the image columns the matcher measures, at least ``min_depth`` away)
-    without a valid disparity."""
+def _blind_floor(disparity: np.ndarray, P_rect: np.ndarray, T_robot_rect: np.ndarray,
+                 poses: np.ndarray, radius: float, min_depth: float,
+                 columns: tuple[int, int]) -> tuple[float, np.ndarray]:
+    """(fraction, (K, 2) robot-frame x, y) of the floor samples under the footprint along
+    ``poses`` that the rectified camera sees (in the image columns the matcher measures, at
+    least ``min_depth`` away) without a valid disparity; the fraction is nan when too few
+    samples are in view."""
     across = np.arange(-radius, radius + 1e-9, SAMPLE_STEP)
     c, s = np.cos(poses[:, 2]), np.sin(poses[:, 2])
     x = poses[:, 0, None] - s[:, None] * across[None, :]
@@ -97,8 +102,9 @@ def _invalid_floor(disparity: np.ndarray, P_rect: np.ndarray, T_robot_rect: np.n
     h = disparity.shape[0]
     inside = (u >= columns[0]) & (u < columns[1]) & (v >= 0) & (v < h)
     if np.count_nonzero(inside) < MIN_FLOOR_SAMPLES:
-        return float("nan")
-    return float(np.mean(~np.isfinite(disparity[v[inside], u[inside]])))
+        return float("nan"), np.zeros((0, 2))
+    blind = ~np.isfinite(disparity[v[inside], u[inside]])
+    return float(np.mean(blind)), floor[seen][inside][blind, :2]
 
 
 def check(v: float, omega: float, *, points_robot: np.ndarray, disparity: np.ndarray,
@@ -121,10 +127,10 @@ def check(v: float, omega: float, *, points_robot: np.ndarray, disparity: np.nda
     poses = arc_poses(v, omega, distance)
     n = _points_in_sweep(np.asarray(points_robot, np.float64), poses, reach, band)
     ahead = arc_poses(v, omega, max(distance, config.look_distance))
-    invalid = _invalid_floor(disparity, P_rect, T_robot_rect, ahead, radius, min_depth,
-                             columns)
+    invalid, blind = _blind_floor(disparity, P_rect, T_robot_rect, ahead, radius, min_depth,
+                                  columns)
     if n >= config.min_points:
         return SafetyVerdict(True, "obstacle ahead", n, invalid, distance)
     if invalid > config.max_invalid:
-        return SafetyVerdict(True, "no valid depth ahead", n, invalid, distance)
+        return SafetyVerdict(True, "no valid depth ahead", n, invalid, distance, blind)
     return SafetyVerdict(False, "", n, invalid, distance)

@@ -356,6 +356,10 @@ class NavigationStack:
                 limits=follower.limits, dt=dt, config=cfg.safety)
             if safety.stop:
                 self.safety_stops += 1
+                if len(safety.blind_xy):
+                    c, s = math.cos(pose[2]), math.sin(pose[2])
+                    self.navigator.mark_occupied(
+                        pose[:2] + safety.blind_xy @ np.array([[c, s], [-s, c]]))
                 follower.restore(before)
                 command = follower.limit(0.0, 0.0, dt, f"safety stop: {safety.reason}",
                                          command.distance_to_goal)

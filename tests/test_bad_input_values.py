@@ -265,6 +265,10 @@ CASES = [
     Case("episode-goal-outside-the-room", ("episode", "s.yaml", "--agent", "oracle"),
          r"s.yaml.*: goal: Value error, \(300, 0\) is outside world.bounds",
          _scenario("goal: {x: 300.0, y: 0.0}\n")),
+    Case("episode-unknown-recovery", ("episode", "s.yaml", "--max-steps", "2"),
+         r"s.yaml.*: agent.navigator.recovery.behaviours.1: Input should be 'spin', 'back_up', "
+         r"'clear' or 'wait'",
+         _scenario("agent: {navigator: {recovery: {behaviours: [spin, dance]}}}\n")),
     Case("episode-video-not-mp4", ("episode", "box-1m-v0", "--video", "run.avi"),
          r"--video run.avi: expected a file ending in .mp4"),
     Case("episode-record-not-rrd", ("episode", "box-1m-v0", "--record", "run.txt"),

@@ -78,6 +78,8 @@ def test_no_valid_depth_on_the_floor_ahead_stops_it():
     blind[SIZE[1] // 2:, :] = np.nan  # the lower half (the floor ahead) has no depth
     stop = verdict(0.3, 0.0, np.zeros((0, 6)), disparity=blind)
     assert stop.stop and stop.reason == "no valid depth ahead" and stop.invalid > 0.9
+    bx, by = stop.blind_xy.T  # the floor it could not see: under the footprint, ahead
+    assert len(bx) >= 8 and (bx > 0.3).all() and (np.abs(by) <= RADIUS + 1e-9).all()
     # columns the matcher cannot measure (its left band) say nothing
     band = disp.copy()
     band[:, : SIZE[0] // 2 + 20] = np.nan
