@@ -30,12 +30,13 @@ from sim.scenario.suite_schema import EpisodeCheck
 
 _RATES = {"success": "success_rate", "collision": "collision_rate",
           "left_world": "left_world_rate", "timeout": "timeout_rate",
-          **{key: f"{key}_rate" for key in FAILURE_METRICS.values()}}
+          "stopped": "stopped_rate", **{key: f"{key}_rate" for key in FAILURE_METRICS.values()}}
 
 DIRECTIONS = {
     "success_rate": HIGHER, "collision_rate": LOWER, "left_world_rate": LOWER,
-    "timeout_rate": LOWER, **{f"{key}_rate": LOWER for key in FAILURE_METRICS.values()},
-    "spl": HIGHER,
+    "timeout_rate": LOWER, "stopped_rate": LOWER,
+    **{f"{key}_rate": LOWER for key in FAILURE_METRICS.values()},
+    "spl": HIGHER, "safety_stops": LOWER, "recoveries": LOWER,
     "time_to_goal_s": LOWER, "distance_to_goal_m": LOWER, "min_clearance_m": HIGHER,
     "path_length_m": LOWER, "reward_total": HIGHER,
     "epe_px_mean": LOWER, "bad2_pct_mean": LOWER, "density_pct_mean": HIGHER,

@@ -47,11 +47,24 @@ def test_stereo_agent_reaches_the_goal_in_easy_scenarios(scenario):
     assert m["failure_perception"] == m["failure_planning"] == m["failure_calibration"] == 0.0
 
 
-def test_textureless_wall_fails_as_a_perception_failure():
-    """The panel has no texture: the agent's map never holds it and the robot drives into it,
-    while the oracle's rerun of the same seed drives around it."""
+def test_textureless_wall_ends_without_a_collision():
+    """The panel has no texture, so its points never reach the map: the safety layer sees the
+    floor ahead vanish, stops the robot and marks the place, and the robot goes round it or
+    stops for good, saying why; it never drives into it."""
     stereo = run_episode("textureless-wall-v0", "stereo", seed=0, randomize=False, width=320,
                          height=240)
+    assert stereo.termination in ("goal", "stopped"), stereo.diagnosis
+    assert stereo.metrics["safety_stops"] >= 1 and stereo.metrics["min_clearance_m"] > 0
+
+
+def test_textureless_wall_fails_as_a_perception_failure():
+    """Without the safety layer the agent's map never holds the panel and the robot drives into
+    it, while the oracle's rerun of the same seed drives around it."""
+    spec = load_scenario("textureless-wall-v0")
+    blind = spec.agent.navigator.model_copy(update={
+        "safety": spec.agent.navigator.safety.model_copy(update={"enabled": False})})
+    stereo = run_episode(spec, "stereo", seed=0, randomize=False, width=320, height=240,
+                         navigator=blind)
     assert stereo.termination == "collision"
     m = stereo.metrics
     assert stereo.failure == "perception" and m["failure_perception"] == 1.0
