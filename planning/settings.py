@@ -59,7 +59,7 @@ class InflationConfig(Config):
     inscribed_radius: float = Field(0.18, gt=0)
     inflation_radius: float = Field(0.5, gt=0)
     cost_scaling_factor: float = Field(10.0, ge=0)
-    cost_weight: float = Field(1.0, ge=0)
+    cost_weight: float = Field(3.0, ge=0)
 
     @model_validator(mode="after")
     def _check(self) -> InflationConfig:
