@@ -112,7 +112,7 @@ class SafetyConfig(Config):
 
     enabled: bool = True
     reaction_time: float = Field(0.1, ge=0)
-    margin: float = Field(0.1, ge=0)
+    margin: float = Field(0.05, ge=0)
     min_points: int = Field(30, ge=1)
     look_distance: float = Field(0.9, gt=0)
     max_invalid: float = Field(0.6, gt=0, le=1)

@@ -64,7 +64,7 @@ def test_an_obstacle_in_the_swept_footprint_stops_the_robot():
 
 
 def test_an_obstacle_beside_the_arc_or_on_the_floor_does_not_stop_it():
-    beside = [0.42, 0.6, 0.3, 0.8, 0.0, 0.5]  # left of the footprint (radius + margin 0.28)
+    beside = [0.35, 0.6, 0.25, 0.8, 0.0, 0.5]  # left of the footprint (radius + margin 0.23)
     assert not verdict(0.5, 0.0, beside).stop
     assert verdict(0.5, 1.2, beside).stop  # ...but turning into it does
     overhead = [0.45, 0.6, -0.5, 0.5, 0.6, 0.9]  # above the robot's height
