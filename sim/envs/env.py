@@ -25,7 +25,8 @@ Reward: :mod:`sim.envs.reward` (terms configurable under the scenario's ``reward
 carries
 each term). Termination: the robot's origin within ``episode.goal_tolerance`` of the goal
 (success), or a MuJoCo contact between an AGV geom and a wall or obstacle geom (collision), or
-the robot leaving the world. Truncation: ``episode.time_limit`` s of simulated time.
+the robot leaving the world; ``info["collision_moving"]`` tells a moving obstacle from a static
+one. Truncation: ``episode.time_limit`` s of simulated time.
 
 Seeding: ``reset(seed=s)`` builds the episode's world from ``s``: a scenario with ``variants``
 is sampled with :func:`sim.scenario.loading.sample_variant` (obstacles, lighting...; unless the
@@ -39,6 +40,12 @@ first reset without a seed uses the scenario's own ``seed``.
 robot,
 its driven path, the goal and — when an agent sets them with :meth:`StereoNavEnv.set_overlay` —
 its planned path and estimated map.
+
+Moving obstacles (scenario obstacles with a ``path``, :class:`sim.scenario.schema.ObstaclePath`):
+``info["obstacle_poses"]`` holds each one's true pose (x, y, yaw) at every step (the MuJoCo
+body's, :meth:`sim.world.rig.SimStereoRig.obstacle_poses`), ``info["clearance_moving"]`` the
+robot disc's distance to the nearest of them (``min_clearance_moving`` over the episode; +inf
+without any). They are not on the true map (``task.truth_map``: walls and static obstacles).
 
 The scenario and episode facts an agent needs (goal, limits, camera mount, true calibration,
 true map) are in :attr:`StereoNavEnv.task` after reset.
@@ -60,8 +67,9 @@ from planning.drive import DriveLimits
 from planning.grid import OccupancyMap
 from sim.envs.overhead import draw_overhead
 from sim.envs.reward import reward_terms
+from sim.scenario.footprints import footprint_distance, footprints, robot_radius
 from sim.scenario.loading import load_scenario, sample_variant
-from sim.scenario.schema import AgvSpec, RewardConfig, ScenarioSpec
+from sim.scenario.schema import RewardConfig, ScenarioSpec
 from sim.world.mj import load_mujoco
 from sim.world.truth_map import clearance_along, obstacle_distance
 from stereo.errors import ConfigError
@@ -72,15 +80,6 @@ from stereo.stereo_calibration import StereoCalibration
 MAP_RESOLUTION = 0.05
 #: How far (m) beyond the walls' outer faces the robot may go before the episode ends.
 WORLD_MARGIN = 0.5
-
-
-def robot_radius(agv: AgvSpec) -> float:
-    """Radius (m) of the smallest disc about the robot's origin (the axle midpoint) that holds
-    the chassis and the wheels: the footprint the planner inflates obstacles by."""
-    length, width = agv.footprint
-    chassis = math.hypot(abs(agv.chassis_x) + length / 2, width / 2)
-    wheels = math.hypot(agv.wheel_radius, agv.wheel_base / 2 + agv.wheel_width / 2)
-    return max(chassis, wheels)
 
 
 def velocity_action(v: float, omega: float, action_space: spaces.Box,
@@ -118,11 +117,14 @@ class Task:
 @dataclass(frozen=True)
 class Collision:
     """The first contact between the AGV and the world. what: name of the wall or obstacle geom
-    (``geom<id>`` when unnamed); where: (x, y) of the contact point, m; t: simulated time, s."""
+    (``geom<id>`` when unnamed); where: (x, y) of the contact point, m; t: simulated time, s;
+    moving: the obstacle was a moving one (a scripted mocap body), not a wall or a static
+    obstacle."""
 
     what: str
     where: tuple[float, float]
     t: float
+    moving: bool = False
 
 
 class StereoNavEnv(gym.Env):
@@ -201,6 +203,7 @@ class StereoNavEnv(gym.Env):
         self._steps = 0
         self._path_length = 0.0
         self._min_clearance = math.inf
+        self._min_clearance_moving = math.inf
 
     # ------------------------------------------------------------------ episode world
     def _episode_spec(self, seed: int) -> ScenarioSpec:
@@ -221,6 +224,9 @@ class StereoNavEnv(gym.Env):
         model = self._rig.model
         self._is_obstacle = np.zeros(model.ngeom, bool)
         self._is_obstacle[list(self._rig.scene.obstacle_geoms)] = True
+        self._is_moving = np.zeros(model.ngeom, bool)
+        self._is_moving[[m.geom for m in self._rig.scene.moving]] = True
+        self._is_obstacle |= self._is_moving
         self._is_agv = np.zeros(model.ngeom, bool)
         self._is_agv[list(self._rig.scene.agv_geoms)] = True
         truth_map = self._truth_map(spec)
@@ -262,6 +268,7 @@ class StereoNavEnv(gym.Env):
         pose = self._rig.agv.pose
         self.driven = [pose[:2].copy()]
         self._min_clearance = self._clearance(pose)
+        self._min_clearance_moving = self._clearance_moving(pose)
         self._distance = self._goal_distance(pose)
         t1 = time.perf_counter()
         self.frame = self._rig.read()
@@ -292,6 +299,8 @@ class StereoNavEnv(gym.Env):
         self._path_length += float(np.hypot(*(pose[:2] - self.driven[-1])))
         self.driven.append(pose[:2].copy())
         self._min_clearance = min(self._min_clearance, self._clearance(pose))
+        self._min_clearance_moving = min(self._min_clearance_moving,
+                                         self._clearance_moving(pose))
         distance = self._goal_distance(pose)
         collided = self.collision is not None
         reached = not collided and distance <= self.task.goal_tolerance
@@ -361,6 +370,15 @@ class StereoNavEnv(gym.Env):
         return float(clearance_along(pose[None, :2], self._obstacle_distance, grid,
                                      self.task.robot_radius)[0])
 
+    def _clearance_moving(self, pose: np.ndarray) -> float:
+        """The robot disc's distance to the nearest moving obstacle now, m (+inf: none)."""
+        spec = self.task.scenario
+        fps = footprints(spec, t=self._rig.time, static=False)
+        if not fps:
+            return math.inf
+        d = min(float(footprint_distance(fp, pose[:2])) for fp in fps)
+        return d - self.task.robot_radius
+
     def _contact(self) -> Collision | None:
         """The first AGV-to-world contact of the current physics state, or None."""
         data = self._rig.data
@@ -377,7 +395,8 @@ class StereoNavEnv(gym.Env):
         mj = load_mujoco()
         name = mj.mj_id2name(self._rig.model, mj.mjtObj.mjOBJ_GEOM, other) or f"geom{other}"
         x, y = (float(v) for v in data.contact.pos[i][:2])
-        return Collision(what=name, where=(x, y), t=float(data.time))
+        return Collision(what=name, where=(x, y), t=float(data.time),
+                         moving=bool(self._is_moving[other]))
 
     def _observation(self) -> dict[str, np.ndarray]:
         f = self.frame
@@ -411,6 +430,10 @@ class StereoNavEnv(gym.Env):
             "collided": c is not None,
             "collision_with": c.what if c is not None else "",
             "collision_xy": c.where if c is not None else (),
+            "collision_moving": c is not None and c.moving,
+            "clearance_moving": self._clearance_moving(pose),
+            "min_clearance_moving": self._min_clearance_moving,
+            "obstacle_poses": self._rig.obstacle_poses(),
             "left_world": False,
             **terms,
         }

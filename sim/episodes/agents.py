@@ -13,7 +13,9 @@ much per step), so the stack's frame interval is the control period.
   one), so calibration error propagates into driving, and the mount the scenario declares
   (``agv.camera``: where the simulator puts the left camera).
 - :class:`OracleAgent` runs the same navigator and follower on the true obstacle map: the upper
-  bound that tells perception errors from planning errors.
+  bound that tells perception errors from planning errors. In a scenario with moving obstacles
+  it also knows their scripts: at every step its map is the true map plus the ground each
+  moving obstacle covers over the next :data:`ORACLE_HORIZON_S` seconds.
 
 Both are built from the episode's :class:`sim.envs.env.Task` (``env.unwrapped.task`` after
 ``reset``). After each ``act``, :attr:`trace` holds what the step computed (a
@@ -35,12 +37,16 @@ from planning.navigator import Navigator
 from planning.settings import InflationConfig, NavigatorConfig
 from planning.stack import NavigationStack, StackStep, build_stack
 from sim.envs.env import Task, velocity_action
+from sim.scenario.footprints import footprints, rasterize
 from sim.scenario.registry import SCENARIOS_DIR
 from sim.scenario.suite_schema import AGENTS
 from stereo.errors import InputFileError
 from stereo.frame import StereoFrame
 from stereo.matcher_config import MatcherConfig
 from stereo.stereo_calibration import StereoCalibration, load_calibration
+
+#: How far ahead (s) the oracle keeps clear of moving obstacles' scripted paths.
+ORACLE_HORIZON_S = 1.0
 
 
 @runtime_checkable
@@ -131,6 +137,20 @@ class OracleAgent(_StackAgent):
 
     def _perception(self) -> dict[str, Any]:
         return {"known_occupied": self.task.truth_map.occupied}
+
+    def act(self, observation: dict[str, Any]) -> np.ndarray:
+        task = self.task
+        if any(ob.path is not None for ob in task.scenario.obstacles):
+            t = self._steps * task.control_dt
+            ahead = t + np.arange(0.0, ORACLE_HORIZON_S + 1e-9, task.control_dt)
+            swept = [fp for ti in ahead
+                     for fp in footprints(task.scenario, t=float(ti), static=False)]
+            occupied = task.truth_map.occupied | rasterize(swept, task.truth_map.grid)
+            nav = self.navigator
+            occ = nav.config.occupancy
+            nav.map.log_odds[:] = np.where(occupied, occ.log_odds_max, occ.log_odds_min)
+            nav.invalidate()
+        return super().act(observation)
 
 
 class StereoAgent(_StackAgent):

@@ -5,11 +5,14 @@
 :class:`EpisodeResult` whose ``metrics`` are a flat ``dict[str, float]`` (NaN where a value is
 undefined, e.g. the time to goal of a failed episode):
 
-- outcome: ``success``, ``collision``, ``left_world``, ``timeout`` (1.0 or 0.0), ``steps``,
+- outcome: ``success``, ``collision``, ``left_world``, ``timeout`` (1.0 or 0.0), of collisions
+  ``collision_static`` (a wall or a static obstacle) and ``collision_moving`` (a moving one),
+  ``steps``,
   ``sim_time_s``, ``time_to_goal_s``, ``distance_to_goal_m`` (at the end), ``reward_total``;
 - path: ``path_length_m`` (driven), ``optimal_length_m`` (A* on the true map inflated by the
   robot's radius, smoothed), ``spl`` (success weighted by path length), ``min_clearance_m``
-  (robot disc to the nearest true obstacle), ``replans``;
+  (robot disc to the nearest static obstacle), ``min_clearance_moving_m`` (to the nearest moving
+  one; only in scenarios that have them), ``replans``;
 - latency: ``latency_<stage>_ms`` and ``latency_<stage>_p95_ms`` for render, physics, rectify,
   match, reproject, occupancy, plan, follow, and ``latency_total_ms`` (sum of the means);
 - perception (agents that see): per frame ``epe_px``, ``bad2_pct``, ``density_pct`` of the
@@ -324,6 +327,8 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
     metrics: dict[str, float] = {
         "success": float(success),
         "collision": float(termination == "collision"),
+        "collision_static": float(env.collision is not None and not env.collision.moving),
+        "collision_moving": float(env.collision is not None and env.collision.moving),
         "left_world": float(termination == "left_world"),
         "timeout": float(termination in ("time_limit", "max_steps")),
         "steps": float(steps),
@@ -337,6 +342,8 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
         "min_clearance_m": float(info["min_clearance"]),
         "replans": float(trace.replans) if trace is not None else nan,
     }
+    if env.rig.scene.moving:
+        metrics["min_clearance_moving_m"] = float(info["min_clearance_moving"])
     ordered = {s: latency[s] for s in (*LATENCY_STAGES, "act") if latency.get(s)}
     metrics.update(summarize_latency(ordered))
     metrics.update(aggregate_frames(frames))

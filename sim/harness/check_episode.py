@@ -21,11 +21,15 @@ from sim.harness.suite import Job
 from sim.scenario.suite_schema import EpisodeCheck
 
 _RATES = {"success": "success_rate", "collision": "collision_rate",
+          "collision_static": "collision_static_rate",
+          "collision_moving": "collision_moving_rate",
           "left_world": "left_world_rate", "timeout": "timeout_rate",
           "perception_failure": "perception_failure_rate"}
 
 DIRECTIONS = {
     "success_rate": HIGHER, "collision_rate": LOWER, "left_world_rate": LOWER,
+    "collision_static_rate": LOWER, "collision_moving_rate": LOWER,
+    "min_clearance_moving_m": HIGHER,
     "timeout_rate": LOWER, "perception_failure_rate": LOWER, "spl": HIGHER,
     "time_to_goal_s": LOWER, "distance_to_goal_m": LOWER, "min_clearance_m": HIGHER,
     "path_length_m": LOWER, "reward_total": HIGHER,

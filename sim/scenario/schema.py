@@ -110,9 +110,27 @@ class WallsSpec(Config):
     texture: TextureSpec = TextureSpec(kind="bricks", scale=0.07)
 
 
+class ObstaclePath(Config):
+    """A scripted path that makes an obstacle move (a kinematic MuJoCo mocap body).
+
+    The obstacle starts at its ``pose`` (t = 0) and moves at ``speed`` m/s along straight
+    segments through ``waypoints`` ((x, y), world frame, m), keeping its yaw. mode ``loop``:
+    from the last waypoint back to the pose, and round again; ``pingpong``: back along the
+    waypoints to the pose, and again. The whole footprint must stay inside ``world.bounds``
+    (checked when the file loads). Where it is at time t: :func:`sim.scenario.footprints.
+    obstacle_xy`.
+    """
+
+    waypoints: list[Vec2] = Field(min_length=1)
+    speed: PositiveFloat = 0.3
+    mode: Literal["loop", "pingpong"] = "pingpong"
+
+
 class BoxObstacle(Config):
     """A box standing on the floor. size: full lengths (lx, ly, lz) along its own axes, m;
-    pose: centre x, y and yaw; z: height of its bottom above the floor, m."""
+    pose: centre x, y and yaw; z: height of its bottom above the floor, m (a table top is a box
+    with z > 0: only what lies below the robot's camera mount is an obstacle on the true map);
+    path: a scripted motion (None: static)."""
 
     type: Literal["box"]
     name: str | None = None
@@ -121,10 +139,12 @@ class BoxObstacle(Config):
     size: tuple[PositiveFloat, PositiveFloat, PositiveFloat]
     colour: Colour = (0.6, 0.35, 0.25)
     texture: TextureSpec = TextureSpec()
+    path: ObstaclePath | None = None
 
 
 class CylinderObstacle(Config):
-    """An upright cylinder: pose (centre, yaw turns its texture), radius and height in m."""
+    """An upright cylinder: pose (centre, yaw turns its texture), radius and height in m;
+    path: a scripted motion (None: static; a person is a cylinder of radius 0.25, 1.7 m)."""
 
     type: Literal["cylinder"]
     name: str | None = None
@@ -134,6 +154,7 @@ class CylinderObstacle(Config):
     height: PositiveFloat
     colour: Colour = (0.3, 0.45, 0.6)
     texture: TextureSpec = TextureSpec()
+    path: ObstaclePath | None = None
 
 
 Obstacle = Annotated[BoxObstacle | CylinderObstacle, Field(discriminator="type")]
@@ -452,6 +473,34 @@ class ScenarioSpec(Config):
             raise ValueError(f"({point.x:g}, {point.y:g}) is outside world.bounds "
                              f"[{x0:g}, {x1:g}, {y0:g}, {y1:g}] (x_min, x_max, y_min, y_max, m)")
         return point
+
+    @field_validator("obstacles")
+    @classmethod
+    def _paths_inside_the_room(cls, obstacles: list, info: ValidationInfo) -> list:
+        """A moving obstacle's footprint stays inside ``world.bounds`` along its whole path
+        (its segments are straight, so checking the pose and the waypoints suffices)."""
+        world = info.data.get("world")
+        if world is None:
+            return obstacles
+        x0, x1, y0, y1 = world.bounds
+        for i, ob in enumerate(obstacles):
+            if ob.path is None:
+                continue
+            if isinstance(ob, BoxObstacle):
+                c, s = abs(math.cos(ob.pose.yaw)), abs(math.sin(ob.pose.yaw))
+                ex = ob.size[0] / 2 * c + ob.size[1] / 2 * s
+                ey = ob.size[0] / 2 * s + ob.size[1] / 2 * c
+            else:
+                ex = ey = ob.radius
+            points = [("pose", (ob.pose.x, ob.pose.y))] + [
+                (f"path.waypoints.{j}", p) for j, p in enumerate(ob.path.waypoints)]
+            for where, (x, y) in points:
+                if not (x0 + ex <= x <= x1 - ex and y0 + ey <= y <= y1 - ey):
+                    raise ValueError(
+                        f"obstacles.{i}.{where}: the moving obstacle at ({x:g}, {y:g}) leaves "
+                        f"the room: its footprint (±{ex:g}, ±{ey:g} m) must stay inside "
+                        f"world.bounds [{x0:g}, {x1:g}, {y0:g}, {y1:g}]")
+        return obstacles
 
     @field_validator("variants", mode="before")
     @classmethod

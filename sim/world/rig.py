@@ -10,6 +10,11 @@ it. With ``lens.capture_skew_s`` > 0 the right image is rendered that much later
 stepped on by the skew (in whole physics steps), the right camera rendered, and the state
 restored, so ``t_right = t_left + skew`` and the world stays at ``t_left``.
 
+Moving obstacles (scenario obstacles with a ``path``) are mocap bodies: before every physics
+step the rig puts each where its script (:func:`sim.scenario.footprints.obstacle_xy`) has it at
+``data.time``, and after :meth:`~SimStereoRig.step` where it is at the new time, so that what
+renders, what collides and :meth:`~SimStereoRig.obstacle_poses` agree.
+
 Truth (``truth=True``): ``depth``/``disparity`` of the left camera, pixel-aligned with the
 *rectified* left image of ``calibration`` (identical to the raw image for an ideal rig), in the
 rectified left camera frame (OpenCV axes); ``T_world_cam`` is the pose of that frame in the world
@@ -27,6 +32,7 @@ import logging
 
 import numpy as np
 
+from sim.scenario.footprints import obstacle_xy
 from sim.scenario.schema import Pose2D, ScenarioSpec
 from sim.world.agv import SimAgv
 from sim.world.lens import LensModel
@@ -106,6 +112,7 @@ class SimStereoRig(FrameSourceBase):
         mj = self._mj
         mj.mj_resetData(self.model, self.data)
         self.agv.reset(pose)
+        self._place_moving()
         mj.mj_forward(self.model, self.data)
         self.index = 0
 
@@ -114,8 +121,32 @@ class SimStereoRig(FrameSourceBase):
         controller updating before each step."""
         mj, ts = self._mj, self.timestep
         for _ in range(max(1, round(dt / ts))):
+            self._place_moving()
             self.agv.apply(ts)
             mj.mj_step(self.model, self.data)
+        if self.scene.moving:  # positions (and cameras) at the new time, as rendered
+            self._place_moving()
+            mj.mj_kinematics(self.model, self.data)
+            mj.mj_camlight(self.model, self.data)
+
+    def _place_moving(self) -> None:
+        """Move the moving obstacles' mocap bodies to where their scripts have them now."""
+        obstacles, t = self.spec.obstacles, self.time
+        for m in self.scene.moving:
+            x, y = obstacle_xy(obstacles[m.obstacle], t)
+            self.data.mocap_pos[m.mocap] = (x, y, m.z)
+
+    def obstacle_poses(self) -> dict[str, np.ndarray]:
+        """The moving obstacles' true poses now: name -> (3,) float64 (x, y, yaw), m and rad,
+        read from the MuJoCo bodies (world frame)."""
+        mj, out = self._mj, {}
+        for m in self.scene.moving:
+            body = int(self.model.geom_bodyid[m.geom])
+            name = mj.mj_id2name(self.model, mj.mjtObj.mjOBJ_BODY, body)
+            x, y = self.data.xpos[body][:2]
+            R = self.data.xmat[body].reshape(3, 3)
+            out[name] = np.array([x, y, np.arctan2(R[1, 0], R[0, 0])])
+        return out
 
     def forward(self) -> None:
         """Recompute positions after editing ``data`` by hand (e.g. ``mocap_pos``)."""

@@ -6,7 +6,9 @@ What :func:`build_scene` puts in the model (names are stable; other modules look
 
 - ``floor``: a plane covering the room and its walls; ``wall_{north,south,east,west}``: boxes
   whose inner faces are ``world.bounds`` (north at y_max, east at x_max); ``obstacle_<i>``: the
-  scenario's obstacles in file order (or their ``name``). All static, with contacts. Walls and
+  scenario's obstacles in file order (or their ``name``), with contacts. Static ones are geoms of
+  the world body; an obstacle with a ``path`` is the one geom of a mocap body of the same name
+  (:attr:`Scene.moving`: the rig moves it along its script before every physics step). Walls and
   obstacles are meshes (:mod:`sim.world.meshes`, texture coordinates in world units); a box mesh is
   the box exactly, a cylinder a prism within 0.2 mm of it, for rendering and for contacts.
 - ``agv``: the robot's body on a free joint, its origin on the floor below the wheel axle's
@@ -120,7 +122,8 @@ class Scene:
 
     model: the MuJoCo model. K: (3, 3) float64 intrinsics both cameras render with, at
     ``size`` (w, h) px. The ``*_id`` fields index model arrays; ``obstacle_geoms``: geom ids of
-    walls and obstacles (what the AGV can collide with); ``agv_geoms``: the robot's geoms.
+    walls and static obstacles (what the AGV can collide with); ``agv_geoms``: the robot's
+    geoms; ``moving``: one :class:`MovingBody` per obstacle with a ``path``, in file order.
     """
 
     spec: ScenarioSpec
@@ -139,6 +142,18 @@ class Scene:
     agv_geoms: tuple[int, ...]
     calib_mocap: int | None
     calib_target: CalibTarget | None
+    moving: tuple[MovingBody, ...] = ()
+
+
+@dataclass(frozen=True)
+class MovingBody:
+    """A moving obstacle: ``obstacle`` indexes ``spec.obstacles``; ``mocap`` its row of
+    ``data.mocap_pos``; ``geom`` its geom id; ``z``: height of the body's origin, m."""
+
+    obstacle: int
+    mocap: int
+    geom: int
+    z: float
 
 
 class _Builder:
@@ -216,7 +231,12 @@ class _Builder:
                 mesh, z = box_mesh((lx / 2, ly / 2, lz / 2), tile), ob.z + lz / 2
             else:
                 mesh, z = cylinder_mesh(ob.radius, ob.height / 2, tile), ob.z + ob.height / 2
-            self.mesh_geom(wb, name, mesh, mat, pos=[p.x, p.y, z], quat=yaw_quat(p.yaw))
+            if ob.path is None:
+                self.mesh_geom(wb, name, mesh, mat, pos=[p.x, p.y, z], quat=yaw_quat(p.yaw))
+            else:
+                body = wb.add_body(name=name, mocap=True, pos=[p.x, p.y, z],
+                                   quat=yaw_quat(p.yaw))
+                self.mesh_geom(body, name, mesh, mat)
         if wall_mat is not None:
             h = s.walls.height
             walls = {
@@ -380,6 +400,14 @@ def build_scene(spec: ScenarioSpec, K: np.ndarray | None = None,
     calib_mocap = None
     if target is not None:
         calib_mocap = int(model.body_mocapid[ident(obj.mjOBJ_BODY, "calib_target")])
+    moving = []
+    for i, ob in enumerate(spec.obstacles):
+        if ob.path is not None:
+            name = ob.name or f"obstacle_{i}"
+            body = ident(obj.mjOBJ_BODY, name)
+            z = ob.z + (ob.size[2] if isinstance(ob, BoxObstacle) else ob.height) / 2
+            moving.append(MovingBody(i, int(model.body_mocapid[body]),
+                                     ident(obj.mjOBJ_GEOM, name), float(z)))
     return Scene(
         spec=spec, model=model, K=K, size=(int(size[0]), int(size[1])),
         cam_left=ident(obj.mjOBJ_CAMERA, "cam_left"),
@@ -394,4 +422,5 @@ def build_scene(spec: ScenarioSpec, K: np.ndarray | None = None,
         agv_geoms=agv_geoms,
         calib_mocap=calib_mocap,
         calib_target=target,
+        moving=tuple(moving),
     )

@@ -1,11 +1,11 @@
 """The ground-truth obstacle map of a scenario, computed from its geometry (not by rendering).
 
 World frame REP-103, grid convention of :mod:`planning.grid` (rows along +y, columns along +x).
-A cell is occupied when the footprint of a wall or an obstacle overlaps it with positive area
-(boxes at any yaw, by the separating-axis test; cylinders by the distance from the circle's
-centre to the cell), counting only what could hit the robot: objects whose bottom lies below
-``max_height`` (default: the top of the AGV, its camera mount). The robot itself and the
-calibration target are not obstacles.
+:func:`truth_occupancy` (:mod:`sim.scenario.footprints`, re-exported here): a cell is occupied
+when the footprint of a wall or a static obstacle overlaps it with positive area, counting only
+what could hit the robot: objects whose bottom lies below ``max_height`` (default: the top of
+the AGV, its camera mount). The robot itself, the calibration target and moving obstacles are
+not on it.
 
 :func:`obstacle_distance` turns the map into the distance to the nearest obstacle and
 :func:`clearance_along` the robot disc's clearance along a trajectory (negative = overlap),
@@ -19,88 +19,9 @@ from scipy import ndimage
 
 from planning import costmap
 from planning.grid import GridSpec
-from sim.scenario.schema import BoxObstacle, ScenarioSpec
+from sim.scenario.footprints import truth_occupancy
 
-#: Footprints: ("box", cx, cy, yaw, half_x, half_y) or ("cylinder", cx, cy, radius).
-Footprint = tuple
-#: Overlaps thinner than this (m) do not count: a footprint edge on a cell edge touches only.
-EPS_M = 1e-9
-
-
-def footprints(spec: ScenarioSpec, max_height: float | None = None) -> list[Footprint]:
-    """The walls' and obstacles' footprints on the floor (world frame, m)."""
-    top = spec.agv.camera.height if max_height is None else max_height
-    out: list[Footprint] = []
-    if spec.walls.enabled:
-        x0, x1, y0, y1 = spec.world.bounds
-        t = spec.walls.thickness
-        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-        hx, hy = (x1 - x0) / 2 + t, (y1 - y0) / 2 + t
-        out += [("box", cx, y1 + t / 2, 0.0, hx, t / 2), ("box", cx, y0 - t / 2, 0.0, hx, t / 2),
-                ("box", x1 + t / 2, cy, 0.0, t / 2, hy), ("box", x0 - t / 2, cy, 0.0, t / 2, hy)]
-    for ob in spec.obstacles:
-        if ob.z >= top:
-            continue
-        p = ob.pose
-        if isinstance(ob, BoxObstacle):
-            out.append(("box", p.x, p.y, p.yaw, ob.size[0] / 2, ob.size[1] / 2))
-        else:
-            out.append(("cylinder", p.x, p.y, ob.radius))
-    return out
-
-
-def map_grid(spec: ScenarioSpec, resolution: float) -> GridSpec:
-    """The grid of ``resolution`` m covering the room and its walls."""
-    x0, x1, y0, y1 = spec.world.bounds
-    t = spec.walls.thickness if spec.walls.enabled else 0.0
-    return GridSpec.covering((x0 - t, x1 + t), (y0 - t, y1 + t), resolution)
-
-
-def _mark(occ: np.ndarray, grid: GridSpec, fp: Footprint) -> None:
-    """Set the cells of ``occ`` that ``fp`` overlaps, looking only at its bounding box."""
-    res, h = grid.resolution, grid.resolution / 2
-    if fp[0] == "box":
-        _, bx, by, yaw, a, b = fp
-        c, s = abs(np.cos(yaw)), abs(np.sin(yaw))
-        ex, ey = a * c + b * s, a * s + b * c  # half extents of the axis-aligned bounding box
-    else:
-        _, bx, by, r = fp
-        ex = ey = r
-    ox, oy = grid.origin
-    rows, cols = grid.shape
-    c0 = max(int(np.floor((bx - ex - ox) / res)), 0)
-    c1 = min(int(np.ceil((bx + ex - ox) / res)), cols)
-    r0 = max(int(np.floor((by - ey - oy) / res)), 0)
-    r1 = min(int(np.ceil((by + ey - oy) / res)), rows)
-    if c0 >= c1 or r0 >= r1:
-        return
-    dx = (ox + (np.arange(c0, c1) + 0.5) * res - bx)[None, :]
-    dy = (oy + (np.arange(r0, r1) + 0.5) * res - by)[:, None]
-    if fp[0] == "box":
-        cy_, sy_ = np.cos(yaw), np.sin(yaw)
-        u = dx * cy_ + dy * sy_  # cell centre in the box's axes
-        v = -dx * sy_ + dy * cy_
-        hit = ((np.abs(dx) < h + ex - EPS_M) & (np.abs(dy) < h + ey - EPS_M)
-               & (np.abs(u) < a + h * (c + s) - EPS_M) & (np.abs(v) < b + h * (c + s) - EPS_M))
-    else:
-        qx = np.maximum(np.abs(dx) - h + EPS_M, 0.0)
-        qy = np.maximum(np.abs(dy) - h + EPS_M, 0.0)
-        hit = qx**2 + qy**2 < (r - EPS_M) ** 2
-    occ[r0:r1, c0:c1] |= hit
-
-
-def truth_occupancy(spec: ScenarioSpec, grid: GridSpec | float, *,
-                    max_height: float | None = None) -> tuple[np.ndarray, GridSpec]:
-    """Occupied cells of ``grid`` (or of :func:`map_grid` at that resolution, m).
-
-    Returns (occupied: (rows, cols) bool indexed [row, col] as in planning.grid, the grid).
-    """
-    if not isinstance(grid, GridSpec):
-        grid = map_grid(spec, float(grid))
-    occ = np.zeros(grid.shape, bool)
-    for fp in footprints(spec, max_height):
-        _mark(occ, grid, fp)
-    return occ, grid
+__all__ = ["clearance_along", "obstacle_distance", "truth_occupancy"]
 
 
 def obstacle_distance(occupied: np.ndarray, grid: GridSpec) -> np.ndarray:
