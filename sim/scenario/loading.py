@@ -16,13 +16,19 @@ Two file-level keys are handled here:
   box_2m.yaml``. Anything else — an absolute path or ``..`` leading out of both, a symlink
   pointing out of them — is a ConfigError naming the file and the ``extends`` value, whether or
   not the target exists (a scenario cannot probe or echo files elsewhere).
+- ``generate:`` (a :class:`sim.scenario.generator.RoomConfig`) makes the file a scenario family:
+  the room generator draws the world, walls, floor, obstacles, start and goal from the file's
+  ``seed`` and merges them over the file (and its base): the generator owns those sections,
+  the file everything else (:func:`generated`). A member
+  id ``FAMILY:INDEX`` (``gen-room-v0:17``) is the family's file with ``seed: INDEX``, named by
+  its id.
 - ``variants:`` maps a field path (``obstacles.0.pose.x``, ``lighting.ambient``) to ``[low,
   high]`` (uniform; integers when both bounds are integers) or ``{choices: [a, b, ...]}``; the
   schema checks the paths and bounds when the file loads, and :func:`sample_variant` draws one
   concrete scenario from a seed.
 
-:func:`load_scenario` takes a registry id (``box-2m-v0``; :mod:`sim.scenario.registry`) or a
-path, :func:`load_scenario_file` a path; :func:`list_scenarios` lists the registered ids. Like
+:func:`load_scenario` takes a registry id (``box-2m-v0``, ``gen-room-v0:17``;
+:mod:`sim.scenario.registry`) or a path, :func:`load_scenario_file` a path; :func:`list_scenarios` lists the registered ids. Like
 the schema, this module loads pydantic, numpy and YAML only.
 """
 
@@ -36,9 +42,13 @@ from typing import Any
 import numpy as np
 
 from scenarios import DIR as SCENARIOS_DIR
-from sim.scenario.registry import ScenarioEntry, entries, resolve
-from sim.scenario.schema import ScenarioSpec, VariantChoices, assign_path
-from stereo.config import parse_config, read_yaml
+import pydantic
+
+from sim.scenario.footprints import robot_radius
+from sim.scenario.generator import RoomConfig, generate_room
+from sim.scenario.registry import ScenarioEntry, entries, family_member, resolve
+from sim.scenario.schema import AgvSpec, ScenarioSpec, VariantChoices, assign_path
+from stereo.config import Config, parse_config, read_yaml
 from stereo.errors import ConfigError
 
 
@@ -134,15 +144,49 @@ def _read_merged(path: Path, chain: tuple[Path, ...] = (), tree: Path | None = N
     return deep_merge(base, data), f"{path} (extends {base_source})"
 
 
-def load_scenario_file(path: str | os.PathLike[str]) -> ScenarioSpec:
-    """Load and validate one scenario file (its ``extends`` chain included)."""
+class _Generate(Config):
+    generate: RoomConfig
+
+
+def generated(data: dict[str, Any], source: str) -> dict[str, Any]:
+    """A scenario mapping with its ``generate:`` section (if any) replaced by the generated
+    room (:func:`sim.scenario.generator.generate_room` of the mapping's ``seed``, for its
+    ``agv``'s radius), deep-merged over the mapping."""
+    if "generate" not in data:
+        return data
+    data = dict(data)
+    config = parse_config(_Generate, {"generate": data.pop("generate")}, source=source).generate
+    try:
+        agv = AgvSpec.model_validate(data.get("agv") or {})
+    except pydantic.ValidationError:
+        agv = AgvSpec()  # the scenario's own validation names the field
+    seed = data.get("seed", 0)
+    seed = seed if isinstance(seed, int) and seed >= 0 else 0
+    room = generate_room(config, seed, robot_radius(agv), source=source)
+    return deep_merge(data, room)
+
+
+def load_scenario_file(path: str | os.PathLike[str], *, seed: int | None = None,
+                       name: str | None = None) -> ScenarioSpec:
+    """Load and validate one scenario file (its ``extends`` chain and ``generate:`` section
+    included); seed, name: replace the file's (a family's member)."""
     data, source = _read_merged(Path(path))
+    if seed is not None:
+        data["seed"] = int(seed)
+        source = f"{name or source} ({source}, seed {seed})"
+    if name is not None:
+        data["name"] = name
     data.setdefault("name", Path(path).stem)
-    return parse_config(ScenarioSpec, data, source=source)
+    return parse_config(ScenarioSpec, generated(data, source), source=source)
 
 
 def load_scenario(path_or_id: str | os.PathLike[str]) -> ScenarioSpec:
-    """A scenario by registry id (``box-2m-v0``) or by path to a YAML file."""
+    """A scenario by registry id (``box-2m-v0``), family member id (``gen-room-v0:17``) or
+    path to a YAML file."""
+    member = family_member(os.fspath(path_or_id))
+    if member is not None:
+        family, index = member
+        return load_scenario_file(resolve(family), seed=index, name=os.fspath(path_or_id))
     return load_scenario_file(resolve(path_or_id))
 
 

@@ -6,6 +6,13 @@
 each of them as a Gymnasium id too (``stereonav/box-2m-v0``, the scenario passed as a kwarg).
 A released id never changes meaning: a changed scenario gets a new version (``-v1``) and the old
 file stays. Add a scenario by adding a file and one line to :data:`SCENARIOS`.
+
+Scenario families (tag ``generated``: files with a ``generate:`` section, the seeded room
+generator of :mod:`sim.scenario.generator`) are registered the same way; a member is named
+``FAMILY:INDEX`` (``gen-room-v0:17``: the family's file with ``seed: 17``), usable wherever a
+scenario id is (suites, ``stereonav episode``, ``gymnasium.make(..., scenario=...)``). The family
+id alone is its file as written (seed 0). A generator change that alters any member is a new
+family version.
 """
 
 from __future__ import annotations
@@ -20,7 +27,8 @@ from scenarios import DIR as SCENARIOS_DIR
 from stereo.errors import ConfigError
 
 _ID = re.compile(r"^[a-z0-9][a-z0-9.]*(-[a-z0-9.]+)*-v\d+$")
-TAGS = frozenset({"smoke", "regression", "slow", "calibration"})
+TAGS = frozenset({"smoke", "regression", "slow", "calibration", "generated"})
+_MEMBER = re.compile(r"^(?P<family>[^:]+):(?P<index>[^:]*)$")
 
 
 @dataclass(frozen=True)
@@ -53,6 +61,30 @@ def entries(tag: str | None = None) -> list[ScenarioEntry]:
                   key=lambda e: e.id)
 
 
+def family_member(text: str) -> tuple[str, int] | None:
+    """(family id, index) of a member id ``FAMILY:INDEX``; None for anything else. A registered
+    scenario that is not a family, or an index that is not a whole number >= 0, is a
+    ConfigError."""
+    m = _MEMBER.match(text)
+    if m is None or text.endswith((".yaml", ".yml")):
+        return None
+    family, index = m["family"], m["index"]
+    entry = _REGISTRY.get(family)
+    if entry is None:
+        families = [e.id for e in _REGISTRY.values() if "generated" in e.tags]
+        close = difflib.get_close_matches(family, families, n=3)
+        hint = f"; did you mean {', '.join(close)}?" if close else ""
+        raise ConfigError(f"{text!r}: {family!r} is not a registered scenario family{hint} "
+                          f"(families: {', '.join(sorted(families))})")
+    if "generated" not in entry.tags:
+        raise ConfigError(f"{text!r}: {family} is a single scenario, not a family: only "
+                          f"generated families take a member index")
+    if not index.isdigit() or not index.isascii():
+        raise ConfigError(f"{text!r}: the member index after {family}: must be a whole "
+                          f"number >= 0, got {index!r}")
+    return family, int(index)
+
+
 def resolve(path_or_id: str | os.PathLike[str]) -> Path:
     """The file of a registry id, or ``path_or_id`` itself when it names a file."""
     text = os.fspath(path_or_id)
@@ -83,6 +115,11 @@ SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("textureless-wall-v0", "textureless_wall.yaml", ("regression",)),
     ("low-light-v0", "low_light.yaml", ("regression",)),
     ("calib-session-v0", "calib_session.yaml", ("calibration", "regression")),
+    # generated families (members FAMILY:INDEX; see sim.scenario.generator)
+    ("gen-room-v0", "gen_room.yaml", ("generated",)),
+    ("gen-corridor-v0", "gen_corridor.yaml", ("generated",)),
+    ("gen-office-v0", "gen_office.yaml", ("generated",)),
+    ("gen-moving-v0", "gen_moving.yaml", ("generated",)),
 )
 
 for _id, _file, _tags in SCENARIOS:
