@@ -11,7 +11,9 @@ libjpeg or OpenCV chatter), no traceback, nothing created or changed. The rules 
   ``rig.resolution``), pi live, and run/tune (naming the suite) — before any output;
 - every numeric argument has a range (``stereo.cli.common``'s argparse types): counts >= 1,
   seeds >= 0, finite numbers (no nan/inf), positive times and lengths, bounded resolutions;
-- a scenario's start and goal lie inside ``world.bounds``;
+- a scenario's start and goal lie inside ``world.bounds``, and so does a moving obstacle's path;
+- a generated family asked for an impossible clutter density says so (``generate.density``),
+  and a family member's index is a whole number;
 - a corrupt or truncated JPEG is an error naming the file, not "chessboard not found";
 - negative pairs are values (``--points -5,10 20,20``, ``--points=-5,10 20,20``);
 - output files must have the ending their option writes (plan --png, episode --video/--record).
@@ -265,6 +267,20 @@ CASES = [
     Case("episode-goal-outside-the-room", ("episode", "s.yaml", "--agent", "oracle"),
          r"s.yaml.*: goal: Value error, \(300, 0\) is outside world.bounds",
          _scenario("goal: {x: 300.0, y: 0.0}\n")),
+    Case("episode-moving-obstacle-leaves-the-room", ("episode", "s.yaml", "--agent", "oracle"),
+         r"^stereonav episode: error: .*s.yaml.*: obstacles: Value error, obstacles.0.path."
+         r"waypoints.0: the moving obstacle at \(9, 0\) leaves the room",
+         _scenario("obstacles: [{type: cylinder, pose: {x: 1.0, y: 0.0}, radius: 0.25, "
+                   "height: 1.7, path: {waypoints: [[9.0, 0.0]]}}]\n")),
+    Case("episode-generator-impossible-density", ("episode", "s.yaml", "--agent", "oracle"),
+         r"^stereonav episode: error: .*s.yaml.*: generate.density: cannot place \d+ obstacles "
+         r"\(30 per m²\)", _scenario("generate: {density: [30, 30]}\n")),
+    Case("episode-generator-density-not-a-range", ("episode", "s.yaml", "--agent", "oracle"),
+         r"^stereonav episode: error: .*s.yaml.*: generate: Value error, density: low 0.3 "
+         r"exceeds high 0.1", _scenario("generate: {density: [0.3, 0.1]}\n")),
+    Case("episode-family-index-not-a-number", ("episode", "gen-room-v0:x", "--agent", "oracle"),
+         r"^stereonav episode: error: 'gen-room-v0:x': the member index after gen-room-v0: must "
+         r"be a whole number >= 0, got 'x'$"),
     Case("episode-video-not-mp4", ("episode", "box-1m-v0", "--video", "run.avi"),
          r"--video run.avi: expected a file ending in .mp4"),
     Case("episode-record-not-rrd", ("episode", "box-1m-v0", "--record", "run.txt"),
@@ -279,6 +295,10 @@ CASES = [
     Case("run-start-outside-the-room-names-the-suite", ("run", "suite.yaml"),
          r"suite.yaml: scenario s.yaml: .*start: Value error, \(-3, 0\) is outside",
          _suite("start: {x: -3.0, y: 0.0}\n", checks="[{kind: planning}]")),
+    Case("run-impossible-density-names-the-suite", ("run", "suite.yaml"),
+         r"^stereonav run: error: suite.yaml: scenario s.yaml: .*s.yaml.*: generate.density: "
+         r"cannot place", _suite("generate: {density: [30, 30]}\n",
+                                 checks="[{kind: episode, agent: oracle}]")),
     Case("run-max-frames-zero", ("run", "smoke", "--max-frames", "0"),
          r"^stereonav run: error: argument --max-frames: expected a whole number >= 1, got '0' "
          r"\(see stereonav run --help\)$"),

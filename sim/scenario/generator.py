@@ -319,7 +319,8 @@ def generate_room(config: RoomConfig, seed: int, robot_radius: float, *,
                 else:
                     x, y = rng.uniform(x0 + 0.2, x1 - 0.2), rng.uniform(y0 + 0.2, y1 - 0.2)
                 parts, r = _object(kind, f"{kind}{i}", float(x), float(y), rng)
-                inside = x0 + r < x < x1 - r and y0 + r < y < y1 - r
+                g = r + GAP_M
+                inside = x0 + g < x < x1 - g and y0 + g < y < y1 - g
                 if inside and all(math.hypot(x - px, y - py) > r + pr + GAP_M
                                   for px, py, pr in placed) \
                         and all(abs(x - xp) > r + 0.05 + GAP_M for xp in walls_x) \

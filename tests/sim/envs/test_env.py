@@ -106,7 +106,8 @@ def test_collision_terminates_and_names_the_obstacle():
     assert x == pytest.approx(0.85, abs=0.03) and abs(y) < 0.2  # the crate's front face
     assert info["reward_collision"] == spec.reward.collision
     assert reward == pytest.approx(sum(v for k, v in info.items() if k.startswith("reward_")))
-    assert env.collision.what == "crate"
+    assert env.collision.what == "crate" and not env.collision.moving
+    assert not info["collision_moving"]
     # The episode ends as the chassis' front touches the crate's face, not after.
     front = env.pose[0] + spec.agv.chassis_x + spec.agv.footprint[0] / 2
     assert front == pytest.approx(0.85, abs=0.02)

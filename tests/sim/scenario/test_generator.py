@@ -1,0 +1,148 @@
+"""The room generator and its registered families: determinism, valid layouts (no overlaps, the
+start and the goal free, a path on the true map inflated by the robot's radius, checked with
+the episode scorer's A*, not the generator's own flood fill), impossible requests refused."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from planning.costmap import inflate
+from sim.episodes.metrics import optimal_path_length
+from sim.scenario.footprints import (
+    footprint_distance,
+    footprints,
+    obstacle_footprint,
+    obstacle_xy,
+    rasterize,
+    robot_radius,
+    truth_occupancy,
+    wall_footprints,
+)
+from sim.scenario.generator import RoomConfig, generate_room
+from sim.scenario.loading import load_scenario
+from sim.scenario.registry import entries
+from stereo.errors import ConfigError
+
+FAMILIES = [e.id for e in entries("generated")]
+
+
+def test_the_families_are_registered():
+    assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-moving-v0"}
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_a_member_is_the_same_every_time_and_members_differ(family):
+    a, b = load_scenario(f"{family}:5"), load_scenario(f"{family}:5")
+    assert a.model_dump() == b.model_dump()
+    assert a.name == f"{family}:5" and a.seed == 5
+    c = load_scenario(f"{family}:6")
+    assert c.obstacles != a.obstacles and c.world.bounds != a.world.bounds
+
+
+def _group(name: str) -> str:
+    """Parts of one object share the name before '_' (a table's top and legs); partitions
+    join the walls they abut."""
+    return "walls" if name.startswith("partition") else name.split("_")[0]
+
+
+@settings(max_examples=12)
+@given(seed=st.integers(0, 10**6), family=st.sampled_from(FAMILIES))
+def test_every_member_is_a_valid_solvable_room(seed, family):
+    spec = load_scenario(f"{family}:{seed}")
+    r = robot_radius(spec.agv)
+    occ, grid = truth_occupancy(spec, 0.05)
+    start, goal = np.array([spec.start.x, spec.start.y]), np.array([spec.goal.x, spec.goal.y])
+    # objects do not overlap each other or the walls (cells at 2 cm: shared cells = overlap)
+    fine = grid.__class__.covering(grid.extent[:2], grid.extent[2:], 0.02)
+    top = spec.agv.camera.height
+    groups: dict[str, list] = {"walls": wall_footprints(spec)}
+    for ob in spec.obstacles:
+        if ob.path is None and ob.z < top:
+            groups.setdefault(_group(ob.name), []).append(obstacle_footprint(ob))
+    layers = [rasterize(fps, fine) for fps in groups.values()]
+    assert np.sum(layers, axis=0).max() <= 1
+    # the start and the goal are free on the true map inflated by the robot's radius
+    blocked = inflate(occ, grid, r)
+    for p in (start, goal):
+        assert not blocked[tuple(grid.world_to_cell(p))]
+    # a path exists (A* of the episode scorer, 8-connected, no corner cutting)
+    assert np.isfinite(optimal_path_length(occ, grid, start, goal, r))
+    # moving obstacles never come near the start or the goal
+    for t in np.arange(0.0, 60.0, 0.25):
+        for fp in footprints(spec, t=float(t), static=False):
+            assert float(footprint_distance(fp, start)) > r
+            assert float(footprint_distance(fp, goal)) > r
+
+
+def test_the_families_have_what_they_promise():
+    rooms = [load_scenario(f"{f}:{i}") for f in FAMILIES for i in range(6)]
+    by = {f: [s for s in rooms if s.name.startswith(f)] for f in FAMILIES}
+    names = {f: {o.name.split("_")[0].rstrip("0123456789ab") for s in ss for o in s.obstacles}
+             for f, ss in by.items()}
+    assert {"partition"} <= names["gen-corridor-v0"] and {"partition"} <= names["gen-office-v0"]
+    assert {"table", "bench", "panel"} <= names["gen-office-v0"]
+    assert all(any(o.path is not None for o in s.obstacles) for s in by["gen-moving-v0"])
+    assert not any(o.path is not None for f in FAMILIES if f != "gen-moving-v0"
+                   for s in by[f] for o in s.obstacles)
+    # a table top lies above the camera (the robot drives under it), its legs are thin
+    table = next(o for s in by["gen-office-v0"] for o in s.obstacles if o.name.endswith("_top")
+                 and o.name.startswith("table"))
+    assert table.z > by["gen-office-v0"][0].agv.camera.height
+
+
+def test_the_direct_route_is_blocked_in_cluttered_rooms():
+    """Not trivially easy: the straight line from start to goal crosses the inflated true map
+    (measured over 40 members: 40/40 rooms, 39/40 offices)."""
+    blocked = []
+    for i in range(10):
+        spec = load_scenario(f"gen-room-v0:{i}")
+        occ, grid = truth_occupancy(spec, 0.05)
+        inflated = inflate(occ, grid, robot_radius(spec.agv))
+        t = np.linspace(0.0, 1.0, 400)[:, None]
+        xy = (1 - t) * [spec.start.x, spec.start.y] + t * [spec.goal.x, spec.goal.y]
+        rc = grid.world_to_cell(xy)
+        blocked.append(inflated[rc[:, 0], rc[:, 1]].any())
+    assert np.mean(blocked) >= 0.9
+
+
+def test_an_impossible_density_names_the_field():
+    with pytest.raises(ConfigError, match=r"^f.yaml: generate.density: cannot place \d+ "
+                                          r"obstacles .* without overlaps"):
+        generate_room(RoomConfig(density=(20.0, 20.0)), 0, 0.23, source="f.yaml")
+
+
+def test_a_density_that_leaves_no_path_names_the_field():
+    # big boxes only, dense enough to wall the room off but not to overlap
+    config = RoomConfig(length=(4.0, 4.0), width=(1.5, 1.5), density=(1.5, 1.5),
+                        mix={"pillar": 1.0}, on_route=1.0, tries=5)
+    with pytest.raises(ConfigError, match=r"generate.density: (no layout|cannot place)"):
+        generate_room(config, 0, 0.23, source="f.yaml")
+
+
+@pytest.mark.parametrize(("ref", "message"), [
+    ("gen-room-v0:x", r"member index after gen-room-v0: must be a whole number >= 0"),
+    ("gen-room-v0:-1", r"must be a whole number >= 0, got '-1'"),
+    ("box-2m-v0:3", r"box-2m-v0 is a single scenario, not a family"),
+    ("gen-rooom-v0:3", r"not a registered scenario family; did you mean gen-room-v0"),
+])
+def test_bad_member_ids_say_why(ref, message):
+    with pytest.raises(ConfigError, match=message):
+        load_scenario(ref)
+
+
+def test_obstacle_xy_follows_the_script():
+    spec = load_scenario("gen-moving-v0:0")
+    ob = next(o for o in spec.obstacles if o.path is not None)
+    pts = np.vstack([[ob.pose.x, ob.pose.y], ob.path.waypoints])
+    legs = np.hypot(*np.diff(pts, axis=0).T)
+    # pingpong: at the first waypoint after legs[0]/speed, at the second after both legs, then
+    # back at the first, then at the pose again (one period = twice the polyline)
+    times = np.cumsum([legs[0], legs[1], legs[1], legs[0]]) / ob.path.speed
+    expect = [pts[1], pts[2], pts[1], pts[0]]
+    np.testing.assert_allclose(obstacle_xy(ob, times), expect, atol=1e-9)
+    period = 2 * legs.sum() / ob.path.speed
+    np.testing.assert_allclose(obstacle_xy(ob, 0.3 + period), obstacle_xy(ob, 0.3), atol=1e-9)
+    on_lane = legs[0] / ob.path.speed + np.linspace(0.1, 0.6, 6)  # mid-way along the long leg
+    speed = np.hypot(*np.diff(obstacle_xy(ob, on_lane), axis=0).T) / 0.1
+    np.testing.assert_allclose(speed, ob.path.speed, rtol=1e-6)
