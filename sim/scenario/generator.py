@@ -16,8 +16,8 @@ near x = 0 facing +x and its goal lies near the far wall. Inside:
   crates), ``pillar`` (thin cylinders), ``table`` (a top above the stereo map's obstacle band
   standing on four thin legs: the robot drives under it, between the legs), ``bench`` (a low
   top the robot cannot pass under, on legs), ``panel`` (a thin, weakly textured board);
-  ``on_route`` of them are placed within :data:`ON_ROUTE_M` of the straight line from start to goal, so the direct
-  route is usually blocked;
+  ``on_route`` of them are placed within :data:`ON_ROUTE_M` of the straight line from start
+  to goal, so the direct route is usually blocked;
 - ``moving`` people (cylinders of 0.25 m radius, 1.7 m tall) or carts walking back and forth
   across the room between the start and the goal (:class:`~sim.scenario.schema.ObstaclePath`),
   at ``moving_speed`` m/s, in lanes kept clear of static clutter;
@@ -301,7 +301,7 @@ def generate_room(config: RoomConfig, seed: int, robot_radius: float, *,
     # clutter
     area = length * width
     density = _uniform(rng, config.density)
-    n = int(round(density * area))
+    n = round(density * area)
     kinds = [k for k in KINDS if config.mix.get(k, 0.0) > 0]
     weights = np.array([config.mix[k] for k in kinds], np.float64)
     weights = weights / weights.sum() if len(kinds) else weights

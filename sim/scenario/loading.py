@@ -28,8 +28,9 @@ Two file-level keys are handled here:
   concrete scenario from a seed.
 
 :func:`load_scenario` takes a registry id (``box-2m-v0``, ``gen-room-v0:17``;
-:mod:`sim.scenario.registry`) or a path, :func:`load_scenario_file` a path; :func:`list_scenarios` lists the registered ids. Like
-the schema, this module loads pydantic, numpy and YAML only.
+:mod:`sim.scenario.registry`) or a path, :func:`load_scenario_file` a path;
+:func:`list_scenarios` lists the registered ids. Like the schema, this module loads pydantic,
+numpy and YAML only.
 """
 
 from __future__ import annotations
@@ -40,10 +41,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-
-from scenarios import DIR as SCENARIOS_DIR
 import pydantic
 
+from scenarios import DIR as SCENARIOS_DIR
 from sim.scenario.footprints import robot_radius
 from sim.scenario.generator import RoomConfig, generate_room
 from sim.scenario.registry import ScenarioEntry, entries, family_member, resolve

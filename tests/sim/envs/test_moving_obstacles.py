@@ -46,7 +46,7 @@ def test_true_poses_follow_the_script_and_are_the_bodies_poses():
         _, _, terminated, _, info = env.step(np.zeros(2, np.float32))
         assert not terminated
         seen.append(info["obstacle_poses"])
-        data, model = env.rig.data, env.rig.model
+        data = env.rig.data
         for i, ob in enumerate(spec.obstacles):
             pose = info["obstacle_poses"][ob.name]
             np.testing.assert_allclose(pose[:2], obstacle_xy(ob, env.sim_time), atol=1e-9)
