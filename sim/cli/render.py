@@ -56,7 +56,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run_render)
 
     s = sub.add_parser("scenarios",
-                       description="List registered scenario ids with their tags and files.")
+                       description="List registered scenario ids with their tags and files. "
+                                   "A generated family (tag 'generated') names its members "
+                                   "FAMILY:INDEX, e.g. gen-room-v0:17 (the family's file with "
+                                   "seed 17).")
     s.add_argument("--tag", help="only scenarios with this tag (smoke, regression, slow, ...)")
     s.set_defaults(func=run_scenarios)
 
