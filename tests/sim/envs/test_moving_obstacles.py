@@ -1,6 +1,6 @@
 """Moving obstacles: their true poses follow the script and are the MuJoCo bodies' poses, a
 collision with one is reported as moving (and scored apart from static ones), a path that leaves
-the room is refused, and the oracle knows where they will be."""
+the room is refused, and the oracle knows where they will be (deterministically)."""
 
 import math
 
@@ -101,6 +101,9 @@ def test_the_oracle_lets_a_person_cross_its_route():
     result = run_episode(scenario([walker]), "oracle", seed=0, width=64, height=48)
     assert result.success and result.metrics["collision"] == 0.0
     assert result.metrics["min_clearance_moving_m"] > 0.0
+    # the same scenario and seed: the same episode, bit for bit
+    again = run_episode(scenario([walker]), "oracle", seed=0, width=64, height=48)
+    np.testing.assert_array_equal(again.driven_xy, result.driven_xy)
 
 
 @pytest.mark.parametrize(("path", "where"), [
