@@ -62,11 +62,11 @@ def entries(tag: str | None = None) -> list[ScenarioEntry]:
 
 
 def family_member(text: str) -> tuple[str, int] | None:
-    """(family id, index) of a member id ``FAMILY:INDEX``; None for anything else. A registered
-    scenario that is not a family, or an index that is not a whole number >= 0, is a
-    ConfigError."""
+    """(family id, index) of a member id ``FAMILY:INDEX``; None for anything else (a path: it
+    holds a separator or ends in .yaml). A registered scenario that is not a family, an unknown
+    family or an index that is not a whole number >= 0 is a ConfigError."""
     m = _MEMBER.match(text)
-    if m is None or text.endswith((".yaml", ".yml")):
+    if m is None or text.endswith((".yaml", ".yml")) or os.sep in text:
         return None
     family, index = m["family"], m["index"]
     entry = _REGISTRY.get(family)
