@@ -36,8 +36,8 @@ same seed gives the same episode bit for bit.
 ``reset()`` without a seed draws the next episode's seed from the env's generator; the very
 first reset without a seed uses the scenario's own ``seed``.
 
-``render_mode="rgb_array"``: a top-down picture (:mod:`sim.envs.overhead`) of the true map, the
-robot,
+``render_mode="rgb_array"``: a top-down picture (:mod:`sim.envs.overhead`) of the true map (and
+the moving obstacles where they are), the robot,
 its driven path, the goal and — when an agent sets them with :meth:`StereoNavEnv.set_overlay` —
 its planned path and estimated map.
 
@@ -67,7 +67,7 @@ from planning.drive import DriveLimits
 from planning.grid import OccupancyMap
 from sim.envs.overhead import draw_overhead
 from sim.envs.reward import reward_terms
-from sim.scenario.footprints import footprint_distance, footprints, robot_radius
+from sim.scenario.footprints import footprint_distance, footprints, rasterize, robot_radius
 from sim.scenario.loading import load_scenario, sample_variant
 from sim.scenario.schema import RewardConfig, ScenarioSpec
 from sim.world.mj import load_mujoco
@@ -321,8 +321,13 @@ class StereoNavEnv(gym.Env):
     def render(self) -> np.ndarray | None:
         if self.render_mode != "rgb_array" or self.task is None:
             return None
+        truth = self.task.truth_map
+        if self._rig.scene.moving:  # the moving obstacles where they are now, as obstacles
+            moving = rasterize(footprints(self.task.scenario, t=self._rig.time, static=False),
+                               truth.grid)
+            truth = OccupancyMap(truth.grid, truth.occupied | moving, truth.unknown)
         return draw_overhead(
-            self.task.truth_map, pose=self._rig.agv.pose, robot_radius=self.task.robot_radius,
+            truth, pose=self._rig.agv.pose, robot_radius=self.task.robot_radius,
             goal_xy=self.task.goal_xy, goal_tolerance=self.task.goal_tolerance,
             driven_xy=np.asarray(self.driven), planned_xy=self._overlay.get("planned_xy"),
             estimate=self._overlay.get("estimate"))

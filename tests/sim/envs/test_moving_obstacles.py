@@ -39,9 +39,10 @@ def test_true_poses_follow_the_script_and_are_the_bodies_poses():
     cart = {"type": "box", "name": "cart", "pose": {"x": 4.0, "y": 1.0, "yaw": 0.3},
             "size": [0.4, 0.4, 0.8], "path": {"waypoints": [[4.0, -1.0]], "speed": 0.3}}
     spec = scenario([crossing, cart])
-    env = StereoNavEnv(spec, width=64, height=48)
+    env = StereoNavEnv(spec, width=64, height=48, render_mode="rgb_array")
     _, info = env.reset(seed=0)
     seen = [info["obstacle_poses"]]
+    before = env.render()
     for _ in range(30):
         _, _, terminated, _, info = env.step(np.zeros(2, np.float32))
         assert not terminated
@@ -60,6 +61,9 @@ def test_true_poses_follow_the_script_and_are_the_bodies_poses():
     robot = env.pose[:2]
     d = math.hypot(*(seen[-1]["person"][:2] - robot)) - 0.25 - env.task.robot_radius
     assert info["clearance_moving"] == pytest.approx(d, abs=1e-9)
+    # the top-down picture draws them where they are now (the robot stood still)
+    moved = np.any(env.render() != before, axis=2)
+    assert moved.any()
     # not on the true map
     assert not env.task.truth_map.occupied[tuple(env.task.truth_map.grid.world_to_cell(
         np.array([2.0, -2.0])))]
