@@ -11,4 +11,4 @@ generate:
   door_width: [0.8, 1.0]
   on_route: 0.3
 episode:
-  time_limit: 90.0
+  time_limit: 60.0   # the oracle needs at most ~20 s in the nav suite's members

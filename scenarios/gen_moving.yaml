@@ -10,4 +10,4 @@ generate:
   moving: [1, 2]
   moving_speed: [0.2, 0.4]
 episode:
-  time_limit: 90.0
+  time_limit: 60.0   # the oracle needs at most ~20 s in the nav suite's members

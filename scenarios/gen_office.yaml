@@ -10,4 +10,4 @@ generate:
   partitions: [1, 1]
   door_width: [0.8, 1.0]
 episode:
-  time_limit: 90.0
+  time_limit: 60.0   # the oracle needs at most ~20 s in the nav suite's members

@@ -9,4 +9,4 @@ generate:
   on_route: 0.5
   mix: {box: 1.0, pillar: 1.0, table: 0.7}
 episode:
-  time_limit: 90.0
+  time_limit: 60.0   # the oracle needs at most ~20 s in the nav suite's members
