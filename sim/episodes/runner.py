@@ -6,11 +6,13 @@
 undefined, e.g. the time to goal of a failed episode):
 
 - outcome: ``success``, ``collision``, ``left_world``, ``timeout``, ``stopped`` (1.0 or 0.0),
-  ``steps``,
-  ``sim_time_s``, ``time_to_goal_s``, ``distance_to_goal_m`` (at the end), ``reward_total``;
+  of collisions ``collision_static`` (a wall or a static obstacle) and ``collision_moving``
+  (a moving one), ``steps``, ``sim_time_s``, ``time_to_goal_s``, ``distance_to_goal_m`` (at
+  the end), ``reward_total``;
 - path: ``path_length_m`` (driven), ``optimal_length_m`` (A* on the true map inflated by the
   robot's radius, smoothed), ``spl`` (success weighted by path length), ``min_clearance_m``
-  (robot disc to the nearest true obstacle), ``replans``;
+  (robot disc to the nearest static obstacle), ``min_clearance_moving_m`` (to the nearest moving
+  one; only in scenarios that have them), ``replans``;
 - safety: ``safety_stops`` (steps the safety layer stopped the robot), ``recoveries`` and
   ``recovery_<behaviour>`` (attempts, :mod:`planning.recovery`);
 - latency: ``latency_<stage>_ms`` and ``latency_<stage>_p95_ms`` for render, physics, rectify,
@@ -389,6 +391,8 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
     metrics: dict[str, float] = {
         "success": float(success),
         "collision": float(termination == "collision"),
+        "collision_static": float(env.collision is not None and not env.collision.moving),
+        "collision_moving": float(env.collision is not None and env.collision.moving),
         "left_world": float(termination == "left_world"),
         "timeout": float(termination in ("time_limit", "max_steps")),
         "stopped": float(termination == "stopped"),
@@ -407,6 +411,8 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
     if trace is not None:
         metrics["recoveries"] = float(sum(trace.recoveries.values()))
         metrics.update({f"recovery_{k}": float(v) for k, v in trace.recoveries.items()})
+    if env.rig.scene.moving:
+        metrics["min_clearance_moving_m"] = float(info["min_clearance_moving"])
     ordered = {s: latency[s] for s in (*LATENCY_STAGES, "act") if latency.get(s)}
     metrics.update(summarize_latency(ordered))
     metrics.update(aggregate_frames(frames))

@@ -29,11 +29,15 @@ from sim.harness.suite import Job
 from sim.scenario.suite_schema import EpisodeCheck
 
 _RATES = {"success": "success_rate", "collision": "collision_rate",
+          "collision_static": "collision_static_rate",
+          "collision_moving": "collision_moving_rate",
           "left_world": "left_world_rate", "timeout": "timeout_rate",
           "stopped": "stopped_rate", **{key: f"{key}_rate" for key in FAILURE_METRICS.values()}}
 
 DIRECTIONS = {
     "success_rate": HIGHER, "collision_rate": LOWER, "left_world_rate": LOWER,
+    "collision_static_rate": LOWER, "collision_moving_rate": LOWER,
+    "min_clearance_moving_m": HIGHER,
     "timeout_rate": LOWER, "stopped_rate": LOWER,
     **{f"{key}_rate": LOWER for key in FAILURE_METRICS.values()},
     "spl": HIGHER, "safety_stops": LOWER, "recoveries": LOWER,
