@@ -43,6 +43,10 @@ class MatcherConfig(Config):
       nothing to match, and semi-global smoothing would fill it with whatever disparity its
       neighbours suggest (a textureless panel seen as far away). 0 keeps every pixel. Like
       StereoBM's texture threshold, for every backend.
+    - ``refine_subpixel``: replace the matcher's own sub-pixel step (a parabola through the
+      costs at d-1, d, d+1: pixel-locked, about ±0.25 px on a fronto-parallel plane) by one
+      symmetric Gauss-Newton step on the two images (:func:`stereo.matching.refine_subpixel`),
+      for every backend. False keeps OpenCV's values (for comparison).
     """
 
     backend: Backend = "sgbm+wls"
@@ -64,6 +68,7 @@ class MatcherConfig(Config):
     right_downscale: Literal[1, 2] = 1
     confidence: bool = True
     min_texture: float = pydantic.Field(default=0.0, ge=0)
+    refine_subpixel: bool = True
 
     @field_validator("num_disparities")
     @classmethod

@@ -26,11 +26,20 @@ Backends:
   half the disparities: about 1/8 of the cost); its disparity only feeds the consistency check.
 - ``bm``: block matching with a sum of absolute differences (the SAD matcher of the DE-CV report).
 
+Sub-pixel: OpenCV's matchers interpolate a parabola through the costs at d-1, d, d+1 and
+round it with a truncating integer division. Against the simulator's truth on planes this is
+biased: pixel locking (the estimate is pulled towards whole pixels, a sawtooth in the true
+disparity's fractional part, -0.17 px at .3 and +0.26 px at .55 for SGBM on a fronto-parallel
+plane) plus about +1/32 px from the truncation (seen on slanted planes, where the locking averages
+out). With ``refine_subpixel`` (the default) :func:`refine_subpixel` replaces that step for every
+backend: the signed error on planes 0.5-4 m drops below 0.05 px (README, "Sub-pixel bias").
+
 Every OpenCV object is built once per :class:`Matcher`; ``compute`` only runs them.
 """
 
 from __future__ import annotations
 
+import functools
 import logging
 import time
 from dataclasses import dataclass
@@ -50,6 +59,13 @@ _MODES = {
 _SCALE = 16  # OpenCV's fixed-point disparity: value = 16 * d
 #: Below this fraction of valid pixels a result is "almost empty" and a warning is logged.
 ALMOST_EMPTY = 0.01
+#: Gaussian pre-smoothing (px) of both views before :func:`refine_subpixel`: it removes the
+#: content near Nyquist where linear interpolation shifts phase, and smoothing both views alike
+#: does not move the match.
+_REFINE_SIGMA = 1.0
+#: Derivative along rows, 5 taps (exact to 4th order; central differences underestimate the
+#: slope of fine texture, and the Gauss-Newton step then overshoots).
+_DERIVATIVE = np.array([[1.0, -8.0, 0.0, 8.0, -1.0]], np.float32) / 12.0
 logger = logging.getLogger(__name__)
 
 
@@ -99,6 +115,11 @@ def _to_pixels(fixed: np.ndarray, cfg: MatcherConfig) -> np.ndarray:
     wherever the value is invalid or outside ``[min_disparity, max_disparity]``."""
     disparity = fixed.astype(np.float32)
     disparity *= 1.0 / _SCALE
+    return _in_range(disparity, cfg)
+
+
+def _in_range(disparity: np.ndarray, cfg: MatcherConfig) -> np.ndarray:
+    """``disparity`` (float32 px) with NaN outside ``[min_disparity, max_disparity]``."""
     disparity[~((disparity >= cfg.min_disparity) & (disparity <= cfg.max_disparity))] = np.nan
     return disparity
 
@@ -116,6 +137,64 @@ def texture(image: np.ndarray, block_size: int) -> np.ndarray:
     gx = np.abs(cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=1, scale=0.5,
                           borderType=cv2.BORDER_REPLICATE))
     return cv2.blur(gx, (block_size, block_size), borderType=cv2.BORDER_REPLICATE)
+
+
+def _grey32(image: np.ndarray) -> np.ndarray:
+    if image.ndim == 3:
+        image = cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)
+    return image.astype(np.float32)
+
+
+def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
+                    block_size: int) -> np.ndarray:
+    """One symmetric Gauss-Newton step of the block SSD between the two views, from a
+    matcher's disparity.
+
+    With ``d = d0 + e`` (``d0`` the nearest whole pixel), the left view is sampled at
+    ``x + e/2`` and the right at ``x - d0 - e/2`` (both views shifted by the same amount in
+    opposite directions, so interpolation smooths both alike and biases neither), both after the
+    same Gaussian smoothing; the step ``Σ (R - L)·g / Σ g²`` over the ``block_size`` square
+    block (``g`` the mean of the two rows' slopes, pixels without a disparity left out) moves
+    ``d`` to where the two samples agree. A step of 1 px or more is not taken (no fit: an edge,
+    an occlusion); the pixel keeps the matcher's value.
+
+    disparity: (H, W) float32 px, NaN = invalid. left, right: (H, W) or (H, W, 3) uint8
+    rectified views. Returns (H, W) float32 px, NaN where ``disparity`` is.
+    """
+    h, w = disparity.shape
+    blur = {"ksize": (0, 0), "sigmaX": _REFINE_SIGMA, "borderType": cv2.BORDER_REPLICATE}
+    left_s = cv2.GaussianBlur(_grey32(left), **blur)
+    right_s = cv2.GaussianBlur(_grey32(right), **blur)
+    valid = np.isfinite(disparity)
+    d = np.where(valid, disparity, np.float32(0))
+    half = d - np.rint(d)
+    half *= 0.5
+    xs, ys = _pixel_grid(h, w)
+    map_left = xs + half
+    lw = cv2.remap(left_s, map_left, ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    map_left -= d
+    rw = cv2.remap(right_s, map_left, ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    slope = cv2.filter2D(lw + rw, cv2.CV_32F, _DERIVATIVE * 0.5, borderType=cv2.BORDER_REPLICATE)
+    slope *= valid
+    rw -= lw
+    rw *= slope
+    box = {"ksize": (block_size, block_size), "normalize": False,
+           "borderType": cv2.BORDER_CONSTANT}
+    num = cv2.boxFilter(rw, -1, **box)
+    den = cv2.boxFilter(cv2.multiply(slope, slope), -1, **box)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        num /= den
+    # NaN (no slope in the block) and steps of 1 px or more are not taken.
+    return disparity + np.where(np.abs(num) < 1.0, num, np.float32(0))
+
+
+@functools.lru_cache(maxsize=4)
+def _pixel_grid(h: int, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """(H, W) float32 column and row indices (read-only, shared)."""
+    xs = np.broadcast_to(np.arange(w, dtype=np.float32), (h, w)).copy()
+    ys = np.broadcast_to(np.arange(h, dtype=np.float32)[:, None], (h, w)).copy()
+    xs.flags.writeable = ys.flags.writeable = False
+    return xs, ys
 
 
 class Matcher:
@@ -183,6 +262,10 @@ class Matcher:
         disparity = _to_pixels(fixed, cfg)
         t0, t1 = t1, time.perf_counter()
         timings["convert"] = t1 - t0
+        if cfg.refine_subpixel:
+            disparity = _in_range(refine_subpixel(disparity, left, right, cfg.block_size), cfg)
+            t0, t1 = t1, time.perf_counter()
+            timings["refine"] = t1 - t0
         if cfg.min_texture > 0:
             disparity[texture(left, cfg.block_size) < cfg.min_texture] = np.nan
             timings["texture"] = time.perf_counter() - t1
