@@ -63,6 +63,9 @@ ALMOST_EMPTY = 0.01
 #: content near Nyquist where linear interpolation shifts phase, and smoothing both views alike
 #: does not move the match.
 _REFINE_SIGMA = 1.0
+#: Gauss-Newton steps of :func:`refine_subpixel`: the first leaves up to 0.07 px of locking on
+#: planes slanted steeply (0.1 px of disparity per px), the second removes it.
+_REFINE_STEPS = 2
 #: Derivative along rows, 5 taps (exact to 4th order; central differences underestimate the
 #: slope of fine texture, and the Gauss-Newton step then overshoots).
 _DERIVATIVE = np.array([[1.0, -8.0, 0.0, 8.0, -1.0]], np.float32) / 12.0
@@ -147,8 +150,8 @@ def _grey32(image: np.ndarray) -> np.ndarray:
 
 def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
                     block_size: int) -> np.ndarray:
-    """One symmetric Gauss-Newton step of the block SSD between the two views, from a
-    matcher's disparity.
+    """Symmetric Gauss-Newton steps (:data:`_REFINE_STEPS`) of the block SSD between the two
+    views, from a matcher's disparity.
 
     With ``d = d0 + e`` (``d0`` the nearest whole pixel), the left view is sampled at
     ``x + e/2`` and the right at ``x - d0 - e/2`` (both views shifted by the same amount in
@@ -156,7 +159,7 @@ def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
     same Gaussian smoothing; the step ``Σ (R - L)·g / Σ g²`` over the ``block_size`` square
     block (``g`` the mean of the two rows' slopes, pixels without a disparity left out) moves
     ``d`` to where the two samples agree. A step of 1 px or more is not taken (no fit: an edge,
-    an occlusion); the pixel keeps the matcher's value.
+    an occlusion); the pixel keeps its value.
 
     disparity: (H, W) float32 px, NaN = invalid. left, right: (H, W) or (H, W, 3) uint8
     rectified views. Returns (H, W) float32 px, NaN where ``disparity`` is.
@@ -166,26 +169,30 @@ def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
     left_s = cv2.GaussianBlur(_grey32(left), **blur)
     right_s = cv2.GaussianBlur(_grey32(right), **blur)
     valid = np.isfinite(disparity)
+    weight = valid.astype(np.float32)
     d = np.where(valid, disparity, np.float32(0))
-    half = d - np.rint(d)
-    half *= 0.5
     xs, ys = _pixel_grid(h, w)
-    map_left = xs + half
-    lw = cv2.remap(left_s, map_left, ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    map_left -= d
-    rw = cv2.remap(right_s, map_left, ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    slope = cv2.filter2D(lw + rw, cv2.CV_32F, _DERIVATIVE * 0.5, borderType=cv2.BORDER_REPLICATE)
-    slope *= valid
-    rw -= lw
-    rw *= slope
     box = {"ksize": (block_size, block_size), "normalize": False,
            "borderType": cv2.BORDER_CONSTANT}
-    num = cv2.boxFilter(rw, -1, **box)
-    den = cv2.boxFilter(cv2.multiply(slope, slope), -1, **box)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        num /= den
-    # NaN (no slope in the block) and steps of 1 px or more are not taken.
-    return disparity + np.where(np.abs(num) < 1.0, num, np.float32(0))
+    for _ in range(_REFINE_STEPS):
+        half = d - np.rint(d)
+        half *= 0.5
+        map_x = xs + half
+        lw = cv2.remap(left_s, map_x, ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        map_x -= d
+        rw = cv2.remap(right_s, map_x, ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        slope = cv2.filter2D(lw + rw, cv2.CV_32F, _DERIVATIVE * 0.5,
+                             borderType=cv2.BORDER_REPLICATE)
+        slope *= weight
+        rw -= lw
+        rw *= slope
+        step = cv2.boxFilter(rw, -1, **box)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step /= cv2.boxFilter(cv2.multiply(slope, slope), -1, **box)
+        # NaN (no slope in the block) and steps of 1 px or more are not taken.
+        d += np.where(np.abs(step) < 1.0, step, np.float32(0))
+    d[~valid] = np.nan
+    return d
 
 
 @functools.lru_cache(maxsize=4)
