@@ -66,6 +66,13 @@ _REFINE_SIGMA = 1.0
 #: Gauss-Newton steps of :func:`refine_subpixel`: the first leaves up to 0.07 px of locking on
 #: planes slanted steeply (0.1 px of disparity per px), the second removes it.
 _REFINE_STEPS = 2
+#: Side of the square window of :func:`refine_subpixel`, px: with the matcher's 5 px blocks
+#: the step doubled the share of floor pixels off by more than 0.5 px (noise on faint texture).
+_REFINE_WINDOW = 9
+#: px: a refined disparity farther than this from the matcher's is not taken (a window across
+#: a depth edge, whose mean belongs to neither side). With it, fewer pixels are off by more
+#: than 0.5 px than with OpenCV's own step (box-2m-v0 at 640x480: 1.3 % against 3.3 %).
+_REFINE_MAX_MOVE = 0.75
 #: Derivative along rows, 5 taps (exact to 4th order; central differences underestimate the
 #: slope of fine texture, and the Gauss-Newton step then overshoots).
 _DERIVATIVE = np.array([[1.0, -8.0, 0.0, 8.0, -1.0]], np.float32) / 12.0
@@ -148,18 +155,20 @@ def _grey32(image: np.ndarray) -> np.ndarray:
     return image.astype(np.float32)
 
 
-def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
-                    block_size: int) -> np.ndarray:
-    """Symmetric Gauss-Newton steps (:data:`_REFINE_STEPS`) of the block SSD between the two
-    views, from a matcher's disparity.
+def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """Symmetric Gauss-Newton steps (:data:`_REFINE_STEPS`) of the SSD between the two views
+    over a square window (:data:`_REFINE_WINDOW`), from a matcher's disparity.
 
-    With ``d = d0 + e`` (``d0`` the nearest whole pixel), the left view is sampled at
-    ``x + e/2`` and the right at ``x - d0 - e/2`` (both views shifted by the same amount in
-    opposite directions, so interpolation smooths both alike and biases neither), both after the
-    same Gaussian smoothing; the step ``Σ (R - L)·g / Σ g²`` over the ``block_size`` square
-    block (``g`` the mean of the two rows' slopes, pixels without a disparity left out) moves
-    ``d`` to where the two samples agree. A step of 1 px or more is not taken (no fit: an edge,
-    an occlusion); the pixel keeps its value.
+    Each step warps by the window's mean disparity ``m = m0 + e`` (``m0`` the nearest whole
+    pixel; invalid pixels left out): the left view is sampled at ``x + e/2`` and the right at
+    ``x - m0 - e/2``, both views shifted by the same amount in opposite directions so that
+    interpolation smooths both alike and biases neither, both after the same Gaussian smoothing.
+    The step ``Σ (R - L)·g / Σ g²`` (``g`` the mean of the two rows' slopes) moves ``m`` to
+    where the window's samples agree; that is the pixel's new disparity. Warping by the mean
+    (not by each pixel's own value) makes the step measure the window's offset rather than the
+    mean of its pixels' pixel-locked errors, which a slanted plane averages to nothing. A new
+    value :data:`_REFINE_MAX_MOVE` or more from the old one is not taken (a window across an
+    edge or an occlusion; no slope at all): the pixel keeps the matcher's value.
 
     disparity: (H, W) float32 px, NaN = invalid. left, right: (H, W) or (H, W, 3) uint8
     rectified views. Returns (H, W) float32 px, NaN where ``disparity`` is.
@@ -172,14 +181,21 @@ def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
     weight = valid.astype(np.float32)
     d = np.where(valid, disparity, np.float32(0))
     xs, ys = _pixel_grid(h, w)
-    box = {"ksize": (block_size, block_size), "normalize": False,
+    box = {"ksize": (_REFINE_WINDOW, _REFINE_WINDOW), "normalize": False,
            "borderType": cv2.BORDER_CONSTANT}
+    # 1 / valid pixels per window (none: a mean of 0; a NaN would spread through every
+    # running box sum after it)
+    support = np.float32(1) / np.maximum(cv2.boxFilter(weight, -1, **box), np.float32(1))
     for _ in range(_REFINE_STEPS):
-        half = d - np.rint(d)
+        # warp by the window's mean disparity: the step then measures the window's own
+        # offset, not the mean of its pixels' (pixel-locked, sawtooth) errors
+        mean = cv2.boxFilter(d, -1, **box)
+        mean *= support
+        half = mean - np.rint(mean)
         half *= 0.5
         map_x = xs + half
         lw = cv2.remap(left_s, map_x, ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-        map_x -= d
+        map_x -= mean
         rw = cv2.remap(right_s, map_x, ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
         slope = cv2.filter2D(lw + rw, cv2.CV_32F, _DERIVATIVE * 0.5,
                              borderType=cv2.BORDER_REPLICATE)
@@ -189,8 +205,9 @@ def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
         step = cv2.boxFilter(rw, -1, **box)
         with np.errstate(divide="ignore", invalid="ignore"):
             step /= cv2.boxFilter(cv2.multiply(slope, slope), -1, **box)
-        # NaN (no slope in the block) and steps of 1 px or more are not taken.
-        d += np.where(np.abs(step) < 1.0, step, np.float32(0))
+        # NaN (no slope in the window) and moves of _REFINE_MAX_MOVE or more are not taken.
+        mean += step
+        d = np.where(np.abs(mean - d) < _REFINE_MAX_MOVE, mean, d)
     d[~valid] = np.nan
     return d
 
@@ -270,7 +287,7 @@ class Matcher:
         t0, t1 = t1, time.perf_counter()
         timings["convert"] = t1 - t0
         if cfg.refine_subpixel:
-            disparity = _in_range(refine_subpixel(disparity, left, right, cfg.block_size), cfg)
+            disparity = _in_range(refine_subpixel(disparity, left, right), cfg)
             t0, t1 = t1, time.perf_counter()
             timings["refine"] = t1 - t0
         if cfg.min_texture > 0:
