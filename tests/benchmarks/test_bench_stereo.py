@@ -1,6 +1,7 @@
 """The stereo stack's overhead over OpenCV: rectify → match → reproject on a 640x480 raw pair with
 128 disparities, against a bare ``StereoSGBM.compute`` (3WAY) on the same rectified pair with the
-same parameters, timed interleaved in the same run."""
+same parameters, timed interleaved in the same run; and the sub-pixel refinement the matcher
+adds to OpenCV's output, against the same bare matcher."""
 
 import statistics
 
@@ -8,12 +9,14 @@ import cv2
 import numpy as np
 
 from stereo.matcher_config import MatcherConfig
-from stereo.matching import create_sgbm
+from stereo.matching import create_sgbm, refine_subpixel
 from stereo.metrics import disparity_metrics
 from stereo.pipeline import StereoPipeline
 from stereo.testing import example_rig, raw_pair, slanted_plane_pair
 
 TARGETS = {"sgbm": 1.3, "sgbm+wls": 2.4, "sgbm+wls-half-right": 2.4}
+#: The sub-pixel refinement (stereo.matching.refine_subpixel) against the bare matcher.
+REFINE_TARGET = 0.25
 FIELDS = {"sgbm": {"backend": "sgbm"}, "sgbm+wls": {"backend": "sgbm+wls"},
           "sgbm+wls-half-right": {"backend": "sgbm+wls", "right_downscale": 2}}
 
@@ -32,10 +35,13 @@ def test_pipeline_overhead_over_bare_sgbm(report, timings):
     rect = pipes["sgbm"].process(left, right)
     grey_l, grey_r = (cv2.cvtColor(i, cv2.COLOR_RGB2GRAY) for i in (rect.left_rect,
                                                                     rect.right_rect))
-    # the pipeline's sgbm disparity is exactly the bare matcher's, in pixels
-    np.testing.assert_array_equal(
-        rect.disparity[np.isfinite(rect.disparity)] * 16,
-        bare.compute(grey_l, grey_r)[np.isfinite(rect.disparity)])
+    # the pipeline's sgbm disparity is exactly the bare matcher's, in pixels, refined
+    fixed = bare.compute(grey_l, grey_r)
+    bare_px = np.where(fixed >= 0, fixed / np.float32(16), np.float32(np.nan))
+    refined = refine_subpixel(bare_px.astype(np.float32), grey_l, grey_r)
+    np.testing.assert_array_equal(np.isfinite(rect.disparity), np.isfinite(refined))
+    np.testing.assert_array_equal(rect.disparity[np.isfinite(refined)],
+                                  refined[np.isfinite(refined)])
 
     stages: dict[str, list[dict[str, float]]] = {b: [] for b in pipes}
 
@@ -46,8 +52,11 @@ def test_pipeline_overhead_over_bare_sgbm(report, timings):
         return _run
 
     samples = timings({"bare": lambda: bare.compute(grey_l, grey_r),
+                       "refine": lambda: refine_subpixel(bare_px, grey_l, grey_r),
                        **{b: run(b) for b in pipes}}, repeat=15)
     ref = samples.median("bare")
+    report("stereo.refine_subpixel", 1e3 * samples.median("refine"), "ms", 1e3 * ref,
+           REFINE_TARGET, ratio=samples.ratio("refine", "bare"))
     print()
     for backend, target in TARGETS.items():
         keys = stages[backend][0].keys()
