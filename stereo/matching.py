@@ -197,9 +197,11 @@ def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray) 
     step = cv2.boxFilter(rw, -1, **box)
     with np.errstate(divide="ignore", invalid="ignore"):
         step /= cv2.boxFilter(slope * slope, -1, **box)
-    mean += step
-    # NaN (no slope in the window) and moves of _REFINE_MAX_MOVE or more are not taken.
-    take = cv2.compare(cv2.absdiff(mean, disparity), _REFINE_MAX_MOVE, cv2.CMP_LT)
+    mean += cv2.patchNaNs(step, np.inf)  # NaN: no slope in the window
+    # moves of _REFINE_MAX_MOVE or more (and no slope) are not taken; OpenCV's comparisons
+    # call a NaN less than anything
+    take = cv2.compare(cv2.absdiff(mean, cv2.patchNaNs(disparity.copy(), np.inf)),
+                       _REFINE_MAX_MOVE, cv2.CMP_LT)
     return cv2.copyTo(mean, take, disparity.copy())
 
 

@@ -151,8 +151,10 @@ def test_min_texture_invalidates_blocks_with_nothing_to_match(plane):
     inside = np.zeros(plane.disparity.shape, bool)
     inside[90:150, 160:240] = True  # a block away from the patch's textured border
     base = MatcherConfig(backend="sgbm", num_disparities=48)
-    filled = Matcher(base).compute(left, right).disparity
-    assert np.isfinite(filled[inside]).mean() > 0.5  # SGBM fills it from its surroundings
+    # SGBM itself fills it from its surroundings (near 0 px here, which the sub-pixel step
+    # pushes below the range for some pixels: OpenCV's own output is the claim)
+    filled = Matcher(base.model_copy(update={"refine_subpixel": False})).compute(left, right)
+    assert np.isfinite(filled.disparity[inside]).mean() > 0.5
     kept = Matcher(base.model_copy(update={"min_texture": 0.1})).compute(left, right)
     assert np.isnan(kept.disparity[inside]).all()
     textured = _visible(plane, 48) & ~np.pad(np.ones((80, 100), bool), ((80, 80), (150, 70)))
