@@ -20,6 +20,13 @@ camera's pose in the world, T_world_cam (= T_world_robot @ T_robot_cam, see
    are cleared; floor cells are missed too;
 5. adds ``log_odds_hit`` to every hit cell and ``log_odds_miss`` to every other missed cell (once
    per frame, however many points or rays: hit wins), clamped to [log_odds_min, log_odds_max].
+   With the depth-error model (``OccupancyConfig.focal_baseline`` set: the stack sets it from its
+   calibration) a hit cell whose points, at mean depth Z, are uncertain by
+   ΔZ = Z²·Δd/(f·B) along the ray gets ``log_odds_hit / max(1, 2·ΔZ/cell)``: its evidence is
+   shared over the cells the ±ΔZ interval spans, so a far, noisy hit needs several frames to
+   become an obstacle while a near one counts in full. (Keeping the cells within ΔZ in front
+   of a hit from being seen free was measured too: it lowered precision and did not raise
+   recall.)
 
 A cell is occupied above ``occupied_threshold``, free below ``free_threshold``, unknown between
 (log-odds 0 = never seen).
@@ -54,8 +61,12 @@ class UpdateStats:
 
 @numba.njit(cache=True)
 def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi, floor_h,
-          robot_h, min_points, l_hit, l_miss, l_min, l_max):  # pragma: no cover - compiled
+          robot_h, min_points, l_hit, l_miss, l_min, l_max,
+          error_per_m):  # pragma: no cover - compiled
     """Steps 1-5 of the module docstring, in place on ``log_odds``. Returns (kept, hits, misses).
+
+    error_per_m: Δd / (f·B), 1/m: a point at depth z is uncertain by ΔZ = z²·error_per_m along
+    its ray (0: exact points).
     """
     rows, cols = log_odds.shape
     n = points.shape[0]
@@ -92,15 +103,18 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
     wr, wc = r_hi - r_lo + 1, c_hi - c_lo + 1
     hits = np.zeros((wr, wc), np.int32)
     floor = np.zeros((wr, wc), np.bool_)
+    depth_sum = np.zeros((wr, wc), np.float64)  # of the cell's obstacle points, for its ΔZ
     for i in range(n):
         if cell[i] >= 0:
             r = cell[i] // cols - r_lo
             c = cell[i] % cols - c_lo
             if obstacle[i]:
                 hits[r, c] += 1
+                depth_sum[r, c] += points[i, 2]
             else:
                 floor[r, c] = True
     missed = np.zeros((wr, wc), np.bool_)
+    weight = np.ones((wr, wc), np.float64)
     for er in range(wr):
         for ec in range(wc):
             is_hit = hits[er, ec] >= min_points
@@ -111,6 +125,10 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
             # Amanatides-Woo from the camera to the target cell's centre (window coordinates)
             sr, sc = cr - r_lo, cc - c_lo
             dr, dc = er + 0.5 - sr, ec + 0.5 - sc
+            if is_hit:  # ±ΔZ along the ray in cells, ΔZ·L/z = z·error_per_m·L (L: the ray)
+                spread = (depth_sum[er, ec] / hits[er, ec] * error_per_m
+                          * np.sqrt(dr * dr + dc * dc))
+                weight[er, ec] = 1.0 / max(1.0, 2.0 * spread)  # shared over ±ΔZ
             r, c = int(np.floor(sr)), int(np.floor(sc))
             step_r = 1 if dr > 0 else -1
             step_c = 1 if dc > 0 else -1
@@ -134,7 +152,7 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
         for ec in range(wc):
             gr, gc = er + r_lo, ec + c_lo
             if hits[er, ec] >= min_points:
-                log_odds[gr, gc] = min(l_max, log_odds[gr, gc] + l_hit)
+                log_odds[gr, gc] = min(l_max, log_odds[gr, gc] + l_hit * weight[er, ec])
                 n_hit += 1
             elif missed[er, ec]:
                 log_odds[gr, gc] = max(l_min, log_odds[gr, gc] + l_miss)
@@ -194,7 +212,8 @@ class LogOddsMap:
             np.array(plane), np.array(cam_rc) / self.grid.resolution,
             np.array(self.grid.origin, np.float64), float(self.grid.resolution),
             cfg.min_depth, cfg.max_depth, cfg.floor_height, cfg.robot_height, cfg.min_points,
-            cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max)
+            cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
+            cfg.depth_error_per_m)
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:

@@ -11,7 +11,15 @@ from stereo.geometry import DEFAULT_Z_RANGE
 
 
 class OccupancyConfig(Config):
-    """Point filtering and log-odds fusion (m; log-odds are natural logs of p/(1-p))."""
+    """Point filtering and log-odds fusion (m; log-odds are natural logs of p/(1-p)).
+
+    Depth error: a stereo point at depth Z is uncertain along its ray by
+    ΔZ = Z²·Δd/(f·B) (``disparity_error_px`` = Δd; ``focal_baseline`` = f·B, px·m, of the
+    rectified rig, which the stack sets from its calibration; None: points are exact). A hit's
+    evidence is shared over the cells ±ΔZ spans (:mod:`planning.occupancy`, step 5). The
+    default Δd is the matcher's measured spread on rendered planes 0.5-4 m (robust standard
+    deviation 0.04-0.14 px after the sub-pixel refinement).
+    """
 
     min_depth: float = Field(DEFAULT_Z_RANGE[0], ge=0)
     max_depth: float = Field(DEFAULT_Z_RANGE[1], gt=0)
@@ -26,6 +34,15 @@ class OccupancyConfig(Config):
     log_odds_max: float = Field(2.0, gt=0)
     occupied_threshold: float = 0.5
     free_threshold: float = -0.5
+    disparity_error_px: float = Field(0.1, ge=0)
+    focal_baseline: float | None = Field(None, gt=0)
+
+    @property
+    def depth_error_per_m(self) -> float:
+        """Δd / (f·B), 1/m (ΔZ = Z² times this); 0 without ``focal_baseline``."""
+        if self.focal_baseline is None:
+            return 0.0
+        return self.disparity_error_px / self.focal_baseline
 
     @model_validator(mode="after")
     def _check(self) -> OccupancyConfig:

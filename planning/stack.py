@@ -273,6 +273,10 @@ def build_stack(grid: GridSpec, goal_xy: np.ndarray | tuple[float, float], *,
     (``navigator.occupancy`` min_depth..max_depth). Without (the oracle): known_occupied,
     (rows, cols) bool on ``grid``, becomes the fixed map (log-odds at their bounds).
     """
+    if calibration is not None:  # the map's depth-error model needs the rig's f·B
+        occ = navigator.occupancy.model_copy(
+            update={"focal_baseline": calibration.focal * calibration.rectified_baseline})
+        navigator = navigator.model_copy(update={"occupancy": occ})
     nav = Navigator(grid, navigator)
     pursuit = PurePursuit(limits, follower)
     if calibration is None:

@@ -2,14 +2,20 @@
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
+from planning.drive import DriveLimits
 from planning.grid import GridSpec
+from planning.mount import CameraMount
 from planning.occupancy import LogOddsMap
-from planning.settings import OccupancyConfig
+from planning.settings import NavigatorConfig, OccupancyConfig
+from planning.stack import build_stack
 from planning.testing import footprint, pinhole, render_points
 from planning.transforms import camera_mount, pose_matrix
 from stereo.config import parse_config
 from stereo.errors import ConfigError
+from stereo.testing import example_rig
 
 K = pinhole(640, 480, np.deg2rad(70))
 SIZE = (640, 480)
@@ -100,3 +106,63 @@ def test_config_errors_name_the_field():
         parse_config(OccupancyConfig, {"min_depth": 5.0}, "occ.yaml")
     with pytest.raises(ConfigError, match="floor_heigth"):
         parse_config(OccupancyConfig, {"floor_heigth": 0.1}, "occ.yaml")
+
+
+# Depth-error model: a camera at a cell centre looking along +x, a column of points in one
+# cell straight ahead (OpenCV camera axes: z = world x, x = -world y, y = -world z).
+R_ALONG_X = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+CAM = np.array([0.025, 0.025, 0.35])  # a cell centre of GRID, 0.35 m up
+
+
+def _column_ahead(m: LogOddsMap, depth: float) -> None:
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R_ALONG_X, CAM
+    heights = np.linspace(0.1, 0.3, 8)
+    m.update(np.column_stack([np.zeros(8), CAM[2] - heights, np.full(8, depth)]), T)
+
+
+@given(cells=st.integers(10, 87), error_px=st.floats(0.0, 1.0),
+       focal_baseline=st.floats(10.0, 80.0))
+def test_hit_evidence_is_shared_over_the_depth_error(cells, error_px, focal_baseline):
+    depth = cells * GRID.resolution  # the hit cell's centre, ``cells`` cells ahead
+    cfg = OccupancyConfig(disparity_error_px=error_px, focal_baseline=focal_baseline)
+    m = LogOddsMap(GRID, cfg)
+    _column_ahead(m, depth)
+    row, col = GRID.world_to_cell(CAM[:2])
+    ray = m.log_odds[row, col:col + cells + 1]  # the camera's cell .. the hit cell
+    spread = depth ** 2 * error_px / focal_baseline / GRID.resolution  # ΔZ in cells
+    # l_hit shared over the cells ±ΔZ spans: in full while that is one cell or less
+    assert ray[-1] == pytest.approx(cfg.log_odds_hit / max(1.0, 2.0 * spread))
+    assert 0 < ray[-1] <= cfg.log_odds_hit
+    assert (ray[:-1] == cfg.log_odds_miss).all()  # the ray up to the hit is seen free
+    assert not (m.log_odds[:, col + cells + 1:] != 0).any()  # nothing behind the hit
+
+
+def test_without_the_rig_every_point_is_exact():
+    m = LogOddsMap(GRID, OccupancyConfig(disparity_error_px=1.0))  # no focal_baseline
+    _column_ahead(m, 4.0)
+    row, col = GRID.world_to_cell(CAM[:2])
+    ray = m.log_odds[row, col:col + 81]
+    assert ray[-1] == m.config.log_odds_hit and (ray[:-1] == m.config.log_odds_miss).all()
+
+
+def test_a_far_noisy_hit_needs_more_frames_than_a_near_one():
+    # f·B of a 640 px, 60° camera pair 6 cm apart; Δd 0.1 px: ΔZ = 3 mm at 1 m (0.06 cells:
+    # l_hit 0.9 in full), 5.8 cm at 4.4 m (±1.16 cells: 0.39 a frame, occupied, > 0.5, after 2)
+    cfg = OccupancyConfig(focal_baseline=554.256 * 0.06)
+    frames = {}
+    for depth in (1.0, 4.4):
+        m = LogOddsMap(GRID, cfg)
+        row, col = GRID.world_to_cell(CAM[:2] + np.array([depth, 0.0]))
+        frames[depth] = next(k for k in range(1, 20)
+                             if (_column_ahead(m, depth), m.occupied[row, col])[1])
+    assert frames[1.0] == 1 and frames[4.4] == 2
+
+
+def test_the_stack_gives_its_map_the_rig_f_times_b():
+    calib = example_rig((320, 240))
+    stack = build_stack(GRID, (1.0, 0.0), limits=DriveLimits(), frame_period=0.1,
+                        navigator=NavigatorConfig(), calibration=calib, mount=CameraMount())
+    occ = stack.navigator.map.config
+    assert occ.focal_baseline == pytest.approx(calib.focal * calib.rectified_baseline)
+    assert occ.depth_error_per_m == pytest.approx(0.1 / occ.focal_baseline)
