@@ -66,7 +66,7 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
     """Steps 1-5 of the module docstring, in place on ``log_odds``. Returns (kept, hits, misses).
 
     error_per_m: Δd / (f·B), 1/m: a point at depth z is uncertain by ΔZ = z²·error_per_m along
-    its ray (0: exact points).
+    its ray (:func:`stereo.geometry.depth_error`; 0: exact points).
     """
     rows, cols = log_odds.shape
     n = points.shape[0]

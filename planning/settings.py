@@ -7,7 +7,7 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 
 from stereo.config import Config
-from stereo.geometry import DEFAULT_Z_RANGE
+from stereo.geometry import DEFAULT_Z_RANGE, depth_error
 
 
 class OccupancyConfig(Config):
@@ -42,7 +42,7 @@ class OccupancyConfig(Config):
         """Δd / (f·B), 1/m (ΔZ = Z² times this); 0 without ``focal_baseline``."""
         if self.focal_baseline is None:
             return 0.0
-        return self.disparity_error_px / self.focal_baseline
+        return float(depth_error(1.0, self.focal_baseline, 1.0, self.disparity_error_px))
 
     @model_validator(mode="after")
     def _check(self) -> OccupancyConfig:
