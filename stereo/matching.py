@@ -26,11 +26,20 @@ Backends:
   half the disparities: about 1/8 of the cost); its disparity only feeds the consistency check.
 - ``bm``: block matching with a sum of absolute differences (the SAD matcher of the DE-CV report).
 
+Sub-pixel: OpenCV's matchers interpolate a parabola through the costs at d-1, d, d+1 and
+round it with a truncating integer division. Against the simulator's truth on planes this is
+biased: pixel locking (the estimate is pulled towards whole pixels, a sawtooth in the true
+disparity's fractional part, -0.17 px at .3 and +0.26 px at .55 for SGBM on a fronto-parallel
+plane) plus about +1/32 px from the truncation (seen on slanted planes, where the locking averages
+out). With ``refine_subpixel`` (the default) :func:`refine_subpixel` replaces that step for every
+backend: the signed error on planes 0.5-4 m drops below 0.05 px (README, "Sub-pixel bias").
+
 Every OpenCV object is built once per :class:`Matcher`; ``compute`` only runs them.
 """
 
 from __future__ import annotations
 
+import functools
 import logging
 import time
 from dataclasses import dataclass
@@ -50,6 +59,20 @@ _MODES = {
 _SCALE = 16  # OpenCV's fixed-point disparity: value = 16 * d
 #: Below this fraction of valid pixels a result is "almost empty" and a warning is logged.
 ALMOST_EMPTY = 0.01
+#: Gaussian pre-smoothing (px) of both views before :func:`refine_subpixel`: it removes the
+#: content near Nyquist where linear interpolation shifts phase, and smoothing both views alike
+#: does not move the match.
+_REFINE_SIGMA = 1.0
+#: Side of the square window of :func:`refine_subpixel`, px: with the matcher's 5 px blocks
+#: the step doubled the share of floor pixels off by more than 0.5 px (noise on faint texture).
+_REFINE_WINDOW = 9
+#: px: a refined disparity farther than this from the matcher's is not taken (a window across
+#: a depth edge, whose mean belongs to neither side). With it, fewer pixels are off by more
+#: than 0.5 px than with OpenCV's own step (box-2m-v0 at 640x480: 1.3 % against 3.3 %).
+_REFINE_MAX_MOVE = 0.75
+#: Derivative along rows, 5 taps (exact to 4th order; central differences underestimate the
+#: slope of fine texture, and the Gauss-Newton step then overshoots).
+_DERIVATIVE = np.array([[1.0, -8.0, 0.0, 8.0, -1.0]], np.float32) / 12.0
 logger = logging.getLogger(__name__)
 
 
@@ -99,6 +122,11 @@ def _to_pixels(fixed: np.ndarray, cfg: MatcherConfig) -> np.ndarray:
     wherever the value is invalid or outside ``[min_disparity, max_disparity]``."""
     disparity = fixed.astype(np.float32)
     disparity *= 1.0 / _SCALE
+    return _in_range(disparity, cfg)
+
+
+def _in_range(disparity: np.ndarray, cfg: MatcherConfig) -> np.ndarray:
+    """``disparity`` (float32 px) with NaN outside ``[min_disparity, max_disparity]``."""
     disparity[~((disparity >= cfg.min_disparity) & (disparity <= cfg.max_disparity))] = np.nan
     return disparity
 
@@ -116,6 +144,74 @@ def texture(image: np.ndarray, block_size: int) -> np.ndarray:
     gx = np.abs(cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=1, scale=0.5,
                           borderType=cv2.BORDER_REPLICATE))
     return cv2.blur(gx, (block_size, block_size), borderType=cv2.BORDER_REPLICATE)
+
+
+def _grey32(image: np.ndarray) -> np.ndarray:
+    if image.ndim == 3:
+        image = cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)
+    return image.astype(np.float32)
+
+
+def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """One symmetric Gauss-Newton step of the SSD between the two views over a square window
+    (:data:`_REFINE_WINDOW`), from a matcher's disparity.
+
+    The step warps by the window's mean disparity ``m = m0 + e`` (``m0`` the nearest whole
+    pixel; invalid pixels left out): the left view is sampled at ``x + e/2`` and the right at
+    ``x - m0 - e/2``, both views shifted by the same amount in opposite directions so that
+    interpolation smooths both alike and biases neither, both after the same Gaussian smoothing.
+    The step ``Σ (R - L)·g / Σ g²`` (``g`` the mean of the two rows' slopes) moves ``m`` to
+    where the window's samples agree; that is the pixel's new disparity (a second step changed
+    the planes' mean errors by less than 0.005 px). Warping by the mean
+    (not by each pixel's own value) makes the step measure the window's offset rather than the
+    mean of its pixels' pixel-locked errors, which a slanted plane averages to nothing. A new
+    value :data:`_REFINE_MAX_MOVE` or more from the old one is not taken (a window across an
+    edge or an occlusion; no slope at all): the pixel keeps the matcher's value.
+
+    disparity: (H, W) float32 px, NaN = invalid. left, right: (H, W) or (H, W, 3) uint8
+    rectified views. Returns (H, W) float32 px, NaN where ``disparity`` is.
+    """
+    h, w = disparity.shape
+    blur = {"ksize": (0, 0), "sigmaX": _REFINE_SIGMA, "borderType": cv2.BORDER_REPLICATE}
+    weight = np.isfinite(disparity).astype(np.float32)
+    d = cv2.patchNaNs(disparity.copy(), 0)
+    box = {"ksize": (_REFINE_WINDOW, _REFINE_WINDOW), "normalize": False,
+           "borderType": cv2.BORDER_CONSTANT}
+    # the window's mean disparity (no valid pixel: 0, never a NaN, which would spread through
+    # every running box sum after it)
+    mean = cv2.boxFilter(d, -1, **box)
+    mean /= np.maximum(cv2.boxFilter(weight, -1, **box), np.float32(1))
+    half = mean - np.rint(mean)
+    half *= 0.5
+    xs, ys = _pixel_grid(h, w)
+    map_x = xs + half
+    lw = cv2.remap(cv2.GaussianBlur(_grey32(left), **blur), map_x, ys, cv2.INTER_LINEAR,
+                   borderMode=cv2.BORDER_REPLICATE)
+    map_x -= mean
+    rw = cv2.remap(cv2.GaussianBlur(_grey32(right), **blur), map_x, ys, cv2.INTER_LINEAR,
+                   borderMode=cv2.BORDER_REPLICATE)
+    slope = cv2.filter2D(lw + rw, cv2.CV_32F, _DERIVATIVE * 0.5, borderType=cv2.BORDER_REPLICATE)
+    slope *= weight
+    rw -= lw
+    rw *= slope
+    step = cv2.boxFilter(rw, -1, **box)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        step /= cv2.boxFilter(slope * slope, -1, **box)
+    mean += cv2.patchNaNs(step, np.inf)  # NaN: no slope in the window
+    # moves of _REFINE_MAX_MOVE or more (and no slope) are not taken; OpenCV's comparisons
+    # call a NaN less than anything
+    take = cv2.compare(cv2.absdiff(mean, cv2.patchNaNs(disparity.copy(), np.inf)),
+                       _REFINE_MAX_MOVE, cv2.CMP_LT)
+    return cv2.copyTo(mean, take, disparity.copy())
+
+
+@functools.lru_cache(maxsize=4)
+def _pixel_grid(h: int, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """(H, W) float32 column and row indices (read-only, shared)."""
+    xs = np.broadcast_to(np.arange(w, dtype=np.float32), (h, w)).copy()
+    ys = np.broadcast_to(np.arange(h, dtype=np.float32)[:, None], (h, w)).copy()
+    xs.flags.writeable = ys.flags.writeable = False
+    return xs, ys
 
 
 class Matcher:
@@ -183,6 +279,10 @@ class Matcher:
         disparity = _to_pixels(fixed, cfg)
         t0, t1 = t1, time.perf_counter()
         timings["convert"] = t1 - t0
+        if cfg.refine_subpixel:
+            disparity = _in_range(refine_subpixel(disparity, left, right), cfg)
+            t0, t1 = t1, time.perf_counter()
+            timings["refine"] = t1 - t0
         if cfg.min_texture > 0:
             disparity[texture(left, cfg.block_size) < cfg.min_texture] = np.nan
             timings["texture"] = time.perf_counter() - t1
