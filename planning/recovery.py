@@ -10,8 +10,8 @@ starts when the navigator has no path, the goal reads blocked, the safety layer
   again; the next frame maps it anew, so false obstacles there go while real ones return; what
   lies beside and behind the robot is kept, since nothing would see it again); takes one step;
 - ``spin``: turn in place by ``spin_angle`` (the cameras sweep the surroundings into the map);
-- ``back_up``: reverse ``back_up_distance`` at ``back_up_speed``, only when the map shows no
-  obstacle in the swept footprint behind (the cameras cannot see there; otherwise it is
+- ``back_up``: reverse ``back_up_distance`` at ``back_up_speed``, only when the map shows the
+  footprint swept behind as seen free floor (the cameras cannot see there now; otherwise it is
   skipped);
 - ``wait``: stand still ``wait_time`` s (for something moving to pass).
 
@@ -162,7 +162,8 @@ class Recoveries:
         return 0.0, 0.0
 
     def _clear_behind(self, pose: np.ndarray) -> bool:
-        """Whether the swept footprint of backing up is free of mapped obstacles."""
+        """Whether the footprint swept backing up lies on floor seen free: the cameras look
+        forward, so unknown space behind may hold anything."""
         nav = self.navigator
         x, y, yaw = (float(v) for v in pose)
         s = np.arange(0.0, self.config.back_up_distance + 1e-9, nav.grid.resolution)
@@ -170,4 +171,5 @@ class Recoveries:
         cells = nav.grid.world_to_cell(xy)
         if not bool(nav.grid.contains(cells).all()):
             return False
-        return not bool(nav.blocked[cells[:, 0], cells[:, 1]].any())
+        r, c = cells[:, 0], cells[:, 1]
+        return not bool((nav.blocked[r, c] | nav.near_unknown[r, c]).any())

@@ -42,13 +42,15 @@ def drive(rec, pose, t, dt=0.1, steps=400):
 
 
 def test_behaviours_run_in_order_each_once_per_round_then_the_robot_gives_up():
-    rec = Recoveries(CFG, navigator(), radius=0.18)
+    cfg = CFG.model_copy(update={"behaviours": ("wait", "spin", "back_up", "clear"),
+                                 "spin_angle": 2 * math.pi})  # "clear" forgets what is ahead
+    rec = Recoveries(cfg, navigator(), radius=0.18, view=(math.radians(30), 0.3))
     pose, t, names = np.zeros(3), 0.0, []
     while rec.begin("no path", pose, t):
         names.append(rec.active)
         pose, t, _ = drive(rec, pose, t)
-    assert names == list(CFG.behaviours) * CFG.rounds
-    assert rec.gave_up == "no path" and rec.counts() == dict.fromkeys(CFG.behaviours, 2)
+    assert names == list(cfg.behaviours) * cfg.rounds
+    assert rec.gave_up == "no path" and rec.counts() == dict.fromkeys(cfg.behaviours, 2)
     assert [a.round for a in rec.attempts] == [0] * 4 + [1] * 4
 
 
@@ -122,3 +124,11 @@ def test_a_stack_walled_in_tries_its_recoveries_then_stays_stopped_and_says_why(
     assert steps[-1].recoveries == {"spin": 2, "back_up": 2, "wait": 2}  # no "clear"
     assert (stack.navigator.map.occupied == occupied).all()  # a true map is never cleared
     assert np.hypot(*pose[:2]) < 0.3  # it never drove off towards the pen
+
+
+def test_back_up_is_skipped_into_unknown_space():
+    nav = navigator()
+    nav.map.log_odds[:, :38] = 0.0  # never seen behind the robot (x < -0.1 m)
+    nav.invalidate()
+    rec = Recoveries(RecoveryConfig(behaviours=("back_up", "wait"), rounds=1), nav, radius=0.18)
+    assert rec.begin("no progress", np.zeros(3), 0.0) and rec.active == "wait"
