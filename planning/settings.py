@@ -156,7 +156,7 @@ class NavigatorConfig(Config):
     occupancy: OccupancyConfig = OccupancyConfig()
     inflation: InflationConfig = InflationConfig()
     allow_unknown: bool = True
-    unknown_cost: float = Field(1.0, ge=0)
+    unknown_cost: float = Field(0.3, ge=0)
     unknown_margin: float = Field(0.3, ge=0)
     flank_cost: float = Field(20.0, ge=0)
     unknown_speed: float = Field(0.5, gt=0, le=1)
