@@ -162,7 +162,7 @@ class NavigatorConfig(Config):
     unknown_speed: float = Field(0.5, gt=0, le=1)
     look_ahead: float = Field(1.0, ge=0)
     use_cost: bool = True
-    max_shortcut_cost: float = Field(0.5, ge=0)
+    max_shortcut_cost: float = Field(0.25, ge=0)
     max_deviation: float = Field(0.3, gt=0)
     clear_footprint: bool = True
     recovery: RecoveryConfig = RecoveryConfig()

@@ -127,18 +127,19 @@ def test_an_unseen_flank_is_not_cut_through():
 
     def crosses_the_box(**cfg):
         nav = nav_with(box, **cfg)
-        assert nav.occupancy().unknown[GRID.world_to_cell(np.array([1.9, -0.3]))[0],
-                                       GRID.world_to_cell(np.array([1.9, -0.3]))[1]]
+        side = GRID.world_to_cell(np.array([1.9, -0.3]))
+        assert nav.occupancy().unknown[side[0], side[1]]
         p = nav.plan(np.zeros(3), goal)
         assert p.ok
         return not polyline_free(truth, GRID.world_to_continuous(p.path_xy))
 
     assert crosses_the_box(unknown_margin=0.0, unknown_cost=0.0)  # the old failure
-    assert not crosses_the_box()
+    assert not crosses_the_box(unknown_margin=0.8)  # a margin as deep as the box keeps clear
+    assert not crosses_the_box(unknown_cost=1.0)  # or unknown space costly enough
 
 
 def test_unknown_space_costs_more_than_seen_free_space():
-    nav = Navigator(GRID, NavigatorConfig())
+    nav = Navigator(GRID, NavigatorConfig(unknown_cost=1.0))
     nav.map.log_odds[:] = 0.0  # unknown everywhere...
     free = GRID.world_to_cell(np.array([[0.0, 0.6], [3.0, 0.6]]))
     nav.map.log_odds[free[0, 0] - 2:free[0, 0] + 3, free[0, 1]:free[1, 1] + 1] = -1.0
