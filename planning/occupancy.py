@@ -43,6 +43,7 @@ import numpy as np
 from planning.grid import GridSpec, OccupancyMap
 from planning.settings import OccupancyConfig
 from planning.transforms import transform_points
+from stereo.geometry import depth_error
 
 logger = logging.getLogger(__name__)
 
@@ -176,6 +177,14 @@ def fit_floor_plane(points_world: np.ndarray, band: float, inlier: float,
     return float(plane[0]), float(plane[1]), float(plane[2])
 
 
+def depth_error_per_m(config: OccupancyConfig) -> float:
+    """Δd / (f·B), 1/m, of the map's depth-error model (ΔZ = Z² times this): 0 without
+    ``focal_baseline`` (exact points)."""
+    if config.focal_baseline is None:
+        return 0.0
+    return float(depth_error(1.0, config.focal_baseline, 1.0, config.disparity_error_px))
+
+
 class LogOddsMap:
     """A world occupancy grid fused from point clouds.
 
@@ -213,7 +222,7 @@ class LogOddsMap:
             np.array(self.grid.origin, np.float64), float(self.grid.resolution),
             cfg.min_depth, cfg.max_depth, cfg.floor_height, cfg.robot_height, cfg.min_points,
             cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
-            cfg.depth_error_per_m)
+            depth_error_per_m(cfg))
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:

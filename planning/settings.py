@@ -46,15 +46,6 @@ class OccupancyConfig(Config):
     disparity_error_px: float = Field(0.1, ge=0)
     focal_baseline: float | None = Field(None, gt=0)
 
-    @property
-    def depth_error_per_m(self) -> float:
-        """Δd / (f·B), 1/m (ΔZ = Z² times this); 0 without ``focal_baseline``."""
-        if self.focal_baseline is None:
-            return 0.0
-        from stereo.geometry import depth_error  # OpenCV: not at import time of the settings
-
-        return float(depth_error(1.0, self.focal_baseline, 1.0, self.disparity_error_px))
-
     @model_validator(mode="after")
     def _check(self) -> OccupancyConfig:
         if self.min_depth >= self.max_depth:

@@ -63,7 +63,8 @@ def test_fusing_the_true_disparity_rebuilds_the_true_map():
     obs, _ = env.reset(seed=0)
     task = env.task
     agent = StereoAgent(task)
-    cfg = agent.navigator.config.occupancy
+    # exact disparities: no depth error to spread the hits over (disparity_error_px 0)
+    cfg = agent.navigator.config.occupancy.model_copy(update={"disparity_error_px": 0.0})
     fused = LogOddsMap(task.truth_map.grid, cfg)
     heights = tuple(np.linspace(cfg.floor_height + 0.02,
                                 min(cfg.robot_height, task.scenario.agv.camera.height), 3))
