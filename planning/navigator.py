@@ -308,12 +308,13 @@ class Navigator:
         return self._plan
 
     def _shortcut_blocked(self, cells: np.ndarray) -> np.ndarray:
-        """Where a shortcut of the A* path ``cells`` may not pass: blocked cells, and cells
-        costlier than ``max_shortcut_cost`` that the path itself avoided (so smoothing keeps
-        A*'s clearance from obstacles and its preference for seen free space)."""
+        """Where a shortcut of the A* path ``cells`` may not pass: blocked cells, and unknown
+        cells or cells costlier than ``max_shortcut_cost`` that the path itself avoided (so
+        smoothing keeps A*'s preference for seen floor and its clearance from obstacles)."""
         if self._cost is None:
             return self._blocked
-        out = self._blocked | (self._cost > self.config.max_shortcut_cost)
+        out = (self._blocked | (self._cost > self.config.max_shortcut_cost)
+               | self.map.occupancy().unknown)
         out[cells[:, 0], cells[:, 1]] = False
         return out
 

@@ -138,8 +138,9 @@ class NavigatorConfig(Config):
     (a door seen at an angle); unknown_speed: fraction of max_v the robot keeps while its
     footprint, swept along the next ``look_ahead`` m of path, touches unknown cells; use_cost:
     add the decaying inflation cost (else uniform costs, JPS); max_shortcut_cost: smoothing the
-    A* path may cut through cells whose entry cost is at most this (in cells), costlier ones only
-    where A* went (so the smoothed path keeps its clearance and stays on seen floor);
+    A* path may cut through known cells whose entry cost is at most this (in cells); costlier
+    ones and unknown ones only where A* went (so the smoothed path keeps its clearance and stays
+    on seen floor);
     max_deviation: replan when the robot is farther than this from its path, m;
     clear_footprint: mark the cells under the robot (within the inscribed radius) free on every
     pose update; recovery, safety: see :class:`RecoveryConfig`, :class:`SafetyConfig`."""
@@ -153,7 +154,7 @@ class NavigatorConfig(Config):
     unknown_speed: float = Field(0.5, gt=0, le=1)
     look_ahead: float = Field(1.0, ge=0)
     use_cost: bool = True
-    max_shortcut_cost: float = Field(0.25, ge=0)
+    max_shortcut_cost: float = Field(1.0, ge=0)
     max_deviation: float = Field(0.3, gt=0)
     clear_footprint: bool = True
     recovery: RecoveryConfig = RecoveryConfig()
