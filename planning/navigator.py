@@ -110,6 +110,7 @@ class Navigator:
         self._goal_cell: tuple[int, int] | None = None
         self._blocked: np.ndarray | None = None
         self._flank: np.ndarray | None = None
+        self._unknown: np.ndarray | None = None
         self._near_unknown: np.ndarray | None = None
         self._near_flank: np.ndarray | None = None
         self._cost: np.ndarray | None = None
@@ -172,7 +173,7 @@ class Navigator:
         if not cfg.allow_unknown:
             blocked |= occ.unknown
         flank = occ.unknown & (d <= cfg.unknown_margin + 1e-9)
-        self._blocked, self._flank = blocked, flank
+        self._blocked, self._flank, self._unknown = blocked, flank, occ.unknown
         self._near_unknown = obstacle_distance(occ.unknown, self.grid) <= radius
         self._near_flank = (obstacle_distance(flank, self.grid) <= radius if flank.any()
                             else np.zeros_like(flank))
@@ -205,18 +206,9 @@ class Navigator:
         the robot at ``pose`` (x, y, yaw) and within ``half_angle`` rad of its heading (the
         cameras' view, where the next frame maps the place anew), and the path: nav2's "clear
         the costmap around the robot"."""
-        g = self.grid
         x, y, yaw = (float(v) for v in np.asarray(pose, float)[:3])
-        lo = np.maximum(g.world_to_cell(np.array([x, y]) - radius), 0)
-        hi = np.minimum(g.world_to_cell(np.array([x, y]) + radius) + 1, g.shape)
-        if (hi > lo).all():
-            rr, cc = np.mgrid[lo[0]:hi[0], lo[1]:hi[1]]
-            xy = g.cell_to_world(np.stack([rr, cc], axis=-1))
-            dx, dy = xy[..., 0] - x, xy[..., 1] - y
-            rng = np.hypot(dx, dy)
-            bearing = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - yaw))))
-            inside = (rng <= radius) & (rng >= min_range) & (bearing <= half_angle)
-            self.map.log_odds[rr[inside], cc[inside]] = 0.0
+        self.map.set_disc((x, y), radius, 0.0, heading=yaw, half_angle=half_angle,
+                          min_range=min_range)
         self.invalidate()
         self.forget_path()
 
@@ -313,8 +305,7 @@ class Navigator:
         smoothing keeps A*'s preference for seen floor and its clearance from obstacles)."""
         if self._cost is None:
             return self._blocked
-        out = (self._blocked | (self._cost > self.config.max_shortcut_cost)
-               | self.map.occupancy().unknown)
+        out = self._blocked | (self._cost > self.config.max_shortcut_cost) | self._unknown
         out[cells[:, 0], cells[:, 1]] = False
         return out
 

@@ -230,17 +230,25 @@ class LogOddsMap:
         clamp (e.g. the robot's own footprint: it stands there)."""
         self.set_disc(center_xy, radius, self.config.log_odds_min)
 
-    def set_disc(self, center_xy: np.ndarray, radius: float, log_odds: float) -> None:
-        """Set the log-odds of the cells whose centres lie within ``radius`` m of
-        ``center_xy`` (world x, y, m); 0 forgets them (unknown)."""
+    def set_disc(self, center_xy: np.ndarray, radius: float, log_odds: float, *,
+                 heading: float = 0.0, half_angle: float = np.pi,
+                 min_range: float = 0.0) -> None:
+        """Set the log-odds of the cells whose centres lie within ``min_range``..``radius`` m of
+        ``center_xy`` (world x, y, m) and within ``half_angle`` rad of ``heading`` (rad; the
+        default: the whole disc); 0 forgets them (unknown)."""
         g = self.grid
-        lo = np.maximum(g.world_to_cell(np.asarray(center_xy) - radius), 0)
-        hi = np.minimum(g.world_to_cell(np.asarray(center_xy) + radius) + 1, g.shape)
+        center_xy = np.asarray(center_xy, np.float64)[:2]
+        lo = np.maximum(g.world_to_cell(center_xy - radius), 0)
+        hi = np.minimum(g.world_to_cell(center_xy + radius) + 1, g.shape)
         if (hi <= lo).any():
             return
         rr, cc = np.mgrid[lo[0]:hi[0], lo[1]:hi[1]]
         xy = g.cell_to_world(np.stack([rr, cc], axis=-1))
-        inside = np.hypot(xy[..., 0] - center_xy[0], xy[..., 1] - center_xy[1]) <= radius
+        dx, dy = xy[..., 0] - center_xy[0], xy[..., 1] - center_xy[1]
+        rng = np.hypot(dx, dy)
+        inside = (rng <= radius) & (rng >= min_range)
+        if half_angle < np.pi:
+            inside &= np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - heading)))) <= half_angle
         self.log_odds[rr[inside], cc[inside]] = log_odds
 
     @property
