@@ -51,6 +51,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="write a top-down video of the episodes")
     p.add_argument("--json", metavar="OUT.json", default=None,
                    help="write every episode's metrics as JSON")
+    p.add_argument("--frames", metavar="DIR", default=None,
+                   help="write the frames the agent acted on, with their truth and the "
+                        "commands, as `stereonav render` does (DIR/seed_S/ per episode when "
+                        "several; the Pi tools' --fake-from reads it); DIR new or empty")
     p.set_defaults(func=run)
 
 
@@ -66,13 +70,14 @@ def run(args: argparse.Namespace) -> int:
     from stereo.config import load_config
     from stereo.errors import ConfigError, ImageSizeError
     from stereo.matcher_config import MatcherConfig
-    from stereo.outputs import check_outputs, file_output
+    from stereo.outputs import check_outputs, file_output, folder_output
 
     if args.episodes < 1:
         raise ConfigError(f"--episodes must be at least 1, got {args.episodes}")
     check_outputs([file_output("--record", args.record, (".rrd",)),
                    file_output("--video", args.video, (".mp4",)),
-                   file_output("--json", args.json, (".json",))],
+                   file_output("--json", args.json, (".json",)),
+                   folder_output("--frames", args.frames)],
                   inputs=(args.scenario, args.calibration, args.matcher))
     spec = load_scenario(args.scenario)
     first = spec.seed if args.seed is None else args.seed
@@ -86,10 +91,11 @@ def run(args: argparse.Namespace) -> int:
             raise ImageSizeError(f"{args.scenario}: {which} at rig.resolution {w}x{h}: "
                                  f"{exc}") from None
     results = []
-    # --record, --video and --json: all of them or none
-    with OutputSet(), EpisodeRecording(record=args.record, video=args.video,
-                                       episodes=args.episodes,
-                                       fps=1.0 / spec.episode.control_dt) as recording:
+    # --record, --video, --json and --frames: all of them or none
+    with OutputSet() as outputs, EpisodeRecording(
+            record=args.record, video=args.video, episodes=args.episodes,
+            frames=outputs.folder(args.frames) if args.frames else None,
+            fps=1.0 / spec.episode.control_dt) as recording:
         for i in progress(range(args.episodes), total=args.episodes,
                           desc=f"{spec.name} ({args.agent})"):
             results.append(run_episode(

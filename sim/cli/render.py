@@ -79,7 +79,6 @@ def _parse_size(text: str | None) -> tuple[int | None, int | None]:
 
 
 def run_render(args: argparse.Namespace) -> int:
-    import json
     from pathlib import Path
 
     import numpy as np
@@ -87,12 +86,12 @@ def run_render(args: argparse.Namespace) -> int:
     from planning.grid import OccupancyMap
     from planning.map_io import save_map
     from sim.scenario.loading import load_scenario, sample_variant
+    from sim.world.frame_folder import FrameFolder
     from sim.world.rig import SimStereoRig
     from sim.world.truth_map import truth_occupancy
     from stereo.atomic import OutputSet, write_text_atomic
     from stereo.config import dump_config
     from stereo.errors import ConfigError
-    from stereo.io import write_image, write_pfm
     from stereo.outputs import check_outputs, folder_output
     from stereo.stereo_calibration import save_calibration
 
@@ -120,7 +119,6 @@ def run_render(args: argparse.Namespace) -> int:
                           "resolution")
 
     occupied, grid = truth_occupancy(spec, args.map_resolution)
-    poses = []
     # The frames go to a temporary folder beside --out, renamed onto it once complete.
     with OutputSet() as outputs, SimStereoRig(spec, width=width, height=height) as rig:
         staged = outputs.folder(out)
@@ -129,20 +127,12 @@ def run_render(args: argparse.Namespace) -> int:
         write_text_atomic(staged / "scenario.yaml", dump_config(spec))
         if args.drive is not None:
             rig.agv.command(*args.drive)
+        frames = FrameFolder(staged)
         for i in progress(range(args.frames), total=args.frames, desc="render"):
             if i:
                 rig.step(args.dt)
-            frame = rig.read()
-            name = f"{i:06d}"
-            write_image(staged / "left" / f"{name}.png", frame.left)
-            write_image(staged / "right" / f"{name}.png", frame.right)
-            write_pfm(staged / "depth" / f"{name}.pfm", frame.truth.depth)
-            write_pfm(staged / "disparity" / f"{name}.pfm", frame.truth.disparity)
-            x, y, yaw = (float(v) for v in frame.truth.pose)
-            poses.append(json.dumps({
-                "index": frame.index, "t_left": frame.t_left, "t_right": frame.t_right,
-                "x": x, "y": y, "yaw": yaw, "T_world_cam": frame.truth.T_world_cam.tolist()}))
-        write_text_atomic(staged / "poses.jsonl", "\n".join(poses) + "\n")
+            frames.write(rig.read())
+        frames.close()
     print(f"rendered {args.frames} frame(s) of {spec.name or args.scenario} "
           f"({rig.image_size[0]}x{rig.image_size[1]}) into {out}")
     return 0

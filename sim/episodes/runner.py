@@ -63,6 +63,7 @@ from sim.episodes.metrics import (
     summarize_latency,
 )
 from sim.scenario.schema import ScenarioSpec
+from sim.world.frame_folder import FrameFolder
 from stereo.atomic import StagedOutput
 from stereo.frame import FrameTruth
 from stereo.matcher_config import MatcherConfig
@@ -142,14 +143,17 @@ def _same_rectification(a: StereoCalibration, b: StereoCalibration) -> bool:
 
 
 class EpisodeRecording(StagedOutput):
-    """Where episodes are written: a Rerun ``.rrd`` (``record``) and/or an MP4 (``video``).
+    """Where episodes are written: a Rerun ``.rrd`` (``record``), an MP4 (``video``) and/or
+    the frames the agent acted on, in a frame folder (``frames``: a folder the caller staged;
+    :mod:`sim.world.frame_folder`, with each frame's command ``v``, ``omega``, ``status``).
 
     Several episodes share one recording: each logs under ``seed_<seed>/`` when
     ``episodes > 1``. Use as a context manager; nothing is left behind on an error.
     """
 
     def __init__(self, *, record: str | os.PathLike[str] | None = None,
-                 video: str | os.PathLike[str] | None = None, fps: float = 10.0,
+                 video: str | os.PathLike[str] | None = None,
+                 frames: str | os.PathLike[str] | None = None, fps: float = 10.0,
                  episodes: int = 1) -> None:
         from sim.episodes.recording import EpisodeRecorder
         from sim.episodes.video import VideoWriter
@@ -157,6 +161,8 @@ class EpisodeRecording(StagedOutput):
         self.recorder = (EpisodeRecorder(record, recording_id=f"stereonav-{Path(record).name}")
                          if record is not None else None)
         self.video = VideoWriter(video, fps) if video is not None else None
+        self.frames_root = Path(frames) if frames is not None else None
+        self.frames: FrameFolder | None = None
         self.episodes = episodes
         self._prefix = ""
         self._video_size: tuple[int, int] | None = None
@@ -165,6 +171,9 @@ class EpisodeRecording(StagedOutput):
     def begin(self, env: StereoNavEnv, seed: int, max_disparity: float) -> None:
         self._prefix = f"seed_{seed}/" if self.episodes > 1 else ""
         self._last = None
+        if self.frames_root is not None:
+            self._close_frames()
+            self.frames = FrameFolder(self.frames_root / self._prefix)
         if self.recorder is not None:
             task = env.task
             self.recorder.log_setup(truth_map=task.truth_map, goal_xy=task.goal_xy,
@@ -174,6 +183,10 @@ class EpisodeRecording(StagedOutput):
     def step(self, env: StereoNavEnv, trace: StackStep | None,
              scalars: dict[str, float]) -> None:
         event = step_event(trace, self._last)
+        if self.frames is not None and trace is not None and trace is not self._last:
+            command = trace.command  # the frame the agent acted on (not the last one again)
+            self.frames.write(env.frame, v=command.v, omega=command.omega,
+                              status=command.status)
         self._last = trace
         planned = trace.plan.path_xy if trace is not None and len(trace.plan.path_xy) else None
         estimate = trace.occupancy if trace is not None and trace.stereo is not None else None
@@ -212,7 +225,13 @@ class EpisodeRecording(StagedOutput):
                 picture = cv2.resize(picture, self._video_size, interpolation=cv2.INTER_AREA)
             self.video.write(picture)
 
+    def _close_frames(self) -> None:
+        if self.frames is not None:
+            self.frames.close()
+            self.frames = None
+
     def close(self) -> None:
+        self._close_frames()
         if self.recorder is not None:
             self.recorder.close()
         if self.video is not None:
