@@ -22,6 +22,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     common.add_argument("--fake", action="store_true",
                         help="use the fake camera and mock GPIO pins (the button presses "
                              "itself): try the tools without a Pi")
+    common.add_argument("--fake-from", metavar="DIR",
+                        help="the fake cameras (implies --fake) show the frames of a folder the "
+                             "simulator wrote: DIR/left/ and DIR/right/ with the same names "
+                             "(stereonav calib-session: a view per button press; stereonav "
+                             "render or episode --frames: frame k of the sensor clock)")
 
     pi = sub.add_parser("pi",
                         description="Capture tools and the live stack on Raspberry Pi cameras "
@@ -32,7 +37,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = pisub.add_parser("stream", parents=[common], help="record MJPEG streams as numbered JPEGs",
                          description="Record each camera's MJPEG stream into OUT/<side>/ "
                                      "(numbered JPEGs, index.jsonl, stream.json) until --seconds "
-                                     "have passed, the button is pressed again, or Ctrl-C.")
+                                     "have passed, the button is pressed again, or Ctrl-C "
+                                     "(with --fake-from: the folder's frames, by default all).")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (new)")
     p.add_argument("--seconds", type=positive_float, metavar="S", help="recording length")
     p.add_argument("--wait-button", action="store_true",
@@ -45,7 +51,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                                      "the chessboard (INNER corners from the config) is visible.")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.add_argument("--count", type=positive_int, metavar="N",
-                   help="stop after N views (default: Ctrl-C)")
+                   help="stop after N views (default: Ctrl-C; with --fake-from: every view of "
+                        "the folder)")
     p.set_defaults(func=run_calib)
 
     p = pisub.add_parser("pair", help="pair the recordings of a two-Pi rig",
@@ -73,6 +80,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--replay", metavar="DIR",
                    help="read a recorded folder (DIR/left, DIR/right) instead of the cameras")
     p.add_argument("--frames", type=positive_int, metavar="N", help="stop after N frames")
+    p.add_argument("--poses", metavar="JSONL",
+                   help="where the robot was at each frame (index, x, y, yaw per line: motion "
+                        "capture, or a simulated drive's poses.jsonl) instead of dead reckoning "
+                        "from the commands; with live.map_bounds the map is in that frame")
+    p.add_argument("--log", metavar="JSONL",
+                   help="write each frame's pose and command (index, t, x, y, yaw, v, omega, "
+                        "status, nearest) to this file (new), complete when the run ends")
     p.add_argument("--motors", action="store_true", help="drive the motors (config: motors)")
     p.set_defaults(func=run_live)
 
@@ -90,13 +104,16 @@ def _config(args):
 
 
 class _Rig:
-    """Camera backend and pin factory: the real ones, or fakes with ``--fake``."""
+    """Camera backend and pin factory: the real ones, or fakes with ``--fake``; with
+    ``--fake-from`` the fakes show a simulated folder (``frames``; :mod:`hardware.fake_folder`),
+    a view per button press when ``per_press``."""
 
-    def __init__(self, args, cfg, scene=None) -> None:
-        self.fake = args.fake
+    def __init__(self, args, cfg, scene=None, *, per_press: bool = False) -> None:
+        self.fake = args.fake or getattr(args, "fake_from", None) is not None
         self.backend = None
         self.pins = None
         self.stop = None
+        self.frames = None
         self.devices = []
         if self.fake:
             import threading
@@ -105,9 +122,23 @@ class _Rig:
 
             from hardware.fakes import FakeBackend
 
-            self.backend = FakeBackend(cameras=2, scene=scene)
+            if getattr(args, "fake_from", None) is not None:
+                self._open_folder(args, cfg, per_press)
+            else:
+                self.backend = FakeBackend(cameras=2, scene=scene)
             self.pins = MockFactory(pin_class=MockPWMPin)
             self.stop = threading.Event()
+
+    def _open_folder(self, args, cfg, per_press: bool) -> None:
+        from hardware.fake_folder import FolderBackend, FolderFrames
+
+        self.frames = FolderFrames.open(args.fake_from)
+        cams = cfg.cameras()
+        where = args.config or "the default config"
+        for side, cam in cams.items():
+            self.frames.check_size(cam.size, f"{side}.size of {where}")
+        self.backend = FolderBackend(self.frames, {s: c.camera for s, c in cams.items()},
+                                     per_press=per_press)
 
     def button(self, cfg):
         from hardware.capture import open_button
@@ -117,7 +148,8 @@ class _Rig:
         if self.fake:
             from hardware.fakes import press_repeatedly
 
-            press_repeatedly(button, FAKE_PRESS_INTERVAL_S, self.stop)
+            press_repeatedly(button, FAKE_PRESS_INTERVAL_S, self.stop,
+                             before=self.backend.press if self.frames is not None else None)
         return button
 
     def close(self) -> None:
@@ -134,6 +166,7 @@ def _print(text: str = "") -> None:
 # -- stream ----------------------------------------------------------------------------------
 def run_stream(args) -> int:
     import threading
+    import time
     from pathlib import Path
 
     from hardware.capture import ButtonPresses, record_stream
@@ -144,6 +177,11 @@ def run_stream(args) -> int:
     check_outputs([folder_output("--out", args.out, reuse=True)])  # its recordings: below
     cfg = _config(args)
     rig = _Rig(args, cfg)
+    seconds = args.seconds
+    if rig.frames is not None:  # the folder's frames, and no more than it has
+        fps = next(iter(cfg.cameras().values())).fps
+        seconds = seconds or len(rig.frames) / fps
+        rig.frames.require(round(seconds * fps), f"--seconds {seconds:g} at {fps:g} fps")
     with contextlib.ExitStack() as stack:
         stack.callback(rig.close)
         cameras = open_cameras(cfg.cameras(), backend=rig.backend)
@@ -160,9 +198,12 @@ def run_stream(args) -> int:
             start_ns = next(presses)
             threading.Thread(target=lambda: (next(presses, None), stop.set()),
                              daemon=True).start()
+        if rig.frames is not None:  # the simulated world starts with the recording
+            start_ns = start_ns or time.monotonic_ns()
+            rig.backend.world_start_ns = start_ns
         _print(f"recording {', '.join(cameras)} to {args.out}"
-               + (f" for {args.seconds:g} s" if args.seconds else "") + " (Ctrl-C stops)")
-        stats = record_stream(cameras, args.out, seconds=args.seconds, start_ns=start_ns,
+               + (f" for {seconds:g} s" if seconds else "") + " (Ctrl-C stops)")
+        stats = record_stream(cameras, args.out, seconds=seconds, start_ns=start_ns,
                               stop=stop)
     rows = [(side, s.frames, s.seconds, s.fps, s.dropped, s.corrupt + s.truncated)
             for side, s in stats.items()]
@@ -193,7 +234,11 @@ def run_calib(args) -> int:
         def scene(camera, k, size):
             return chessboard_image(size, cfg.chessboard)
 
-    rig = _Rig(args, cfg, scene)
+    rig = _Rig(args, cfg, scene, per_press=True)
+    count = args.count
+    if rig.frames is not None:  # one view of the folder per press, and no more than it has
+        count = count or len(rig.frames)
+        rig.frames.require(count, "--count")
     results = []
     with contextlib.ExitStack() as stack:
         stack.callback(rig.close)
@@ -207,7 +252,7 @@ def run_calib(args) -> int:
         else:
             grab = camera_grabber(cfg.role, cameras[cfg.role])
         writer = StillsWriter(args.out, cameras, cfg.chessboard)
-        presses = ButtonPresses(rig.button(cfg), limit=args.count)
+        presses = ButtonPresses(rig.button(cfg), limit=count)
         cols, rows = cfg.chessboard
         _print(f"press the button on GPIO{cfg.button_pin} for each view of the {cols}x{rows} "
                f"(inner corners) chessboard; Ctrl-C to finish")
@@ -268,15 +313,21 @@ def run_pair(args) -> int:
 
 # -- live ------------------------------------------------------------------------------------
 def run_live(args) -> int:
+    import time
+
     from hardware.live import LiveLoop, run_live
     from hardware.picamera import PiStereoSource, open_cameras
-    from hardware.replay import FolderSource
+    from hardware.replay import FolderSource, PoseLog
     from planning.drive import DriveLimits
+    from stereo.atomic import write_text_atomic
     from stereo.config import load_config
     from stereo.errors import ConfigError
     from stereo.matcher_config import MatcherConfig
+    from stereo.outputs import check_outputs, file_output
     from stereo.stereo_calibration import load_calibration
 
+    if args.log is not None:
+        check_outputs([file_output("--log", args.log, suffixes=(".jsonl",))])
     cfg = _config(args)
     if cfg.role != "stereo" and not args.replay:
         raise ConfigError(f"pi live needs both cameras on this Pi (role stereo, not "
@@ -288,15 +339,28 @@ def run_live(args) -> int:
     calibration = load_calibration(args.calib)
     matcher = load_config(MatcherConfig, args.matcher) if args.matcher else None
     _check_live_inputs(args, cfg, calibration, matcher)
+    poses = PoseLog(args.poses) if args.poses is not None else None
     rig = _Rig(args, cfg)
+    max_frames = args.frames
+    if rig.frames is not None and not args.replay:  # no more frames than the folder has
+        max_frames = max_frames or len(rig.frames)
+        rig.frames.require(max_frames, "--frames")
+    log: list[str] = []
     with contextlib.ExitStack() as stack:
         stack.callback(rig.close)
+        start_t = None  # of the recording or the run, on the frames' clock
         if args.replay:
             source = stack.enter_context(FolderSource(args.replay, fps=cfg.left.fps))
+            start_t = source.start_t
         else:
             cams = open_cameras({"left": cfg.left, "right": cfg.right}, backend=rig.backend)
             source = stack.enter_context(PiStereoSource(cams["left"], cams["right"],
                                                         cfg.tolerance_s()))
+            start_t = time.monotonic()
+            if rig.frames is not None:  # the simulated world starts with the run
+                rig.backend.world_start_ns = round(start_t * 1e9)
+        if poses is not None:
+            poses.start_t = start_t
         drive = None
         limits = cfg.motors.limits if cfg.motors is not None else DriveLimits()
         if args.motors:
@@ -308,20 +372,36 @@ def run_live(args) -> int:
             previous = signal.signal(signal.SIGTERM, _exit_on_sigterm)  # unwind: motors stop
             stack.callback(signal.signal, signal.SIGTERM, previous)
         loop = LiveLoop(calibration, cfg.live, args.goal, frame_period=1.0 / cfg.left.fps,
-                        matcher=matcher, limits=limits, drive=drive)
+                        matcher=matcher, limits=limits, drive=drive, pose_source=poses)
         mode = "driving" if drive is not None else "observing (no --motors)"
         _print(f"live: {mode}, goal {args.goal[0]:g},{args.goal[1]:g} m; Ctrl-C stops")
         last = None
         try:
-            for last in run_live(source, loop, max_frames=args.frames):
+            for last in run_live(source, loop, max_frames=max_frames):
                 _print(str(last))
+                log.append(_log_line(last))
         except KeyboardInterrupt:
             pass
         if isinstance(source, PiStereoSource):
             _print(f"stereo cameras: {source.report()}")
+    if args.log is not None:
+        write_text_atomic(args.log, "".join(log))
     if last is not None and last.command.status == "reached":
         _print("goal reached")
     return 0
+
+
+def _log_line(step) -> str:
+    """One frame of ``pi live --log``: the pose the stack used and the command it sent."""
+    import json
+    import math
+
+    x, y, yaw = (float(v) for v in step.pose)
+    nearest = step.nearest_obstacle
+    return json.dumps({"index": step.index, "t": step.t, "x": x, "y": y, "yaw": yaw,
+                       "v": step.command.v, "omega": step.command.omega,
+                       "status": step.command.status,
+                       "nearest": None if math.isinf(nearest) else nearest}) + "\n"
 
 
 def _check_live_inputs(args, cfg, calibration, matcher) -> None:
@@ -333,9 +413,11 @@ def _check_live_inputs(args, cfg, calibration, matcher) -> None:
     x0, x1, y0, y1 = (float(v) for v in live_grid(cfg.live).extent)
     gx, gy = args.goal
     if not (x0 < gx < x1 and y0 < gy < y1):
+        where = (f"live.map_bounds {list(cfg.live.map_bounds)}" if cfg.live.map_bounds
+                 else f"around the start; live.map_extent {cfg.live.map_extent:g}")
         raise ConfigError(f"--goal {gx:g},{gy:g} is outside the live map (x {x0:g}..{x1:g}, "
-                          f"y {y0:g}..{y1:g} m around the start; live.map_extent "
-                          f"{cfg.live.map_extent:g} in {args.config or 'the default config'})")
+                          f"y {y0:g}..{y1:g} m {where} in "
+                          f"{args.config or 'the default config'})")
     try:
         cfg.live.resolve(matcher=matcher).matcher.check_image_size(*calibration.image_size)
     except ImageSizeError as exc:

@@ -197,11 +197,14 @@ class FakePicamera2:
             while self.backend.drops(self.camera_num, k):
                 k += 1
             self._next = k + 1
-        t_ns = self._t0_ns + k * period + self.backend.jitter_ns(self.camera_num, k)
+        exposed_ns = self._t0_ns + k * period
+        t_ns = exposed_ns + self.backend.jitter_ns(self.camera_num, k)
         time.sleep(max(0.0, (t_ns + period - time.monotonic_ns()) * 1e-9))  # read-out done
         cfg = self.camera_configuration()
         w, h = cfg["main"]["size"]
-        image = self.backend.scene(self.camera_num, k, (w, h))
+        image = self.backend.scene(self.camera_num,
+                                   self.backend.frame_of(self.camera_num, k, exposed_ns, period),
+                                   (w, h))
         tf = cfg["transform"]
         if tf.hflip:
             image = image[:, ::-1]
@@ -310,6 +313,11 @@ class FakeBackend:
         return FakeMJPEGEncoder()
 
     # -- sensor behaviour ---------------------------------------------------------------------
+    def frame_of(self, camera: int, k: int, exposed_ns: int, period_ns: int) -> int:
+        """The scene's frame number for the camera's k-th frame (exposed at ``exposed_ns``):
+        here k itself; a subclass can put both cameras on one world clock."""
+        return k
+
     def drops(self, camera: int, k: int) -> bool:
         return self.drop_every > 0 and k > 0 and k % self.drop_every == 0
 
@@ -323,10 +331,14 @@ class FakeBackend:
         return int(self.start_offset_s.get(camera, 0.0) * 1e9)
 
 
-def press_repeatedly(button: Any, interval_s: float, stop: threading.Event) -> threading.Thread:
-    """Press a gpiozero Button on a mock pin every ``interval_s`` until ``stop`` is set."""
+def press_repeatedly(button: Any, interval_s: float, stop: threading.Event, *,
+                     before: Callable[[], object] | None = None) -> threading.Thread:
+    """Press a gpiozero Button on a mock pin every ``interval_s`` until ``stop`` is set;
+    ``before()`` is called just before each press (the scene changes, then the button goes)."""
     def run() -> None:
         while not stop.wait(interval_s):
+            if before is not None:
+                before()
             button.pin.drive_low()
             button.pin.drive_high()
 

@@ -164,6 +164,7 @@ def write_paired(result: PairingResult, left: Recording, right: Recording,
     summary = {
         "left": str(left.folder), "right": str(right.folder), "pairs": len(result.pairs),
         "aligned_on": result.aligned_on, "offset_s": result.offset_s,
+        "start_t": left.start_t,
         "tolerance_s": result.tolerance_s,
         "skew_mean_s": float(skews.mean()) if len(skews) else None,
         "skew_max_abs_s": float(np.abs(skews).max()) if len(skews) else None,

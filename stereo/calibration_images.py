@@ -41,7 +41,8 @@ class PairDiscovery:
     unmatched: tuple[tuple[Path, str], ...]  # (file, why it cannot be used)
 
 
-def _natural_key(name: str) -> list:
+def natural_key(name: str) -> list:
+    """Sort key of file names in natural order (frame2 before frame10)."""
     return [int(t) if t.isdigit() else t.lower() for t in re.split(r"(\d+)", name)]
 
 
@@ -50,11 +51,11 @@ def _images(folder: Path) -> list[Path]:
 
 
 def _match(left: dict[str, Path], right: dict[str, Path]) -> PairDiscovery:
-    names = sorted(left.keys() & right.keys(), key=_natural_key)
+    names = sorted(left.keys() & right.keys(), key=natural_key)
     unmatched = [(p, "no right image of the same name") for k, p in left.items() if k not in right]
     unmatched += [(p, "no left image of the same name") for k, p in right.items() if k not in left]
     return PairDiscovery(tuple(ImagePair(n, left[n], right[n]) for n in names),
-                         tuple(sorted(unmatched, key=lambda u: _natural_key(u[0].name))))
+                         tuple(sorted(unmatched, key=lambda u: natural_key(u[0].name))))
 
 
 def find_pairs(folder: str | os.PathLike[str]) -> PairDiscovery:
