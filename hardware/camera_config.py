@@ -23,6 +23,8 @@ from stereo.errors import ConfigError
 DEFAULT_SHUTTER_US = 10_000
 DEFAULT_GAIN = 2.0
 DEFAULT_COLOUR_GAINS = (1.8, 1.6)
+#: The most cells a live map given by ``map_bounds`` may have.
+MAX_MAP_CELLS = 25_000_000
 
 
 class CameraConfig(Config):
@@ -129,6 +131,9 @@ class LiveConfig(AgentConfig):
         height above the floor and downward pitch).
     map_extent: the map covers x in [-1, map_extent] and y in [-map_extent/2, map_extent/2]
         around the start pose, m (at most 100); map_resolution: m per cell (0.01 to 1).
+    map_bounds: instead, the map's rectangle (x_min, x_max, y_min, y_max) in the frame of the
+        poses and the goal, m — for poses from outside (``pi live --poses``: motion capture, or
+        the simulator's world in a rehearsal); null = ``map_extent`` around the start.
     The navigator's ``inflation.inscribed_radius`` is the robot's radius, as written (the
     simulator sets it from the AGV's footprint).
     """
@@ -136,6 +141,20 @@ class LiveConfig(AgentConfig):
     camera: CameraMount = CameraMount()
     map_extent: float = pydantic.Field(8.0, gt=1, le=100)
     map_resolution: float = pydantic.Field(0.05, ge=0.01, le=1)
+    map_bounds: tuple[float, float, float, float] | None = None
+
+    @pydantic.model_validator(mode="after")
+    def _bounds(self) -> LiveConfig:
+        if self.map_bounds is not None:
+            x0, x1, y0, y1 = self.map_bounds
+            if not (x0 < x1 and y0 < y1):
+                raise ValueError(f"map_bounds must be (x_min, x_max, y_min, y_max) with "
+                                 f"min < max, got {list(self.map_bounds)}")
+            if (x1 - x0) * (y1 - y0) / self.map_resolution ** 2 > MAX_MAP_CELLS:
+                raise ValueError(f"map_bounds {list(self.map_bounds)} at map_resolution "
+                                 f"{self.map_resolution:g} m would need more than "
+                                 f"{MAX_MAP_CELLS:.3g} cells")
+        return self
 
 
 class PiConfig(Config):

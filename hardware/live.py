@@ -28,8 +28,12 @@ from stereo.stereo_calibration import StereoCalibration
 
 
 def live_grid(cfg: LiveConfig) -> GridSpec:
-    """The map around the start pose (see :class:`LiveConfig`), shifted by half a cell so that
-    the start (0, 0) is a cell centre: a path straight ahead then heads exactly 0."""
+    """The map of ``cfg.map_bounds``, else the map around the start pose (see
+    :class:`LiveConfig`) shifted by half a cell so that the start (0, 0) is a cell centre: a
+    path straight ahead then heads exactly 0."""
+    if cfg.map_bounds is not None:
+        x0, x1, y0, y1 = cfg.map_bounds
+        return GridSpec.covering((x0, x1), (y0, y1), cfg.map_resolution)
     e, h = cfg.map_extent, cfg.map_resolution / 2
     return GridSpec.covering((-1.0 - h, e + h), (-e / 2 - h, e / 2 + h), cfg.map_resolution)
 

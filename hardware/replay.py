@@ -14,11 +14,14 @@ symlink resolving outside its ``left/`` or ``right/`` folder, raise InputFileErr
 
 from __future__ import annotations
 
+import json
 import logging
 import math
 import os
 import re
 from pathlib import Path
+
+import numpy as np
 
 from hardware.recording import INDEX_NAME, read_index_lines, recording_file
 from stereo.calibration_images import find_pairs
@@ -50,14 +53,29 @@ def _times_by_name(folder: Path) -> dict[str, tuple[float | None, float | None]]
     return {name: (t[0], t[1]) for name, t in times.items()}
 
 
-def _time(record: dict, key: str, index: Path, line: int) -> float | None:
-    """A record's time field in s (None when absent); anything but a finite number is refused."""
+def _start_time(folder: Path) -> float | None:
+    """When the recording started on its frames' clock, s: ``pairing.json``'s ``start_t`` (a
+    paired recording) or ``left/stream.json``'s (a one-Pi stereo stream); None when unknown."""
+    for meta in (folder / "pairing.json", folder / "left" / "stream.json"):
+        if meta.is_file():
+            try:
+                value = json.loads(meta.read_text(encoding="utf-8")).get("start_t")
+            except (OSError, ValueError, AttributeError):
+                raise InputFileError(f"{meta}: not a JSON object") from None
+            return _time({"start_t": value}, "start_t", meta, 1)
+    return None
+
+
+def _time(record: dict, key: str, index: Path, line: int, what: str = "a finite time in s",
+          ) -> float | None:
+    """A record's time field in s (None when absent); anything but a finite number is refused
+    (``what`` it should be, in the message)."""
     value = record.get(key)
     if value is None:
         return None
     if isinstance(value, bool) or not isinstance(value, int | float) \
             or not math.isfinite(value):
-        raise InputFileError(f"{index}:{line}: {key} {value!r} is not a finite time in s")
+        raise InputFileError(f"{index}:{line}: {key} {value!r} is not {what}")
     return float(value)
 
 
@@ -95,6 +113,7 @@ class FolderSource(FrameSourceBase):
         self.unmatched = discovery.unmatched
         self.fps = float(fps)
         self._times = _times_by_name(self.folder)
+        self.start_t = _start_time(self.folder)
         self._next = 0
 
     def __len__(self) -> int:
@@ -121,3 +140,38 @@ class FolderSource(FrameSourceBase):
         return StereoFrame(left, right,
                            t_nominal if t_left is None else float(t_left),
                            t_nominal if t_right is None else float(t_right), index=number)
+
+
+class PoseLog:
+    """A pose source that reads where the robot was from a file instead of dead reckoning: one
+    JSON object per line with a time ``t`` (or ``t_left``), s since the recording started, and
+    ``x``, ``y`` (m) and ``yaw`` (rad) — ``stereonav render``'s and ``episode --frames``'
+    poses.jsonl, or a motion-capture export in that form. A frame's pose is the latest one at
+    or before its time since ``start_t`` (the recording's start on the frames' clock,
+    :attr:`FolderSource.start_t`; None: the first frame's time)."""
+
+    def __init__(self, path: str | os.PathLike[str], start_t: float | None = None) -> None:
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise InputFileError(f"{self.path}: pose file not found (--poses)")
+        rows = []
+        for n, record in read_index_lines(self.path):
+            key = "t" if "t" in record else "t_left"
+            values = [_time(record, k, self.path, n, "a finite number")
+                      for k in (key, "x", "y", "yaw")]
+            if any(v is None for v in values):
+                raise InputFileError(f"{self.path}:{n}: expected numbers t (s), x, y (m) and "
+                                     "yaw (rad)")
+            rows.append(values)
+        if not rows:
+            raise InputFileError(f"{self.path}: no poses")
+        rows.sort(key=lambda r: r[0])
+        table = np.array(rows, np.float64)
+        self._t, self._poses = table[:, 0], table[:, 1:]
+        self.start_t = start_t
+
+    def pose(self, frame: StereoFrame) -> np.ndarray:
+        if self.start_t is None:
+            self.start_t = frame.t_left
+        k = np.searchsorted(self._t, frame.t_left - self.start_t + 1e-6, side="right") - 1
+        return self._poses[max(int(k), 0)].copy()
