@@ -58,6 +58,8 @@ COMMANDS = (
     Command("run", "sim.cli.run", "run a regression suite (default: smoke)"),
     Command("tune", "sim.cli.run",
             "search matcher parameters against ground truth on a suite's frames"),
+    Command("rehearse", "sim.cli.rehearse",
+            "rehearse the Pi workflow on a simulated scenario (fake cameras, the Pi commands)"),
     Command("render", "sim.cli.render", "render stereo frames with exact ground truth"),
     Command("scenarios", "sim.cli.render", "list the registered scenarios"),
     Command("disparity", "stereo.cli.disparity",
