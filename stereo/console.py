@@ -56,6 +56,8 @@ COMMANDS = (
     Command("plan", "planning.cli",
             "shortest path on a saved map (A*, optionally checked against OMPL)"),
     Command("run", "sim.cli.run", "run a regression suite (default: smoke)"),
+    Command("history", "sim.cli.history",
+            "each metric's trend across a suite's runs in the results store"),
     Command("tune", "sim.cli.run",
             "search matcher parameters against ground truth on a suite's frames"),
     Command("render", "sim.cli.render", "render stereo frames with exact ground truth"),

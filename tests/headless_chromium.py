@@ -23,7 +23,7 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
          "--remote-debugging-pipe"]
 
 # Evaluated in the page once loaded: what rendered.
-_PROBE = """JSON.stringify({
+_PROBE = r"""JSON.stringify({
   tables: document.querySelectorAll('table').length,
   rows: document.querySelectorAll('tr').length,
   images: document.images.length,
@@ -31,7 +31,8 @@ _PROBE = """JSON.stringify({
                .map(i => i.alt || i.src.slice(0, 40)),
   external: Array.from(document.querySelectorAll('[src],[href]'))
                .map(e => e.getAttribute('src') || e.getAttribute('href'))
-               .filter(u => !u.startsWith('data:') && !u.startsWith('#')),
+               .filter(u => !u.startsWith('data:') && !u.startsWith('#')
+                            && !/^[\w.-]+\.html$/.test(u)),
 })"""
 
 
@@ -45,7 +46,7 @@ class PageReport:
     rows: int = 0
     images: int = 0
     broken: list[str] = field(default_factory=list)
-    external: list[str] = field(default_factory=list)
+    external: list[str] = field(default_factory=list)  # but links to pages beside this one
     errors: list[str] = field(default_factory=list)  # console errors, exceptions, failed loads
 
 

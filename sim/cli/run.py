@@ -51,6 +51,12 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "calibration sessions keep their views)")
     p.add_argument("--all-metrics", action="store_true",
                    help="also print the per-range-bin metrics (always in the report)")
+    p.add_argument("--junit", metavar="FILE",
+                   help="also write JUnit XML: a test case per job, failing with its problems")
+    where = p.add_mutually_exclusive_group()
+    add_store_options(where)
+    where.add_argument("--no-store", action="store_true",
+                       help="do not append this run to the results store")
     p.set_defaults(func=cmd_run)
 
     t = sub.add_parser(
@@ -106,13 +112,25 @@ def _print_outcome(outcome, all_metrics: bool) -> None:
         print(format_table(headers, rows))
 
 
+def add_store_options(p: argparse.ArgumentParser | argparse._ActionsContainer) -> None:
+    """``--store``, shared by ``run`` and ``history``."""
+    p.add_argument("--store", metavar="FILE",
+                   help="results store, SQLite (default: $STEREONAV_STORE, else "
+                        "$XDG_DATA_HOME/stereonav/results.sqlite, i.e. "
+                        "~/.local/share/stereonav/results.sqlite)")
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from sim.harness.regression import run_regression
+    from sim.harness.store import store_location
+
+    store = None if args.no_store else store_location(args.store)
 
     outcome = run_regression(
         args.suite, executor=args.executor, jobs=args.jobs, address=args.address,
         report_dir=args.report, results_path=args.results, baseline_path=args.baseline,
         update_baseline=args.update_baseline, force=args.force, max_frames=args.max_frames,
+        store=store, junit_path=args.junit,
         progress=lambda it, total, desc: progress(it, total=total, desc=desc))
     _print_outcome(outcome, args.all_metrics)
     run = outcome.run
@@ -121,6 +139,9 @@ def cmd_run(args: argparse.Namespace) -> int:
           f"results: {outcome.results_path}")
     if outcome.report_path:
         print(f"report: {outcome.report_path}")
+    if store is not None and run.complete and outcome.write_error is None:
+        print(f"appended to the results store {store.path} (stereonav history "
+              f"{outcome.suite.name})")
     if outcome.baseline_written:
         print(f"baseline written: {outcome.baseline_path}")
         for key in outcome.baseline_kept:

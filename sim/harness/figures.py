@@ -182,11 +182,12 @@ def latency(labels: Sequence[str], stages: Mapping[str, Sequence[float]], title:
     return _png(fig)
 
 
-def sweep(axis: str, unit: str,
-          series: Mapping[str, Mapping[str, tuple[Sequence[float], Sequence[float]]]],
-          title: str) -> bytes:
-    """One panel per metric, one line per job group: the metric against the swept rig error.
-    series: metric -> group label -> (axis values, metric values)."""
+def panels(xlabel: str,
+           series: Mapping[str, Mapping[str, tuple[Sequence[float], Sequence[float]]]],
+           title: str, integer_x: bool = False) -> bytes:
+    """One panel per metric, one line per job (group): a sweep's metrics against the swept rig
+    error, or the trends of stored runs against the run's number (``integer_x``).
+    series: metric -> line label -> (x values, metric values)."""
     plt = _plt()
     n = max(1, len(series))
     cols = min(3, n)
@@ -195,9 +196,11 @@ def sweep(axis: str, unit: str,
     for ax, (metric, groups) in zip(axes.flat, series.items(), strict=False):
         for label, (x, y) in groups.items():
             ax.plot(x, y, "o-", label=label)
-        ax.set_xlabel(f"{axis} ({unit})")
+        ax.set_xlabel(xlabel)
         ax.set_title(metric, fontsize=9)
         ax.grid(alpha=0.3)
+        if integer_x:
+            ax.xaxis.get_major_locator().set_params(integer=True)
     for ax in list(axes.flat)[n:]:
         ax.set_axis_off()
     handles, labels = axes.flat[0].get_legend_handles_labels()

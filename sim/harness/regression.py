@@ -19,8 +19,10 @@ from pathlib import Path
 from typing import TypeVar
 
 from sim.harness import checks
+from sim.harness import store as results_store
 from sim.harness.baseline import Baseline, default_baseline_path, load_baseline, write_baseline
 from sim.harness.executors import make_executor, require_job_packages
+from sim.harness.junit import write_junit
 from sim.harness.report import write_report
 from sim.harness.runner import SuiteRun, run_suite_jobs
 from sim.harness.suite import Job, SuiteSpec, expand_jobs, load_suite
@@ -45,8 +47,8 @@ class RegressionOutcome:
     baseline_kept: list[str]   # job keys whose old baseline entries were kept (job failed)
     report_path: Path | None
     results_path: Path
-    #: The report or baseline could not be written after the run (a full disk...): nothing of
-    #: either was; the caller shows the run, then raises it.
+    #: The report, baseline, JUnit file or results store could not be written after the run
+    #: (a full disk...): none of them was; the caller shows the run, then raises it.
     write_error: OutputError | None = None
     #: ``update_baseline`` without ``force`` on a run with failed jobs or missed thresholds:
     #: the baseline was not written (the evaluation's problems say why).
@@ -87,6 +89,8 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
                    baseline_path: str | os.PathLike[str] | None = None,
                    update_baseline: bool = False, force: bool = False,
                    max_frames: int | None = None,
+                   store: results_store.StoreLocation | None = None,
+                   junit_path: str | os.PathLike[str] | None = None,
                    progress: Progress | None = None) -> RegressionOutcome:
     """Run a suite (name or path) and judge it.
 
@@ -99,6 +103,9 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
         without ``update_baseline`` must exist (InputFileError before any job starts).
     Every output location is checked before any job starts (an OutputError naming the option).
     max_frames: cap on frames/steps per job (trimmed runs; not for baselines of full runs).
+    store: the results store the complete run is appended to (None: none), in one
+        transaction committed together with the report, baseline and ``junit_path`` (JUnit
+        XML); a damaged store or one of a newer schema is an InputFileError before any job.
     progress: wraps the stream of results, e.g. ``stereo.cli.common.progress``.
     On Ctrl-C the results so far are kept (results.json, and the report when asked for), then
     KeyboardInterrupt propagates.
@@ -121,9 +128,15 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     check_outputs([
         folder_output("--report", report, reuse=True),
         file_output("--results", results_path, (".json",)),
-        *(file_output("--report", report / name) for name in ("index.html", "results.json")
+        *(file_output("--report", report / name)
+          for name in ("index.html", "results.json", "trends.html")
           if report is not None and report / name != results_path),
-        file_output("--baseline", base_path if update_baseline else None, (".json",))])
+        file_output("--baseline", base_path if update_baseline else None, (".json",)),
+        file_output("--junit", junit_path, (".xml",)),
+        file_output(store.option if store else "--store", store.path if store else None,
+                    results_store.SUFFIXES)])
+    if store is not None:
+        results_store.check_store(store)
     run = SuiteRun(suite.name, job_list, executor,
                    meta={"suite_file": str(suite_path), "workers": jobs,
                          "max_frames": max_frames})
@@ -151,11 +164,16 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     kept: list[str] = []
     report_path = None
     try:
-        with OutputSet():
+        # the store commits first: a failure there discards the staged files too
+        with OutputSet(), (results_store.appending(store, run, evaluation)
+                           if store is not None and run.complete
+                           else contextlib.nullcontext(None)) as stored:
             if update_baseline and not refused:
                 kept = write_baseline(run, base_path, previous=baseline)
             if report_dir:
-                report_path = write_report(report_dir, suite, run, evaluation)
+                report_path = write_report(report_dir, suite, run, evaluation, stored)
+            if junit_path is not None:
+                write_junit(junit_path, run, evaluation)
         error = None
     except OutputError as exc:
         kept, report_path, error = [], None, exc

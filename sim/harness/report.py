@@ -4,6 +4,8 @@ URL) plus ``results.json``, written atomically into the report folder.
 Sections: verdict and problems, the suite aggregate, a metric table per scenario coloured by
 status (pass / fail = misses its threshold / regress = worse than the baseline / info), time per
 check with the latency breakdown, the sensitivity sweep's plots, then each job's pictures.
+With the results store's runs of the suite, ``trends.html`` (linked from the page) plots each
+metric across the stored runs made like this one (:func:`render_trends`).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from pathlib import Path
 from sim.harness import figures, summary
 from sim.harness.checks import CheckResult
 from sim.harness.runner import SuiteRun
+from sim.harness.store import StoredRun, comparable, trends
 from sim.harness.suite import Job
 from sim.harness.verdicts import Evaluation
 from sim.scenario.suite_schema import SWEEP_AXES, SuiteSpec
@@ -107,12 +110,13 @@ def _sweep_section(suite: SuiteSpec, pairs: Sequence[tuple[Job, CheckResult]]) -
     if not series:
         return ""
     return (f"<h2>Sensitivity sweep: {html.escape(axis)}</h2>"
-            + _img(figures.sweep(axis, SWEEP_AXES[axis], series,
-                                 f"effect of {axis} ({SWEEP_AXES[axis]})"), f"sweep {axis}"))
+            + _img(figures.panels(f"{axis} ({SWEEP_AXES[axis]})", series,
+                                  f"effect of {axis} ({SWEEP_AXES[axis]})"), f"sweep {axis}"))
 
 
-def render_html(suite: SuiteSpec, run: SuiteRun, evaluation: Evaluation) -> str:
-    """The report page as a string."""
+def render_html(suite: SuiteSpec, run: SuiteRun, evaluation: Evaluation,
+                with_trends: bool = False) -> str:
+    """The report page as a string (linking to ``trends.html`` when ``with_trends``)."""
     pairs = run.pairs()
     problems = evaluation.problems()
     state = "complete" if run.complete else f"INCOMPLETE ({len(run.results)}/{len(run.jobs)} jobs)"
@@ -127,6 +131,8 @@ def render_html(suite: SuiteSpec, run: SuiteRun, evaluation: Evaluation) -> str:
         f"<p>Run {state} on executor <b>{html.escape(run.executor)}</b> in {run.wall_s:.1f} s "
         f"(started {html.escape(run.started)}).</p>",
     ]
+    if with_trends:
+        parts.append('<p><a href="trends.html">Trends across the stored runs</a></p>')
     if problems:
         parts.append("<h2>Problems</h2><ul>" + "".join(
             f"<li>{html.escape(p)}</li>" for p in problems) + "</ul>")
@@ -185,11 +191,57 @@ def render_html(suite: SuiteSpec, run: SuiteRun, evaluation: Evaluation) -> str:
     return "\n".join(parts)
 
 
+#: Most runs the trend page plots, and the runs its table shows.
+TREND_RUNS = 30
+TREND_TABLE_RUNS = 5
+
+
+def render_trends(suite: SuiteSpec, runs: Sequence[StoredRun]) -> str:
+    """The trend page: the stored runs made like the last one (same ``--max-frames``), one
+    figure per check kind (a panel per metric, a line per job, against the run's number), and
+    the table ``stereonav history`` prints."""
+    shown = comparable(runs)[-TREND_RUNS:]
+    series = [t for t in trends(shown) if not summary.is_binned(t.metric)]
+    ids = [r.id for r in shown]
+    parts = [
+        "<!DOCTYPE html><html><head><meta charset='utf-8'>",
+        f"<title>stereonav: {html.escape(suite.name)} trends</title><style>{_CSS}</style>"
+        "</head><body>",
+        f"<h1>Suite {html.escape(suite.name)}: trends</h1>",
+        f"<p><a href='index.html'>This run's report</a>. The last {len(shown)} stored runs "
+        f"made like this one (of {len(runs)} runs of the suite in the store; runs with another "
+        "--max-frames are left out).</p>",
+        _table(["run", "started (UTC)", "commit", "verdict", "max frames"],
+               [[f"#{r.id}", r.started, (r.git_commit or "")[:10] + ("+" if r.git_dirty else ""),
+                 r.verdict, "" if r.max_frames is None else r.max_frames] for r in shown],
+               ["pass" if r.verdict == "PASS" else "fail" for r in shown], left=4),
+    ]
+    for kind in dict.fromkeys(t.kind for t in series):
+        panels: dict[str, dict[str, tuple[Sequence[float], Sequence[float]]]] = defaultdict(dict)
+        for t in series:
+            if t.kind == kind:
+                panels[t.metric][t.key] = (ids, t.values)
+        parts.append(f"<h2>{html.escape(kind or 'unknown')} checks</h2>")
+        parts.append(_img(figures.panels("run", panels, f"{kind} metrics per run",
+                                         integer_x=True), f"trends {kind}"))
+    last = shown[-TREND_TABLE_RUNS:]
+    parts.append(f"<h2>Last {len(last)} runs</h2>")
+    parts.append(_table(["job", "metric", *(f"#{r.id}" for r in last), "change"],
+                        [[t.key, t.metric, *t.values, t.change]
+                         for t in trends(last) if not summary.is_binned(t.metric)], left=2))
+    parts.append("</body></html>")
+    return "\n".join(parts)
+
+
 def write_report(out_dir: str | os.PathLike[str], suite: SuiteSpec, run: SuiteRun,
-                 evaluation: Evaluation) -> Path:
-    """Write ``index.html`` and ``results.json`` into ``out_dir``; returns the page's path."""
+                 evaluation: Evaluation, stored: Sequence[StoredRun] | None = None) -> Path:
+    """Write ``index.html`` and ``results.json`` into ``out_dir``, and ``trends.html`` from
+    ``stored`` (the suite's runs in the results store, this one last) when given; returns
+    the page's path."""
     out = Path(out_dir)
     run.save(out / "results.json")
+    if stored:
+        write_text_atomic(out / "trends.html", render_trends(suite, stored))
     page = out / "index.html"
-    write_text_atomic(page, render_html(suite, run, evaluation))
+    write_text_atomic(page, render_html(suite, run, evaluation, with_trends=bool(stored)))
     return page
