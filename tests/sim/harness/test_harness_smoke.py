@@ -1,6 +1,7 @@
 """The main job end to end: `stereonav run smoke` (trimmed to one frame per job), twice."""
 
 import json
+import xml.etree.ElementTree as ET
 
 import pytest
 import yaml
@@ -21,7 +22,8 @@ def _metrics(path):
 def first_run(tmp_path_factory):
     d = tmp_path_factory.mktemp("smoke")
     code = main(["run", "smoke", "--jobs", "2", "--max-frames", "1", "--report", str(d / "r1"),
-                 "--baseline", str(d / "baseline.json"), "--update-baseline"])
+                 "--baseline", str(d / "baseline.json"), "--update-baseline",
+                 "--store", str(d / "store.sqlite")])
     return d, code
 
 
@@ -50,7 +52,8 @@ def test_a_second_run_is_identical_and_a_regression_is_named(first_run, capsys):
     base_path.write_text(json.dumps(base))
     capsys.readouterr()
     code = main(["run", str(d / "smoke.yaml"), "--jobs", "2", "--max-frames", "1",
-                 "--baseline", str(base_path), "--results", str(d / "r2.json")])
+                 "--baseline", str(base_path), "--results", str(d / "r2.json"),
+                 "--store", str(d / "store.sqlite"), "--junit", str(d / "r2.xml")])
     out = capsys.readouterr().out
     assert code == 1
     problems = [line.strip() for line in out.split("FAIL:", 1)[1].splitlines()[1:]
@@ -73,3 +76,30 @@ def test_the_smoke_report_renders(first_run, tmp_path):
     seen = open_page(d / "r1" / "index.html", tmp_path / "profile")
     assert seen.errors == [] and seen.broken == [] and seen.external == []
     assert seen.images >= 20 and seen.tables >= 8  # aggregate, 6 scenarios, timings
+
+
+def test_history_shows_both_runs_and_junit_names_the_regression(first_run, capsys):
+    """After the two runs above: both are in the store, and the second's JUnit file fails the
+    one regressed job with its problem line."""
+    d, _ = first_run
+    if not (d / "r2.json").exists():
+        pytest.skip("needs the second run (test_a_second_run_is_identical...)")
+    capsys.readouterr()
+    assert main(["history", "smoke", "--store", str(d / "store.sqlite"),
+                 "--metric", "astar_length_m"]) == 0
+    out = capsys.readouterr().out
+    assert "suite smoke: 2 run(s)" in out
+    runs = [line.split() for line in out.splitlines() if line.startswith("#")]
+    assert [(r[0], r[-1]) for r in runs] == [("#1", "PASS"), ("#2", "FAIL")]
+    first, second = _metrics(d / "r1" / "results.json"), _metrics(d / "r2.json")
+    rows = {line.split()[0]: line.split()[2:] for line in out.splitlines()
+            if "astar_length_m" in line}
+    assert set(rows) == {k for k, m in first.items() if "astar_length_m" in m}
+    for key, (v1, v2, change) in rows.items():
+        assert float(v1) == pytest.approx(first[key]["astar_length_m"], rel=1e-3)
+        assert float(v2) == pytest.approx(second[key]["astar_length_m"], rel=1e-3)
+        assert float(change) == 0  # bit-identical runs
+    cases = ET.parse(d / "r2.xml").getroot().find("testsuite").findall("testcase")
+    assert len(cases) == len(second)
+    failures = [c.find("failure") for c in cases if c.find("failure") is not None]
+    assert len(failures) == 1 and "astar_length_m regressed" in failures[0].text
