@@ -236,6 +236,12 @@ CASES = [
          "--baseline b/tiny.json: b" + PARENT_IS_FILE, given(suite, files("b"))),
     Case("run-results-wrong-ending", (*RUN, "--results", "r.txt"),
          r"--results r.txt: expected a file ending in \.json", suite),
+    Case("run-junit-wrong-ending", (*RUN, "--junit", "j.json"),
+         r"--junit j.json: expected a file ending in \.xml", suite),
+    Case("run-store-is-folder", (*RUN, "--store", "s.sqlite"), "--store s.sqlite" + IS_FOLDER,
+         given(suite, folders("s.sqlite"))),
+    Case("run-store-wrong-ending", (*RUN, "--store", "s.json"),
+         r"--store s.json: expected a file ending in \.sqlite or \.sqlite3 or \.db", suite),
     # tune --out, --trials-csv
     Case("tune-out-wrong-ending", (*TUNE, "--out", "best.txt"),
          r"--out best.txt: expected a file ending in \.yaml", suite),

@@ -16,7 +16,9 @@ libjpeg or OpenCV chatter), no traceback, nothing created or changed. The rules 
   and a family member's index is a whole number;
 - a corrupt or truncated JPEG is an error naming the file, not "chessboard not found";
 - negative pairs are values (``--points -5,10 20,20``, ``--points=-5,10 20,20``);
-- output files must have the ending their option writes (plan --png, episode --video/--record).
+- output files must have the ending their option writes (plan --png, episode --video/--record);
+- a results store (run, history) that is truncated, of a newer schema or another application's
+  database is an error naming the file, before any job runs.
 """
 
 from __future__ import annotations
@@ -124,6 +126,30 @@ def _matcher(text: str, name: str = "m.yaml"):
 def _live(size=(640, 480)):
     def setup(folder: Path) -> None:
         _calib(folder, size)
+    return setup
+
+
+def _store(version: int | None = None, cut: int | None = None, name: str = "s.sqlite"):
+    """A results store with one run (a few pages), of schema ``version`` or cut to ``cut``
+    bytes."""
+    def setup(folder: Path) -> None:
+        import sqlite3
+
+        from sim.harness.store import SCHEMA_SQL
+
+        path = folder / name
+        with sqlite3.connect(path) as conn:
+            for statement in filter(str.strip, SCHEMA_SQL.split(";")):
+                conn.execute(statement)
+            conn.execute("INSERT INTO runs VALUES (1, 'x', 'smoke', NULL, 't', 't', 1, 'local', "
+                         "1, NULL, NULL, NULL, '{}', 'PASS', 0)")
+            conn.executemany("INSERT INTO metrics VALUES (1, ?, 'epe_px', 0.5, NULL)",
+                             [(f"job{i}",) for i in range(2000)])
+            if version is not None:
+                conn.execute(f"PRAGMA user_version = {version}")
+        conn.close()
+        if cut is not None:
+            path.write_bytes(path.read_bytes()[:cut])
     return setup
 
 
@@ -316,6 +342,28 @@ CASES = [
          r"argument --jobs: expected a whole number from 1 to 256, got '10000'"),
     Case("tune-jobs-too-many", ("tune", "smoke", "--out", "t.yaml", "--jobs", "10000"),
          r"argument --jobs: expected a whole number from 1 to 256, got '10000'"),
+    # -- the results store (run, history) ---------------------------------------------------------
+    Case("run-store-truncated", ("run", "smoke", "--store", "s.sqlite"),
+         r"^stereonav run: error: s.sqlite: not a readable stereonav results store \(",
+         _store(cut=5000)),
+    Case("run-store-newer-schema", ("run", "smoke", "--store", "s.sqlite"),
+         r"^stereonav run: error: s.sqlite: results store of schema version 99, newer than "
+         r"this stereonav's 1", _store(version=99)),
+    Case("history-store-truncated", ("history", "smoke", "--store", "s.sqlite"),
+         r"^stereonav history: error: s.sqlite: not a readable stereonav results store \(",
+         _store(cut=50)),
+    Case("history-store-newer-schema", ("history", "smoke", "--store", "s.sqlite"),
+         r"^stereonav history: error: s.sqlite: results store of schema version 2, newer",
+         _store(version=2)),
+    Case("history-no-runs-of-the-suite", ("history", "full", "--store", "s.sqlite"),
+         r"^stereonav history: error: s.sqlite: no runs of suite full \(stereonav run full "
+         r"appends one\)$", _store()),
+    Case("history-nothing-matches", ("history", "smoke", "--store", "s.sqlite", "--metric", "x"),
+         r"^stereonav history: error: s.sqlite: no metric of suite smoke matches --job \* "
+         r"--metric x$", _store()),
+    Case("history-last-zero", ("history", "smoke", "--last", "0"),
+         r"^stereonav history: error: argument --last: expected a whole number >= 1, "
+         r"got '0'"),
     # -- pi ---------------------------------------------------------------------------------------
     Case("pi-without-subcommand", ("pi",),
          r"^stereonav pi: error: the following arguments are required: PI_COMMAND \(see "

@@ -240,8 +240,8 @@ def write_report(out_dir: str | os.PathLike[str], suite: SuiteSpec, run: SuiteRu
     the page's path."""
     out = Path(out_dir)
     run.save(out / "results.json")
-    if stored:
-        write_text_atomic(out / "trends.html", render_trends(suite, stored))
     page = out / "index.html"
     write_text_atomic(page, render_html(suite, run, evaluation, with_trends=bool(stored)))
+    if stored:
+        write_text_atomic(out / "trends.html", render_trends(suite, stored))
     return page
