@@ -248,3 +248,32 @@ def test_where_the_store_lives(tmp_path, monkeypatch):
     (tmp_path / "data" / "stereonav" / "results.sqlite").mkdir(parents=True)
     with pytest.raises(InputFileError, match="not a file"):
         store.check_store(store.store_location())
+
+
+HISTORY = """
+import sys
+from stereo.console import main
+status = main(sys.argv[1:])
+print(sorted({"cv2", "mujoco", "scipy", "numba", "gymnasium", "matplotlib"} & set(sys.modules)))
+sys.exit(status)
+"""
+
+
+def test_history_prints_the_last_runs_of_the_jobs_asked_for_and_loads_nothing_heavy(
+        judged, location):
+    for epe in (0.5, 0.4, 0.3, 0.2):
+        stored = append(location, judged(epe))
+    keys = [j.key for j in judged(0)[1].jobs]
+    proc = subprocess.run([sys.executable, "-c", HISTORY, "history", "trend", "--store",
+                           str(location.path), "--last", "2", "--job", "*/s2/*"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    *out, heavy = proc.stdout.strip().splitlines()
+    assert heavy == "[]"
+    assert "suite trend: 4 run(s)" in out[0]
+    assert [line.split()[0] for line in out if line.startswith("#")] == [
+        f"#{r.id}" for r in stored[-2:]]
+    rows = {tuple(line.split()[:2]): line.split()[2:] for line in out
+            if line.startswith(keys[0].split("/")[0])}
+    assert set(rows) == {(keys[1], "epe_px"), (keys[1], "density")}
+    assert [float(v) for v in rows[(keys[1], "epe_px")]] == pytest.approx([1.3, 1.2, -0.1])
