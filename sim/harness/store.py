@@ -205,10 +205,9 @@ def _value(v: float) -> float | None:
     return None if math.isnan(v) else v
 
 
-def _insert_run(conn: sqlite3.Connection, run: SuiteRun, evaluation: Evaluation) -> int:
-    from sim.harness.runner import versions
-
-    commit, dirty = git_state()
+def _insert_run(conn: sqlite3.Connection, run: SuiteRun, evaluation: Evaluation,
+                checkout: tuple[str | None, bool | None], versions: str) -> int:
+    commit, dirty = checkout
     problems = evaluation.problems()
     cur = conn.execute(
         "INSERT INTO runs (run_id, suite, suite_file, started, recorded, wall_s, executor, "
@@ -217,7 +216,7 @@ def _insert_run(conn: sqlite3.Connection, run: SuiteRun, evaluation: Evaluation)
         (uuid.uuid4().hex, run.suite, run.meta.get("suite_file"), run.started,
          datetime.now(UTC).isoformat(timespec="seconds"), run.wall_s, run.executor,
          run.meta.get("workers"), run.meta.get("max_frames"), commit,
-         None if dirty is None else int(dirty), json.dumps(versions(), sort_keys=True),
+         None if dirty is None else int(dirty), versions,
          "FAIL" if problems else "PASS", len(problems)))
     run_id = cur.lastrowid
     status = {(v.key, v.metric): v.status for v in evaluation.verdicts}
@@ -239,7 +238,10 @@ def appending(location: StoreLocation, run: SuiteRun, evaluation: Evaluation
     block ends without an error (write the run's other outputs inside it) and rolled back
     otherwise: the store has the whole run or nothing of it. Any problem is an OutputError
     naming the store."""
+    from sim.harness.runner import versions
+
     path = location.path
+    checkout, versions_json = git_state(), json.dumps(versions(), sort_keys=True)  # unlocked
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         conn = sqlite3.connect(_uri(path, "rwc"), uri=True, timeout=BUSY_TIMEOUT_S,
@@ -253,7 +255,7 @@ def appending(location: StoreLocation, run: SuiteRun, evaluation: Evaluation
             if not _validate(conn, path):
                 for statement in filter(str.strip, SCHEMA_SQL.split(";")):
                     conn.execute(statement)
-            run_key = _insert_run(conn, run, evaluation)
+            run_key = _insert_run(conn, run, evaluation, checkout, versions_json)
             stored = _load(conn, run.suite)
         except InputFileError as exc:
             raise OutputError(str(exc)) from None
