@@ -264,18 +264,22 @@ def test_bad_output_is_one_line_exit_2_and_nothing_written(case, tmp_path):
     check_bad_input(case, tmp_path)
 
 
-def test_update_baseline_on_a_full_disk_prints_the_run_then_fails_and_writes_neither(tmp_path):
+def test_update_baseline_on_a_full_disk_prints_the_run_then_fails_and_writes_neither(
+        tmp_path, tmp_path_factory):
     """The report (277 kB) does not fit after the run: the run's summary is printed, then one
-    line names the file; the baseline, published with the report, is not written either."""
+    line names the file; the baseline and the results store, written with the report, are
+    not written either."""
     suite(tmp_path)
-    proc = run_stereonav([*RUN, "--report", "rep", "--update-baseline", "--baseline", "b.json"],
-                         tmp_path, fsize=50_000)
+    store = tmp_path_factory.mktemp("store") / "s.sqlite"
+    proc = run_stereonav([*RUN, "--report", "rep", "--update-baseline", "--baseline", "b.json",
+                          "--store", str(store)], tmp_path, fsize=50_000)
     lines = [line for line in proc.stderr.splitlines() if line.strip()]
     assert "Traceback" not in proc.stderr and proc.returncode == 2, proc.stderr
     assert len(lines) == 1 and lines[0].endswith("rep/index.html: " + FULL), lines
     assert "2/2 jobs in" in proc.stdout and "baseline written" not in proc.stdout
     # results.json is kept current while running (documented); no report, no baseline
     assert sorted(tree(tmp_path)) == ["rep", "rep/results.json", "tiny.yaml"]
+    assert not store.exists()
 
 
 # -- signals -------------------------------------------------------------------------------------

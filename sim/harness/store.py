@@ -242,6 +242,7 @@ def appending(location: StoreLocation, run: SuiteRun, evaluation: Evaluation
 
     path = location.path
     checkout, versions_json = git_state(), json.dumps(versions(), sort_keys=True)  # unlocked
+    new = not path.exists()
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         conn = sqlite3.connect(_uri(path, "rwc"), uri=True, timeout=BUSY_TIMEOUT_S,
@@ -269,8 +270,12 @@ def appending(location: StoreLocation, run: SuiteRun, evaluation: Evaluation
             raise OutputError(f"{path}: cannot write: {exc}") from None
     finally:
         if conn.in_transaction:
-            conn.execute("ROLLBACK")
+            with contextlib.suppress(sqlite3.Error):
+                conn.execute("ROLLBACK")
         conn.close()
+        if new and path.is_file() and path.stat().st_size == 0:  # rolled back: no empty store
+            with contextlib.suppress(OSError):
+                path.unlink()
 
 
 def _load(conn: sqlite3.Connection, suite: str, last: int | None = None) -> list[StoredRun]:

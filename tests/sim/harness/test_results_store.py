@@ -124,6 +124,10 @@ def test_an_error_while_writing_a_run_leaves_the_store_as_it_was(judged, locatio
         append(location, (None, run, ev))
     with pytest.raises(KeyboardInterrupt), store.appending(location, *judged(0.5)[1:]):
         raise KeyboardInterrupt  # the report failed, Ctrl-C...: nothing of the run is kept
+    elsewhere = store.StoreLocation("--store", location.path.with_name("new.sqlite"))
+    with pytest.raises(KeyboardInterrupt), store.appending(elsewhere, *judged(0.5)[1:]):
+        raise KeyboardInterrupt
+    assert not elsewhere.path.exists()  # a store the run would have created is not left empty
     assert len(store.load_runs(location, "trend")) == 1
     assert location.path.read_bytes() == before
 
