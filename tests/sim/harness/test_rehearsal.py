@@ -95,3 +95,23 @@ def test_a_used_output_folder_is_refused_before_any_work(tmp_path, capsys):
     assert main(["rehearse", "box-1m-v0", "--out", str(tmp_path / "r")]) == 2
     assert "--out" in capsys.readouterr().err
     assert sorted(p.name for p in (tmp_path / "r").iterdir()) == ["keep.txt"]
+
+
+def test_pi_live_on_fake_cameras_showing_a_render(tmp_path, capsys):
+    """pi live on the cameras themselves (no --replay): as many frames as the folder holds."""
+    render = tmp_path / "render"
+    assert main(["render", "box-1m-v0", "--frames", "4", "--size", "320x240", "--drive",
+                 "0.2,0", "--out", str(render)]) == 0
+    camera = {"size": [320, 240], "fps": 10}
+    config = tmp_path / "pi.yaml"
+    config.write_text(yaml.safe_dump({"left": {"camera": 0, **camera},
+                                      "right": {"camera": 1, **camera}}))
+    capsys.readouterr()
+    assert main(["pi", "live", "--fake-from", str(render), "--config", str(config), "--calib",
+                 str(render / "calibration.yaml"), "--goal", "2,0", "--poses",
+                 str(render / "poses.jsonl"), "--log", str(tmp_path / "live.jsonl")]) == 0
+    assert capsys.readouterr().out.count("nearest obstacle") == 4
+    live = [json.loads(line) for line in (tmp_path / "live.jsonl").read_text().splitlines()]
+    drive = [json.loads(line) for line in (render / "poses.jsonl").read_text().splitlines()]
+    assert [r["x"] for r in live] == sorted(r["x"] for r in live)  # the world moves on in time
+    assert {r["x"] for r in live} <= {r["x"] for r in drive}
