@@ -28,8 +28,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="rehearsal folder (new or empty)")
     p.add_argument("--seed", type=nonnegative_int, metavar="S",
                    help="episode seed (default: the scenario's)")
-    p.add_argument("--frames", type=positive_int, default=100, metavar="N",
-                   help="frames of driving at most (100; streamed in real time)")
+    p.add_argument("--frames", type=positive_int, metavar="N",
+                   help="frames of driving at most (default: the scenario's episode, to the "
+                        "goal or its time limit; pi stream records them in real time)")
     p.add_argument("--views", type=positive_int, metavar="N",
                    help="calibration views (default: the session's)")
     p.set_defaults(func=run)
