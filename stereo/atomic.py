@@ -284,6 +284,17 @@ _CURRENT: contextvars.ContextVar[OutputSet | None] = contextvars.ContextVar(
     "stereonav_output_set", default=None)
 
 
+@contextlib.contextmanager
+def unstaged() -> Iterator[None]:
+    """Writes inside are immediate even within an open :class:`OutputSet`: for scratch files
+    a command reads back at once (a temporary folder it removes itself)."""
+    token = _CURRENT.set(None)
+    try:
+        yield
+    finally:
+        _CURRENT.reset(token)
+
+
 class OutputSet:
     """A command's outputs, published together when the block ends without an error, all
     discarded otherwise (an exception, Ctrl-C, SIGTERM/SIGHUP under

@@ -39,7 +39,9 @@ from planning.stack import NavigationStack, StackStep, build_stack
 from sim.envs.env import Task, velocity_action
 from sim.scenario.footprints import footprints, rasterize
 from sim.scenario.registry import SCENARIOS_DIR
+from sim.scenario.schema import SESSION
 from sim.scenario.suite_schema import AGENTS
+from sim.world.calib_session import CalibCheckResult, calibrate_session
 from stereo.errors import InputFileError
 from stereo.frame import StereoFrame
 from stereo.matcher_config import MatcherConfig
@@ -70,13 +72,16 @@ def agent_config(task: Task, *, matcher: MatcherConfig | None = None,
 def resolve_calibration(calibration: StereoCalibration | str | os.PathLike[str] | None,
                         task: Task) -> StereoCalibration:
     """The calibration the stereo stack believes: given, else the scenario's
-    ``agent.calibration`` file (relative paths: from the working directory, then from
-    ``scenarios/``), else the rig's true one."""
+    ``agent.calibration`` — a file (relative paths: from the working directory, then from
+    ``scenarios/``), or ``session``: the one recovered from the scenario's calibration session
+    (:func:`sim.world.calib_session.calibrate_session`) — else the rig's true one."""
     if isinstance(calibration, StereoCalibration):
         return calibration
     name = calibration if calibration is not None else task.scenario.agent.calibration
     if name is None:
         return task.calibration
+    if name == SESSION:
+        return calibrate_session(task.scenario).result.calibration
     path = Path(name)
     if not path.is_file() and not path.is_absolute() and (SCENARIOS_DIR / path).is_file():
         path = SCENARIOS_DIR / path
@@ -174,6 +179,10 @@ class StereoAgent(_StackAgent):
                  matcher: MatcherConfig | None = None, navigator: NavigatorConfig | None = None,
                  follower: FollowerConfig | None = None) -> None:
         self.calibration = resolve_calibration(calibration, task)
+        #: Recovered against true, when the agent calibrated from the scenario's session.
+        self.session_check: CalibCheckResult | None = (
+            calibrate_session(task.scenario) if calibration is None
+            and task.scenario.agent.calibration == SESSION else None)
         super().__init__(task, agent_config(task, matcher=matcher, navigator=navigator,
                                             follower=follower))
 

@@ -63,6 +63,7 @@ from sim.episodes.metrics import (
     summarize_latency,
 )
 from sim.scenario.schema import ScenarioSpec
+from sim.world.calib_session import CheckRow, worst_errors
 from sim.world.frame_folder import FrameFolder
 from stereo.atomic import StagedOutput
 from stereo.frame import FrameTruth
@@ -93,7 +94,9 @@ class EpisodeResult:
     metrics: the flat scores (see the module docstring); diagnosis: why a failed episode
     failed, in words ("" on success); failure: its class, "perception", "planning/control" or
     "calibration" ("" on success or at the step cap); oracle: the oracle's rerun of the same
-    seed when a failed agent that sees was diagnosed, else None.
+    seed when a failed agent that sees was diagnosed, else None; calibration: the recovered
+    calibration against the truth when the agent calibrated from the scenario's session first
+    (``agent.calibration: session``; its worst errors are also metrics ``calib_*``).
     """
 
     scenario: str
@@ -107,6 +110,7 @@ class EpisodeResult:
     diagnosis: str
     failure: str = ""
     oracle: EpisodeResult | None = None
+    calibration: tuple[CheckRow, ...] = ()
 
     @property
     def success(self) -> bool:
@@ -387,6 +391,11 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
                                     "clearance_m": info["clearance"]})
     result = _result(env, name, seed, termination, info, reward_total, steps, latency, frames,
                      frame_times, trace)
+    session = getattr(agent, "session_check", None)
+    if session is not None:  # calibrated, then drove: what it recovered, beside how it drove
+        result = replace(result, calibration=session.rows, metrics={
+            **result.metrics,
+            **{f"calib_{k}": v for k, v in worst_errors(session.rows).items()}})
     if not frames or termination in ("goal", "max_steps"):
         return result, None
     evidence = map_evidence(trace.occupancy.occupied, ever_occupied, task.truth_map.occupied,

@@ -22,15 +22,9 @@ DIRECTIONS = {
     "baseline_err_rel": LOWER, "epipolar_err_px": LOWER, "rms_stereo_px": LOWER,
     "corner_epipolar_p95_px": LOWER, "views_used_pct": HIGHER,
 }
-#: compare_calibrations row name (without the camera) -> metric.
-_ROWS = {"fx": "focal_err_rel", "fy": "focal_err_rel", "cx": "principal_point_err_px",
-         "cy": "principal_point_err_px", "distortion": "distortion_err_px",
-         "baseline": "baseline_err_rel", "epipolar error": "epipolar_err_px"}
-
-
 def run(job: Job) -> CheckResult:
     from sim.harness.world import job_scenario
-    from sim.world.calib_session import render_session, run_calibration_check
+    from sim.world.calib_session import render_session, run_calibration_check, worst_errors
     from sim.world.rig import SimStereoRig
 
     check: CalibrationCheck = job.check  # type: ignore[assignment]
@@ -46,22 +40,19 @@ def run(job: Job) -> CheckResult:
         t1 = time.perf_counter()
         outcome = run_calibration_check(tmp, spec.calibration_session)
         t2 = time.perf_counter()
-    metrics: dict[str, float] = {}
-    for row in outcome.rows:
-        name = _ROWS[row.quantity.split(" ", 1)[1] if row.quantity.startswith(("left ", "right "))
-                     else row.quantity]
-        metrics[name] = max(metrics.get(name, 0.0), float(row.error))
+    metrics = worst_errors(outcome.rows)
     report = outcome.result.report
     metrics |= {"rms_stereo_px": report.rms_stereo_px,
                 "corner_epipolar_p95_px": report.epipolar_p95_px,
                 "views_used_pct": 100.0 * len(report.used) / max(1, len(report.views))}
-    rows = outcome.rows
     return CheckResult(
         job.key, metrics={k: float(v) for k, v in metrics.items()},
         timings={"render": t1 - t0, "calibrate": t2 - t1},
-        artifacts={"calibration": {"names": [r.quantity for r in rows],
-                                   "true": [r.true for r in rows],
-                                   "recovered": [r.recovered for r in rows],
-                                   "error": [r.error for r in rows],
-                                   "tolerance": [r.tolerance for r in rows],
-                                   "units": [r.unit for r in rows]}})
+        artifacts={"calibration": calibration_table(outcome.rows)})
+
+
+def calibration_table(rows) -> dict[str, list]:
+    """Recovered against true, row by row, as the report's calibration table shows it."""
+    return {"names": [r.quantity for r in rows], "true": [r.true for r in rows],
+            "recovered": [r.recovered for r in rows], "error": [r.error for r in rows],
+            "tolerance": [r.tolerance for r in rows], "units": [r.unit for r in rows]}

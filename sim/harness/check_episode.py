@@ -27,6 +27,7 @@ from sim.episodes.diagnosis import FAILURE_METRICS
 from sim.harness.checks import HIGHER, LOWER, CheckResult
 from sim.harness.suite import Job
 from sim.scenario.suite_schema import EpisodeCheck
+from stereo.errors import ConfigError
 
 _RATES = {"success": "success_rate", "collision": "collision_rate",
           "collision_static": "collision_static_rate",
@@ -46,6 +47,7 @@ DIRECTIONS = {
     "epe_px_mean": LOWER, "bad2_pct_mean": LOWER, "density_pct_mean": HIGHER,
     "occ_iou_mean": HIGHER, "occ_precision_mean": HIGHER, "occ_recall_mean": HIGHER,
     "occ_precision_final": HIGHER, "occ_recall_final": HIGHER,
+    "calib_*": LOWER,
 }
 
 
@@ -69,6 +71,19 @@ def run(job: Job) -> CheckResult:
 
     check: EpisodeCheck = job.check  # type: ignore[assignment]
     spec = job_scenario(job)
+    if check.calibrate_with is not None:
+        from pathlib import Path
+
+        from sim.harness.world import calibrated_first
+        from sim.scenario.loading import load_scenario
+
+        name = Path(job.base_dir) / check.calibrate_with  # a file beside the suite, else an id
+        session = load_scenario(name if name.is_file() else check.calibrate_with
+                                ).calibration_session
+        if session is None:
+            raise ConfigError(f"calibrate_with: {check.calibrate_with} has no "
+                              "calibration_session: block")
+        spec = calibrated_first(spec, session)
     calibration = _believed_calibration(job, spec) if check.agent == "stereo" else None
     max_steps = check.max_steps
     if job.max_frames is not None:
@@ -90,6 +105,10 @@ def run(job: Job) -> CheckResult:
         finite = values[np.isfinite(values)]
         metrics[_RATES.get(name, name)] = float(finite.mean()) if finite.size else math.nan
     artifacts = {"paths": _paths(spec, results)}
+    if results[0].calibration:  # calibrated first: recovered against true, beside the drive
+        from sim.harness.check_calibration import calibration_table
+
+        artifacts["calibration"] = calibration_table(results[0].calibration)
     diagnoses = [f"seed {r.seed}: {r.diagnosis}" for r in results if r.failure]
     if diagnoses:
         artifacts["diagnoses"] = diagnoses

@@ -9,7 +9,8 @@ folder layouts and the command line), as the README's Pi workflow runs them on t
    1 / control period, chessboard, drive limits, the scenario's agent settings and camera mount,
    the map in the world frame).
 2. The calibration session rendered (``session/``, as ``stereonav calib-session``, in the
-   scenario's room emptied of obstacles, at table height: :func:`session_spec`), then
+   scenario's room emptied of obstacles, at table height:
+   :func:`sim.world.calib_session.session_scenario`), then
    ``stereonav pi calib --fake-from session`` (one view per simulated button press) and
    ``stereonav calibrate``: the recovered calibration against the true one
    (:func:`sim.world.calib_session.compare_calibrations`, the session's tolerances).
@@ -42,7 +43,13 @@ from sim.envs.env import StereoNavEnv, Task
 from sim.episodes.agents import StereoAgent, agent_config
 from sim.episodes.runner import EpisodeRecording, EpisodeResult, run_episode
 from sim.scenario.schema import CalibSessionConfig, ScenarioSpec
-from sim.world.calib_session import TRUE_CALIBRATION, CheckRow, compare_calibrations, render_session
+from sim.world.calib_session import (
+    TRUE_CALIBRATION,
+    CheckRow,
+    compare_calibrations,
+    render_session,
+    session_scenario,
+)
 from sim.world.frame_folder import POSES_NAME
 from sim.world.rig import SimStereoRig
 from stereo.calibration_images import find_pairs
@@ -121,25 +128,6 @@ def pi_config(task: Task, session: CalibSessionConfig) -> dict:
     }
 
 
-#: Height of the rig's left camera above the floor during the session, m, at least: table
-#: height, so that the board reaches the bottom of the view without touching the floor (as in
-#: scenarios/calib_session.yaml; the calibration does not depend on the mount).
-SESSION_CAMERA_HEIGHT = 0.8
-
-
-def session_spec(spec: ScenarioSpec, views: int | None) -> ScenarioSpec:
-    """The scenario whose calibration session is rendered: its rig (lens, noise, resolution),
-    in its room emptied of obstacles, at table height, with its ``calibration_session:`` or
-    the default one; ``views`` replaces the number of board poses."""
-    session = spec.calibration_session or CalibSessionConfig()
-    if views is not None:
-        session = session.model_copy(update={"views": views})
-    height = max(spec.agv.camera.height, SESSION_CAMERA_HEIGHT)
-    camera = spec.agv.camera.model_copy(update={"height": height})
-    return spec.model_copy(update={"obstacles": [], "calibration_session": session,
-                                   "agv": spec.agv.model_copy(update={"camera": camera})})
-
-
 class _Runner:
     """Runs the workflow's commands, keeping each one's output in ``logs/``."""
 
@@ -181,7 +169,7 @@ def rehearse(spec: ScenarioSpec, out: str | os.PathLike[str], *, seed: int,
     default one, with ``views`` poses if given; at most ``max_steps`` frames of driving) in
     ``out`` (an empty folder). ``on_step`` hears of each step as it ends."""
     out = Path(out)
-    calib_spec = session_spec(spec, views)
+    calib_spec = session_scenario(spec, views=views)
     session = calib_spec.calibration_session
     assert session is not None
     env = StereoNavEnv(spec, truth=False)

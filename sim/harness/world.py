@@ -15,6 +15,8 @@ stack believes.
                  along x
   capture_skew   right image taken value s after the left true (skew is not a calibration
                                                           error; it matters while moving)
+  calibration_   unchanged                                recovered from the scenario's
+  views                                                   session with value board poses
   ============== ======================================== ===================================
 
 When the stack's rectification differs from the true one, :func:`truth_in` re-expresses the
@@ -29,7 +31,7 @@ import numpy as np
 
 from sim.harness.suite import Job
 from sim.scenario.loading import load_scenario, sample_variant
-from sim.scenario.schema import ScenarioSpec
+from sim.scenario.schema import SESSION, CalibSessionConfig, ScenarioSpec
 from stereo.stereo_calibration import StereoCalibration
 
 
@@ -66,7 +68,20 @@ def job_scenario(job: Job) -> ScenarioSpec:
         return _with_lens(spec, right=right)
     if axis == "capture_skew":
         return _with_lens(spec, capture_skew_s=lens.capture_skew_s + value)
+    if axis == "calibration_views":
+        return calibrated_first(spec, views=round(value))
     return spec  # baseline_error: the world is unchanged
+
+
+def calibrated_first(spec: ScenarioSpec, session: CalibSessionConfig | None = None,
+                     views: int | None = None) -> ScenarioSpec:
+    """``spec`` whose stereo agent calibrates, then drives (``agent.calibration: session``):
+    with ``session`` (default: the scenario's, else the default session), ``views`` poses."""
+    session = session or spec.calibration_session or CalibSessionConfig()
+    if views is not None:
+        session = session.model_copy(update={"views": views})
+    agent = spec.agent.model_copy(update={"calibration": SESSION})
+    return spec.model_copy(update={"calibration_session": session, "agent": agent})
 
 
 def stack_calibration(job: Job, truth: StereoCalibration, K_ideal: np.ndarray

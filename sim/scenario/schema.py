@@ -403,6 +403,10 @@ class RewardConfig(Config):
     goal: float = Field(10.0, ge=0.0, description="on the step that reaches the goal (≥ 0)")
 
 
+#: ``agent.calibration`` that means "calibrate from the scenario's session, then drive".
+SESSION = "session"
+
+
 class AgentSpec(AgentConfig):
     """The ``agent:`` section of a scenario: what the agents run with, wherever the episode runs
     (``stereonav episode``, a suite's episode check, the Gymnasium env's agents); a suite check
@@ -412,7 +416,9 @@ class AgentSpec(AgentConfig):
     calibration: a calibration YAML (``stereonav calibrate`` output, or a calibration session's) the
         stereo stack uses instead of the rig's true calibration, so calibration error propagates
         into driving; a relative path is looked up from the working directory, then from
-        ``scenarios/``. None: the true calibration.
+        ``scenarios/``. ``session``: calibrate, then drive — the scenario's
+        ``calibration_session:`` is rendered and calibrated as ``stereonav calibrate`` does, and
+        the stack drives with what it recovered. None: the true calibration.
     matcher: the stereo agent's matcher (:class:`stereo.matcher_config.MatcherConfig`); default
         :data:`planning.settings.AGENT_MATCHER` (SGBM 3-way without WLS, ``min_texture: 0.1``).
     navigator: mapping, inflation and replanning (:class:`planning.settings.NavigatorConfig`);
@@ -421,7 +427,8 @@ class AgentSpec(AgentConfig):
     follower: pure pursuit (:class:`planning.follow.FollowerConfig`); the oracle's too.
     """
 
-    calibration: str | None = Field(None, description="calibration YAML; None = the truth")
+    calibration: str | None = Field(None, description="calibration YAML, or 'session'; None "
+                                                      "= the truth")
 
 
 class VariantChoices(Config):
@@ -500,6 +507,14 @@ class ScenarioSpec(Config):
                         f"the room: its footprint (±{ex:g}, ±{ey:g} m) must stay inside "
                         f"world.bounds [{x0:g}, {x1:g}, {y0:g}, {y1:g}]")
         return obstacles
+
+    @model_validator(mode="after")
+    def _session_to_calibrate_from(self) -> ScenarioSpec:
+        if self.agent.calibration == SESSION and self.calibration_session is None:
+            raise ValueError("agent.calibration: session calibrates from the scenario's "
+                             "calibration_session: block, and there is none (add one, e.g. "
+                             "from scenarios/calib_session.yaml)")
+        return self
 
     @field_validator("variants", mode="before")
     @classmethod

@@ -93,7 +93,9 @@ class EpisodeCheck(_CheckBase):
     """Closed-loop episodes with a given agent, run with the scenario's ``agent:`` settings
     (as ``stereonav episode`` runs them). ``matcher``, ``navigator``, ``follower``: explicit
     overrides, each None (the scenario's section), a YAML file of the whole section (relative
-    to the suite) or inline fields laid over the scenario's section."""
+    to the suite) or inline fields laid over the scenario's section. ``calibrate_with``: a
+    scenario (registry id or file) whose ``calibration_session:`` the stereo agent is calibrated
+    with on this scenario's rig before it drives (``agent.calibration: session``)."""
 
     kind: Literal["episode"]
     agent: Literal[AGENTS] = "stereo"
@@ -105,6 +107,8 @@ class EpisodeCheck(_CheckBase):
         None, description="planning.settings.NavigatorConfig (None: the scenario's)")
     follower: str | dict | None = Field(
         None, description="planning.follow.FollowerConfig (None: the scenario's)")
+    calibrate_with: str | None = Field(
+        None, description="scenario whose calibration session calibrates the rig first")
 
 
 #: Any check model; a check's ``kind`` picks its model in a suite file.
@@ -134,12 +138,14 @@ class Tolerance(Config):
 
 #: The rig errors a sweep can vary -> the unit of their values.
 SWEEP_AXES = {"baseline_error": "relative", "camera_yaw": "rad", "principal_point": "px",
-              "capture_skew": "s"}
+              "capture_skew": "s", "calibration_views": "views"}
 
 
 class SweepSpec(Config):
     """One rig error swept over values; units: baseline_error relative (0.01 = 1 %),
-    camera_yaw rad, principal_point px, capture_skew s (:data:`SWEEP_AXES`)."""
+    camera_yaw rad, principal_point px, capture_skew s (:data:`SWEEP_AXES`); or
+    calibration_views: the stack calibrates from the scenario's session (its own or the
+    default) with that many board poses, then drives (``agent.calibration: session``)."""
 
     axis: Literal[tuple(SWEEP_AXES)]
     values: list[float] = Field(min_length=1)

@@ -27,8 +27,10 @@ correspondences.
 
 from __future__ import annotations
 
+import functools
 import logging
 import os
+import tempfile
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,10 +38,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from sim.scenario.schema import CalibSessionConfig
+from sim.scenario.schema import CalibSessionConfig, ScenarioSpec
 from sim.world.mj import load_mujoco
 from sim.world.rig import SimStereoRig
-from stereo.atomic import write_bytes_atomic
+from stereo.atomic import unstaged, write_bytes_atomic
 from stereo.calibration import CalibrationResult, calibrate_stereo_folder
 from stereo.errors import ConfigError
 from stereo.stereo_calibration import StereoCalibration, load_calibration, save_calibration
@@ -417,3 +419,66 @@ def run_calibration_check(
     result = calibrate_stereo_folder(root, session.pattern, session.square, progress=progress)
     save_calibration(result.calibration, root / RECOVERED_CALIBRATION)
     return CalibCheckResult(compare_calibrations(truth, result.calibration), result, truth)
+
+
+#: compare_calibrations row name (without the camera) -> metric name.
+_METRICS = {"fx": "focal_err_rel", "fy": "focal_err_rel", "cx": "principal_point_err_px",
+            "cy": "principal_point_err_px", "distortion": "distortion_err_px",
+            "baseline": "baseline_err_rel", "epipolar error": "epipolar_err_px"}
+
+
+def worst_errors(rows: Iterable[CheckRow]) -> dict[str, float]:
+    """The worst error over both cameras of each compared quantity, by metric name
+    (``focal_err_rel``, ``principal_point_err_px``, ``distortion_err_px``, ``baseline_err_rel``,
+    ``epipolar_err_px``: the names of :data:`TOLERANCES`)."""
+    out: dict[str, float] = {}
+    for row in rows:
+        quantity = row.quantity.split(" ", 1)[1] if row.quantity.startswith(
+            ("left ", "right ")) else row.quantity
+        name = _METRICS[quantity]
+        out[name] = max(out.get(name, 0.0), float(row.error))
+    return out
+
+
+# ------------------------------------------------------------------------ calibrate, then drive
+
+#: Height of the rig's left camera above the floor during a session in a driving scenario's
+#: room, m, at least: table height, so that the board reaches the bottom of the view without
+#: touching the floor (as in scenarios/calib_session.yaml; the calibration does not depend on
+#: the mount).
+SESSION_CAMERA_HEIGHT = 0.8
+
+
+def session_scenario(spec: ScenarioSpec, session: CalibSessionConfig | None = None,
+                     views: int | None = None) -> ScenarioSpec:
+    """Where a driving scenario's rig is calibrated: its rig (lens, noise, resolution) in its
+    room emptied of obstacles (and of the variants that move them), the camera at table height,
+    with ``session`` (default: the
+    scenario's ``calibration_session:``, else :class:`CalibSessionConfig`'s defaults) and
+    ``views`` board poses if given."""
+    session = session or spec.calibration_session or CalibSessionConfig()
+    if views is not None:
+        session = session.model_copy(update={"views": views})
+    height = max(spec.agv.camera.height, SESSION_CAMERA_HEIGHT)
+    camera = spec.agv.camera.model_copy(update={"height": height})
+    return spec.model_copy(update={"obstacles": [], "variants": {},
+                                   "calibration_session": session,
+                                   "agv": spec.agv.model_copy(update={"camera": camera})})
+
+
+def calibrate_session(spec: ScenarioSpec) -> CalibCheckResult:
+    """Render the scenario's calibration session where its rig is calibrated
+    (:func:`session_scenario`), calibrate it as ``stereonav calibrate`` does and compare with
+    the truth: what ``agent.calibration: session`` drives with. The same scenario (its seed
+    included) gives the same calibration, computed once per process."""
+    return _calibrate_session(session_scenario(spec).model_dump_json())
+
+
+@functools.lru_cache(maxsize=8)
+def _calibrate_session(spec_json: str) -> CalibCheckResult:
+    spec = ScenarioSpec.model_validate_json(spec_json)
+    with unstaged(), tempfile.TemporaryDirectory(prefix="stereonav-session-") as tmp:
+        with SimStereoRig(spec, truth=False) as rig:
+            render_session(rig, tmp)
+        assert spec.calibration_session is not None
+        return run_calibration_check(tmp, spec.calibration_session)
