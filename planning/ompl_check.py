@@ -5,15 +5,21 @@ extent in metres. A state is valid when every cell touched by the square of half
 ``margin`` around it is free; motions are checked every ``motion_resolution`` cells (default
 1/4 cell) and the margin is half that spacing, so a motion OMPL accepts is free under the exact
 segment rule of :mod:`planning.smoothing` (which is checked again for every returned path).
-RRT*, PRM* and BIT* each run for the time budget with the path-length objective.
+RRT*, PRM* and BIT* each run with the path-length objective, for a time budget or (RRT* and
+BIT*, :data:`REPRODUCIBLE`) for a number of iterations.
+
+Determinism: OMPL draws every sampler's seed from one process-wide generator, which
+``seed`` resets (``ompl.util.RNG.setSeed``) before the planners are built. A time budget still
+makes the result depend on the machine's speed, so only a seeded, iteration-bounded run of the
+reproducible planners repeats exactly. PRM* cannot: it grows its roadmap in time slices while a
+second thread looks for solutions (and a Python termination condition deadlocks that thread).
 
 Agreement: the smoothed A* path must be no longer than the best OMPL path plus
 ``tolerance = resolution · (1 + √2 · k)``, k the number of interior vertices of the smoothed
 path. Rationale: smoothed vertices sit on cell centres, at least ½ cell from any blocked cell
 along both axes, while OMPL may pass within ``margin`` of a blocked corner; moving a vertex by
 δ changes a polyline's length by at most 2δ, and δ ≤ √2/2 cell per wrapped corner; the extra
-resolution covers the two end cells. OMPL's paths are random and time-budgeted: their lengths
-vary from run to run (only A*'s are deterministic).
+resolution covers the two end cells.
 """
 
 from __future__ import annotations
@@ -33,6 +39,26 @@ from stereo.errors import PlanningError
 logger = logging.getLogger(__name__)
 
 PLANNERS = ("RRTstar", "PRMstar", "BITstar")
+#: The planners that can stop after a number of iterations (single-threaded): seeded, they repeat.
+REPRODUCIBLE = ("RRTstar", "BITstar")
+
+
+def ompl_seed(seed: int) -> int:
+    """OMPL's seed for a job seed: a positive 32-bit integer (OMPL ignores 0)."""
+    return int(seed) % (2**32 - 1) + 1
+
+
+def _iteration_limit(n: int):
+    """A termination condition that fires at the planner's (n+1)-th check: after n iterations."""
+    import ompl.base as ob
+
+    calls = [0]
+
+    def done() -> bool:
+        calls[0] += 1
+        return calls[0] > n
+
+    return ob.PlannerTerminationCondition(done)
 
 
 @dataclass(frozen=True)
@@ -114,12 +140,15 @@ def _validity(blocked: np.ndarray, grid: GridSpec, margin: float):
 
 
 def _run_ompl(blocked: np.ndarray, grid: GridSpec, start_xy, goal_xy, names, time_budget: float,
-              motion_resolution: float, verbose: bool) -> list[PlannerResult]:
+              iterations: int | None, seed: int | None, motion_resolution: float,
+              verbose: bool) -> list[PlannerResult]:
     import ompl.base as ob
     import ompl.geometric as og
     import ompl.util as ou
 
     ou.setLogLevel(ou.LOG_INFO if verbose else ou.LOG_NONE)
+    if seed is not None:
+        ou.RNG.setSeed(ompl_seed(seed))  # before any sampler exists: they draw seeds from it
     margin = motion_resolution / 2 + 1e-6
     valid = _validity(blocked, grid, margin)
     space = ob.RealVectorStateSpace(2)
@@ -147,7 +176,8 @@ def _run_ompl(blocked: np.ndarray, grid: GridSpec, start_xy, goal_xy, names, tim
         planner.setProblemDefinition(pdef)
         planner.setup()
         t0 = time.perf_counter()
-        status = planner.solve(time_budget)
+        status = planner.solve(time_budget if iterations is None
+                               else _iteration_limit(iterations))
         elapsed = time.perf_counter() - t0
         solved = bool(status)
         exact = solved and pdef.hasExactSolution()
@@ -164,14 +194,22 @@ def _run_ompl(blocked: np.ndarray, grid: GridSpec, start_xy, goal_xy, names, tim
 
 
 def cross_check(occupied_inflated: np.ndarray, grid: GridSpec, start_xy, goal_xy, *,
-                time_budget: float = 1.0, planners: tuple[str, ...] = PLANNERS,
+                time_budget: float = 1.0, iterations: int | None = None,
+                seed: int | None = None, planners: tuple[str, ...] = PLANNERS,
                 motion_resolution: float = 0.25, verbose: bool = False) -> CrossCheckResult:
     """Plan from ``start_xy`` to ``goal_xy`` (world m) on ``occupied_inflated`` ((R, C) bool,
     the grid the robot's centre must avoid) with A* (+ shortcutting) and each OMPL planner
-    (``time_budget`` s each). OMPL starts and ends at the centres of A*'s start and goal cells.
+    (``time_budget`` s each, or ``iterations`` iterations each: then only
+    :data:`REPRODUCIBLE` planners). ``seed`` seeds OMPL; seeded and iteration-bounded, the
+    result repeats exactly. OMPL starts and ends at the centres of A*'s start and goal cells.
     Raises :class:`PlanningError` when the start or goal is off the map or blocked, or when A*
     finds no path (then there is nothing to cross-check).
     """
+    if iterations is not None:
+        timed = [p for p in planners if p not in REPRODUCIBLE]
+        if timed:
+            raise ValueError(f"{', '.join(timed)} cannot stop after a number of iterations "
+                             f"(only {', '.join(REPRODUCIBLE)} can)")
     blocked = np.asarray(occupied_inflated, bool)
     if blocked.shape != tuple(grid.shape):
         raise ValueError(f"grid shape {grid.shape} differs from the map's {blocked.shape}")
@@ -188,8 +226,8 @@ def cross_check(occupied_inflated: np.ndarray, grid: GridSpec, start_xy, goal_xy
     res = grid.resolution
     astar_free = polyline_free(blocked, path.cells + 0.5) and polyline_free(blocked, smooth + 0.5)
     a_xy, s_xy = grid.cell_to_world(path.cells), grid.cell_to_world(smooth)
-    results = _run_ompl(blocked, grid, a_xy[0], a_xy[-1], planners, time_budget,
-                        motion_resolution, verbose)
+    results = _run_ompl(blocked, grid, a_xy[0], a_xy[-1], planners, time_budget, iterations,
+                        seed, motion_resolution, verbose)
     tolerance = res * (1.0 + math.sqrt(2.0) * max(len(smooth) - 2, 0))
     return CrossCheckResult(length_m(path.cells, grid), length_m(smooth, grid), astar_time,
                             path.expanded, a_xy, s_xy, tuple(results), tolerance, astar_free)

@@ -18,7 +18,7 @@ tolerances:
   time_to_goal_s: {rel: 0.05, abs: 1.0}
 checks:
   - {kind: stereo, frames: 4, drive: [0.2, 0.0]}
-  - {kind: planning, time_budget_s: 1.0}
+  - {kind: planning}
 scenarios:
   - {scenario: empty-room-v0, n_variants: 2}
   - {scenario: box-0.5m-v0, n_variants: 2}

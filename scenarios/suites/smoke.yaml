@@ -28,10 +28,10 @@ scenarios:
   - scenario: box-2m-v0
     checks:
       - {kind: stereo, frames: 2, drive: [0.2, 0.0]}
-      - {kind: planning, time_budget_s: 0.5}
+      - {kind: planning}
   - scenario: textureless-wall-v0
   - scenario: corridor-gap-v0
-    checks: [{kind: planning, time_budget_s: 0.5}]
+    checks: [{kind: planning}]
   - scenario: calib-session-v0
     checks: [{kind: calibration}]
 sweep:

@@ -1,11 +1,12 @@
 """Planning on the true map: A* against OMPL's planners from the scenario's start to its goal.
 
 The scenario's true obstacle map (:func:`sim.world.truth_map.truth_occupancy`, from the geoms) is
-inflated by the robot's radius and handed to :func:`planning.ompl_check.cross_check`. A*'s
-lengths are deterministic and held to the baseline; OMPL's are random and time-budgeted, so
-they are reported (``ompl_*``) but never compared; ``agrees`` (1 or 0) says whether the smoothed
-A* path is collision-free and no longer than the best OMPL path plus the discretisation
-tolerance.
+inflated by the robot's radius and handed to :func:`planning.ompl_check.cross_check`, OMPL seeded
+by the job's seed and each planner stopped after ``iterations`` iterations, so that every metric
+repeats exactly run to run. A*'s lengths are held to the baseline; OMPL's (``ompl_*``) are
+reported but never compared (another OMPL version samples differently); ``agrees`` (1 or 0) says
+whether the smoothed A* path is collision-free and no longer than the best OMPL path plus the
+discretisation tolerance.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ DIRECTIONS = {
 
 def run(job: Job) -> CheckResult:
     from planning.costmap import inflate
-    from planning.ompl_check import PLANNERS, cross_check
+    from planning.ompl_check import REPRODUCIBLE, cross_check
     from sim.envs.env import robot_radius
     from sim.harness.world import job_scenario
     from sim.world.truth_map import truth_occupancy
@@ -40,8 +41,8 @@ def run(job: Job) -> CheckResult:
     blocked = inflate(occupied, grid, robot_radius(spec.agv))
     t1 = time.perf_counter()
     start, goal = (spec.start.x, spec.start.y), (spec.goal.x, spec.goal.y)
-    result = cross_check(blocked, grid, start, goal, time_budget=check.time_budget_s,
-                         planners=tuple(check.planners or PLANNERS))
+    result = cross_check(blocked, grid, start, goal, iterations=check.iterations, seed=job.seed,
+                         planners=tuple(check.planners or REPRODUCIBLE))
     solved = [p for p in result.planners if p.exact]
     metrics = {
         "astar_length_m": result.astar_length, "smoothed_length_m": result.smoothed_length,

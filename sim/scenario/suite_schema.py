@@ -81,8 +81,11 @@ class PlanningCheck(_CheckBase):
 
     kind: Literal["planning"]
     resolution: float = Field(0.05, ge=0.01, le=1.0, description="m per cell of the true map")
-    time_budget_s: float = Field(1.0, gt=0, description="per OMPL planner")
-    planners: list[str] | None = Field(None, description="OMPL planners (default: all three)")
+    iterations: int = Field(2000, ge=1, description="per OMPL planner (seeded by the job's "
+                            "seed: the result repeats exactly, unlike a time budget)")
+    # planning.ompl_check.REPRODUCIBLE: the planners that can stop after a number of iterations
+    planners: list[Literal["RRTstar", "BITstar"]] | None = Field(
+        None, description="OMPL planners (default: both; PRM* is time-bound, never reproducible)")
 
 
 #: The agents an episode check (and ``stereonav episode``) can drive with.

@@ -3,15 +3,13 @@
 A disagreement saves both paths as a picture (under pytest's tmp_path) and fails.
 """
 
-import dataclasses
-
 import numpy as np
 import pytest
 
 from planning.costmap import inflate
 from planning.figures import plot_paths
 from planning.grid import GridSpec
-from planning.ompl_check import PLANNERS, cross_check
+from planning.ompl_check import PLANNERS, REPRODUCIBLE, cross_check
 from planning.testing import maze, room
 from stereo.errors import PlanningError
 
@@ -45,14 +43,46 @@ def test_astar_agrees_with_ompl(name, tmp_path):
     assert [row[0] for row in r.rows()][:2] == ["A*", "A* smoothed"]
 
 
-def test_a_too_long_astar_path_is_a_disagreement():
-    occ = room(30, 40, 2, seed=0)
+def test_a_detour_is_a_disagreement(monkeypatch):
+    """An A* whose smoothed path takes a detour through a far corner (free, but 2.5 m too
+    long) must not agree with OMPL: the comparison of lengths, not a hand-edited result."""
+    import planning.ompl_check as oc
+
+    occ = np.zeros((30, 40), bool)
     grid = GridSpec(0.1, (0.0, 0.0), occ.shape)
+    start, goal = grid.cell_to_world(np.array([[2, 2], [2, 37]]))
+    honest = cross_check(occ, grid, start, goal, iterations=500, seed=0, planners=("RRTstar",))
+    assert honest.agrees and honest.smoothed_length == pytest.approx(3.5)
+    monkeypatch.setattr(oc, "shortcut", lambda cells, blocked: np.array(
+        [cells[0], [27, 20], cells[-1]]))
+    detour = cross_check(occ, grid, start, goal, iterations=500, seed=0, planners=("RRTstar",))
+    assert detour.astar_collision_free and detour.ompl_solved
+    assert detour.smoothed_length > detour.best_ompl_length + detour.tolerance
+    assert not detour.agrees
+
+
+def test_seeded_iteration_bounded_planners_repeat_exactly():
+    occ = CASES["room"]
+    grid = GridSpec(0.05, (-1.0, 0.5), occ.shape)
     free = grid.cell_to_world(np.argwhere(~occ))
-    r = cross_check(occ, grid, free[0], free[-1], time_budget=0.2, planners=("RRTstar",))
-    assert r.agrees
-    worse = dataclasses.replace(r, smoothed_length=r.best_ompl_length + r.tolerance + 0.01)
-    assert not worse.agrees
+
+    def lengths(seed):
+        r = cross_check(occ, grid, free[0], free[-1], iterations=400, seed=seed,
+                        planners=REPRODUCIBLE)
+        assert r.ompl_solved
+        return [(p.name, p.length, p.path_xy.tobytes()) for p in r.planners]
+
+    first = lengths(3)
+    assert [name for name, *_ in first] == ["RRTstar", "BITstar"]
+    assert lengths(3) == first  # exactly, paths included
+    assert lengths(4) != first  # the seed reaches the samplers
+
+
+def test_prm_star_cannot_stop_after_iterations():
+    occ = np.zeros((10, 10), bool)
+    with pytest.raises(ValueError, match="PRMstar cannot stop after a number of iterations"):
+        cross_check(occ, GridSpec(0.1, (0, 0), occ.shape), (0.05, 0.05), (0.95, 0.95),
+                    iterations=10, planners=PLANNERS)
 
 
 def test_no_ompl_solution_is_no_agreement():

@@ -123,7 +123,7 @@ scenarios: [{scenario: box.yaml}]
 def test_planning_check_agrees_with_ompl_on_the_true_map(suite_dir):
     jobs = _jobs(suite_dir, """
 name: s
-checks: [{kind: planning, time_budget_s: 0.3, planners: [RRTstar]}]
+checks: [{kind: planning, iterations: 500, planners: [RRTstar]}]
 scenarios: [{scenario: box.yaml}]
 """)
     result = run_job(jobs[0])
@@ -133,6 +133,18 @@ scenarios: [{scenario: box.yaml}]
     # around the box: longer than the straight 3.5 m, shorter than a wide detour
     assert 3.5 < m["smoothed_length_m"] <= m["astar_length_m"] < 4.5
     assert set(result.artifacts["paths"]["paths"]) == {"A*", "A* smoothed", "RRTstar"}
+    assert run_job(jobs[0]).metrics == m  # seeded and iteration-bounded: exactly again
+
+
+def test_a_time_bound_planner_in_a_planning_check_is_refused(suite_dir):
+    from stereo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"s\.yaml.*planners"):
+        _jobs(suite_dir, """
+name: s
+checks: [{kind: planning, planners: [PRMstar]}]
+scenarios: [{scenario: box.yaml}]
+""")
 
 
 def test_episode_check_scores_the_oracle_and_times_the_stereo_agent(suite_dir):

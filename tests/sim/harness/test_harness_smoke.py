@@ -9,9 +9,6 @@ from headless_chromium import find_chromium, open_page
 from sim.harness.suite import SUITES_DIR
 from stereo.console import main
 
-#: OMPL's planners are time-budgeted and random: their figures are reported, never compared.
-RANDOM = ("ompl_best_length_m",)
-
 
 def _metrics(path):
     return {r["key"]: r["metrics"] for r in json.loads(path.read_text())["results"]}
@@ -60,11 +57,7 @@ def test_a_second_run_is_identical_and_a_regression_is_named(first_run, capsys):
     first, second = _metrics(d / "r1" / "results.json"), _metrics(d / "r2.json")
     first = {k: v for k, v in first.items() if "calibration" not in k}
     assert set(first) == set(second)
-    for k in first:
-        for m in RANDOM:
-            first[k].pop(m, None)
-            second[k].pop(m, None)
-    assert first == second  # bit-identical, run to run
+    assert first == second  # bit-identical run to run, OMPL's planners included (seeded)
 
 
 @pytest.mark.skipif(find_chromium() is None, reason="chromium is not installed")
