@@ -61,6 +61,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "FAMILY:INDEX, e.g. gen-room-v0:17 (the family's file with "
                                    "seed 17).")
     s.add_argument("--tag", help="only scenarios with this tag (smoke, regression, slow, ...)")
+    s.add_argument("--pin", action="store_true",
+                   help="record in scenarios/pins.json the content hash of every registered id "
+                        "not pinned yet; refused when a pinned (released) id's content changed")
     s.set_defaults(func=run_scenarios)
 
 
@@ -151,6 +154,12 @@ def run_render(args: argparse.Namespace) -> int:
 def run_scenarios(args: argparse.Namespace) -> int:
     from sim.scenario.loading import list_scenarios
 
+    if args.pin:
+        from sim.world.pins import PINS_FILE, pin_new
+
+        new = pin_new()
+        print(f"pinned {', '.join(new)} in {PINS_FILE}" if new else "every id is pinned already")
+        return 0
     rows = [(e.id, ",".join(sorted(e.tags)), e.path.name) for e in list_scenarios(args.tag)]
     print(format_table(["id", "tags", "file"], rows))
     return 0

@@ -5,7 +5,9 @@
 :data:`SCENARIOS` is the one table of released scenarios. Importing :mod:`sim.envs` registers
 each of them as a Gymnasium id too (``stereonav/box-2m-v0``, the scenario passed as a kwarg).
 A released id never changes meaning: a changed scenario gets a new version (``-v1``) and the old
-file stays. Add a scenario by adding a file and one line to :data:`SCENARIOS`.
+file stays; ``scenarios/pins.json`` (:mod:`sim.world.pins`) records each released id's content
+hash, and a test fails when one changes. Add a scenario by adding a file and one line to
+:data:`SCENARIOS`, then ``stereonav scenarios --pin``.
 
 Scenario families (tag ``generated``: files with a ``generate:`` section, the seeded room
 generator of :mod:`sim.scenario.generator`) are registered the same way; a member is named

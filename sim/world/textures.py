@@ -25,6 +25,11 @@ import numpy as np
 
 from sim.scenario.schema import TextureSpec
 
+#: The texture generators' version: bump it when any generator's pixels change for the same
+#: spec and seed. Every released scenario id records it (scenarios/pins.json, sim.world.pins),
+#: so a bump shows as a change of every released id's meaning.
+TEXTURE_VERSION = 1
+
 MARK_FRACTION = 0.02
 #: Bricks' lengths vary by up to this share of the mean length, row by row.
 BRICK_LENGTH_JITTER = 0.3
