@@ -56,7 +56,19 @@ def test_search_is_seeded_halves_and_never_loses_to_the_default(frames):
     seen = [t.frames for t in result.trials]
     assert max(seen) == 4 and min(seen) == 1 and seen.count(4) < len(seen)
     assert result.reference.frames == 4  # the default is carried to the end for comparison
-    assert result.best.objective <= result.reference.objective
+    # The winner's and the default's scores, recomputed here from their configs (scores filed
+    # under the wrong trial, or the wrong objective, would show)...
+    from stereo.matching import Matcher
+    from stereo.metrics import disparity_metrics
+
+    for trial in (result.best, result.reference):
+        matcher = Matcher(trial.config)
+        again = np.mean([disparity_metrics(matcher.compute(f.left, f.right).disparity,
+                                           f.disparity).as_dict()["bad_2"] for f in frames])
+        assert trial.objective == pytest.approx(again, abs=1e-9)
+    # ...and the winner is the lowest of all trials that saw every frame
+    full = [t.objective for t in result.trials if t.frames == 4]
+    assert result.best.objective == min(full) and len(full) >= 2
     assert set(result.importance) == set(tune.SPACE)
     assert all(0.0 <= v <= 1.0 for v in result.importance.values())
     assert 0.5 < result.confidence_auc <= 1.0

@@ -10,6 +10,7 @@ import pytest
 
 from sim.scenario.schema import ScenarioSpec
 from sim.world.rig import SimStereoRig
+from sim.world.truth_check import check_frame
 from stereo.config import parse_config
 from stereo.frame import FrameSource
 
@@ -56,6 +57,7 @@ def test_truth_depth_reprojects_onto_the_geoms_through_the_true_calibration():
                     "z": c[2] - h[2], "size": [2 * v for v in h]} for c, yaw, h in boxes])
     with SimStereoRig(spec) as rig:
         frame = rig.read()
+        independent = check_frame(rig, frame)
     truth = frame.truth
     calib = truth.calibration
     np.testing.assert_allclose(calib.K1, [[500, 0, 300], [0, 500, 250], [0, 0, 1]])
@@ -75,10 +77,10 @@ def test_truth_depth_reprojects_onto_the_geoms_through_the_true_calibration():
     # Both boxes were seen.
     for centre, yaw, half in boxes:
         assert (_box_distance(pts_world, np.array(centre), yaw, np.array(half)) < 1e-3).sum() > 500
-    # Disparity is f·B/Z of the same calibration.
-    np.testing.assert_allclose(truth.disparity[valid],
-                               calib.focal * calib.rectified_baseline / truth.depth[valid],
-                               rtol=1e-6)
+    # Disparity: the ray-cast hit points projected into both MuJoCo cameras (not f·B/Z of the
+    # calibration under test).
+    assert len(independent.disparity_px) > 200
+    assert np.quantile(independent.disparity_px, 0.99) < 1e-3
     assert calib.baseline == pytest.approx(0.06)
 
 
