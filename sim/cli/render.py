@@ -62,7 +62,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "seed 17).")
     s.add_argument("--tag", help="only scenarios with this tag (smoke, regression, slow, ...)")
     s.add_argument("--pin", action="store_true",
-                   help="record in scenarios/pins.json the content hash of every registered id "
+                   help="record in scenarios/pins.json the merged spec of every registered id "
                         "not pinned yet; refused when a pinned (released) id's content changed")
     s.set_defaults(func=run_scenarios)
 

@@ -1,12 +1,14 @@
 """Pinned scenario meaning: every released id records what it renders, so that a change of meaning
 under the same id is noticed (and gets a new ``-vN`` instead).
 
-``scenarios/pins.json`` holds, per released id, the SHA-256 of its fully merged spec (the
-validated :class:`~sim.scenario.schema.ScenarioSpec` as JSON with sorted keys: ``extends``
-chains, ``base.yaml``, schema defaults and a family's generated seed-0 room included) and the
-texture generators' version (:data:`sim.world.textures.TEXTURE_VERSION`); and once, the version
-with a digest of sample textures of every kind, so that changed texture pixels under an unchanged
-version are caught too. :func:`problems` lists every difference (the test suite fails on any);
+``scenarios/pins.json`` holds, per released id, its fully merged spec (the validated
+:class:`~sim.scenario.schema.ScenarioSpec` as JSON: ``extends`` chains, ``base.yaml``, schema
+defaults and a family's generated seed-0 room included) and the texture generators' version
+(:data:`sim.world.textures.TEXTURE_VERSION`); and once, the version with a digest of sample
+textures of every kind, so that changed texture pixels under an unchanged version are caught
+too. :func:`problems` lists every difference, field by field (the test suite fails on any): a
+value that changed or a field that went. A field the schema gained since is not a change: it
+did not exist when the id was released, and a new field must default to the old behaviour.
 :func:`pin_new` (``stereonav scenarios --pin``) adds ids not pinned yet and refuses to touch a
 file where a pinned id changed.
 """
@@ -17,6 +19,7 @@ import hashlib
 import json
 import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -33,10 +36,32 @@ PINS_FORMAT = 1
 _SAMPLE_KINDS = ("noise", "bricks", "checker")
 
 
-def spec_hash(scenario_id: str) -> str:
-    """SHA-256 (hex) of the fully merged spec of a registered id."""
-    doc = load_scenario(scenario_id).model_dump(mode="json")
-    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
+def merged_spec(scenario_id: str) -> dict:
+    """The fully merged spec of a registered id, as JSON data."""
+    return load_scenario(scenario_id).model_dump(mode="json")
+
+
+def _leaves(doc: Any, prefix: str = "") -> dict[str, Any]:
+    """{dotted path: value} of every leaf (lists by index; an empty container is a leaf)."""
+    if isinstance(doc, dict) and doc:
+        items = doc.items()
+    elif isinstance(doc, list) and doc:
+        items = enumerate(doc)
+    else:
+        return {prefix: doc}
+    return {k: v for key, value in items
+            for k, v in _leaves(value, f"{prefix}.{key}" if prefix else str(key)).items()}
+
+
+def spec_changes(pinned: dict, now: dict) -> list[str]:
+    """How ``now`` differs from the ``pinned`` spec: changed values and fields gone (fields
+    the schema gained since are not changes)."""
+    old, new = _leaves(pinned), _leaves(now)
+    out = [f"{path} {old[path]!r} -> {new[path]!r}" for path in old
+           if path in new and new[path] != old[path]]
+    out += [f"{path} {old[path]!r} gone" for path in old if path not in new
+            and not any(p.startswith(path + ".") for p in new)]
+    return out
 
 
 def texture_digest() -> str:
@@ -49,9 +74,9 @@ def texture_digest() -> str:
     return h.hexdigest()
 
 
-def pin(scenario_id: str) -> dict[str, str | int]:
+def pin(scenario_id: str) -> dict[str, Any]:
     """What a released id records now."""
-    return {"spec": spec_hash(scenario_id), "textures": TEXTURE_VERSION}
+    return {"spec": merged_spec(scenario_id), "textures": TEXTURE_VERSION}
 
 
 def load_pins(path: str | os.PathLike[str] = PINS_FILE) -> dict:
@@ -83,7 +108,11 @@ def problems(doc: dict) -> list[str]:
             out.append(f"{sid}: released but no longer registered")
             continue
         now = pin(sid)
-        changed = [f"{k} {old.get(k)} -> {now[k]}" for k in now if old.get(k) != now[k]]
+        spec = old.get("spec")
+        changed = (spec_changes(spec, now["spec"]) if isinstance(spec, dict)
+                   else [f"spec {spec!r} is not a pinned spec"])
+        if old.get("textures") != now["textures"]:
+            changed.append(f"textures {old.get('textures')} -> {now['textures']}")
         if changed:
             out.append(f"{sid}: its content changed under a released id ({'; '.join(changed)})"
                        f": give the change a new id (-vN) and keep the old one as it was")

@@ -51,7 +51,7 @@ def test_session_without_a_session_block_is_refused(tmp_path, capsys):
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump({"extends": str(SCENARIOS_DIR / "box_2m.yaml"),
                                     "agent": {"calibration": "session"}}))
-    with pytest.raises(ConfigError, match="agent.calibration: session calibrates from"):
+    with pytest.raises(ConfigError, match=r"agent\.calibration: session calibrates from"):
         load_scenario(path)
     assert main(["episode", str(path)]) == 2
     err = capsys.readouterr().err.strip()

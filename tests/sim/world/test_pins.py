@@ -62,10 +62,22 @@ def test_pinning_adds_new_ids_only(tmp_path):
     path.write_text(json.dumps(doc))
     found = pins.problems(pins.load_pins(path))
     assert [p.split(":")[0] for p in found] == ["box-2m-v0"]
-    doc["scenarios"]["box-2m-v0"]["spec"] = pins.spec_hash("box-2m-v0")
+    doc["scenarios"]["box-2m-v0"]["spec"] = pins.merged_spec("box-2m-v0")
     path.write_text(json.dumps(doc))
     assert pins.pin_new(path) == ["gen-room-v0"]
     assert json.loads(path.read_text())["scenarios"]["gen-room-v0"] == dropped
+
+
+def test_a_field_the_schema_gained_is_no_change_a_field_gone_is(tmp_path):
+    doc = json.loads(pins.PINS_FILE.read_text())
+    spec = doc["scenarios"]["box-1m-v0"]["spec"]
+    del spec["agent"]["navigator"]  # pinned before the schema had it: a default fills it now
+    assert pins.problems(doc) == []
+    spec["retired_field"] = 1.0  # pinned with a field the schema no longer has
+    spec["obstacles"][0]["pose"]["x"] += 0.01
+    found = pins.problems(doc)
+    assert len(found) == 1 and "retired_field 1.0 gone" in found[0] \
+        and "obstacles.0.pose.x" in found[0]
 
 
 def test_a_corrupt_pins_file_is_an_input_file_error(tmp_path):
