@@ -5,8 +5,9 @@ Navigation (per episode):
 - ``path_length``: length of a polyline of (x, y) world positions, m.
 - ``spl``: Success weighted by Path Length (Anderson et al. 2018, "On Evaluation of Embodied
   Navigation Agents"): ``S · l / max(p, l)`` with ``l`` the optimal path length and ``p`` the
-  length actually driven; ``l`` comes from :func:`optimal_path_length` (A* on the
-  ground-truth map inflated by the robot's radius, then line-of-sight smoothing).
+  length actually driven; the runner takes ``l`` from code independent of the planner under
+  test (:func:`sim.scenario.geodesic.shortest_length`: a visibility graph in continuous
+  space, minus the goal tolerance).
 - ``summarize_latency``: mean and 95th percentile per pipeline stage, ms.
 
 Perception (per frame), the occupancy map against the ground-truth map:
@@ -73,13 +74,6 @@ def optimal_path(occupied: np.ndarray, grid: GridSpec, start_xy: np.ndarray,
     cells = shortcut(path.cells, blocked)
     return np.vstack([np.asarray(start_xy, np.float64)[None, :2],
                       grid.cell_to_world(cells)[1:-1], np.asarray(goal_xy, np.float64)[None, :2]])
-
-
-def optimal_path_length(occupied: np.ndarray, grid: GridSpec, start_xy: np.ndarray,
-                        goal_xy: np.ndarray, robot_radius: float) -> float:
-    """Length of :func:`optimal_path`, m; +inf when no path exists."""
-    xy = optimal_path(occupied, grid, start_xy, goal_xy, robot_radius)
-    return float("inf") if xy is None else path_length(xy)
 
 
 def summarize_latency(samples: Mapping[str, Iterable[float]]) -> dict[str, float]:

@@ -9,8 +9,10 @@ undefined, e.g. the time to goal of a failed episode):
   of collisions ``collision_static`` (a wall or a static obstacle) and ``collision_moving``
   (a moving one), ``steps``, ``sim_time_s``, ``time_to_goal_s``, ``distance_to_goal_m`` (at
   the end), ``reward_total``;
-- path: ``path_length_m`` (driven), ``optimal_length_m`` (A* on the true map inflated by the
-  robot's radius, smoothed), ``spl`` (success weighted by path length), ``min_clearance_m``
+- path: ``path_length_m`` (driven), ``optimal_length_m`` (the shortest path of the robot's
+  disc that ends within the goal tolerance, by a visibility graph independent of the planner
+  under test: :mod:`sim.scenario.geodesic`), ``spl`` (success weighted by path length),
+  ``min_clearance_m``
   (robot disc to the nearest static obstacle), ``min_clearance_moving_m`` (to the nearest moving
   one; only in scenarios that have them), ``replans``;
 - safety: ``safety_stops`` (steps the safety layer stopped the robot), ``recoveries`` and
@@ -57,11 +59,11 @@ from sim.episodes.metrics import (
     aggregate_frames,
     fov_mask,
     occupancy_scores,
-    optimal_path_length,
     path_length,
     spl,
     summarize_latency,
 )
+from sim.scenario.geodesic import shortest_length
 from sim.scenario.schema import ScenarioSpec
 from sim.world.calib_session import CheckRow, worst_errors
 from sim.world.frame_folder import FrameFolder
@@ -412,8 +414,8 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
     task = env.task
     driven = np.asarray(env.driven)
     success = termination == "goal"
-    optimal = optimal_path_length(task.truth_map.occupied, task.truth_map.grid, driven[0],
-                                  task.goal_xy, task.robot_radius)
+    optimal = max(shortest_length(task.scenario, driven[0], task.goal_xy, task.robot_radius)
+                  - task.goal_tolerance, 0.0)
     driven_length = path_length(driven)
     nan = float("nan")
     metrics: dict[str, float] = {

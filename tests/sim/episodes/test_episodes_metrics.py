@@ -12,7 +12,6 @@ from sim.episodes.metrics import (
     aggregate_frames,
     fov_mask,
     occupancy_scores,
-    optimal_path_length,
     path_length,
     spl,
     summarize_latency,
@@ -126,17 +125,3 @@ def test_latency_and_frame_aggregation():
     assert math.isnan(agg["occ_recall_mean"])
 
 
-def test_optimal_path_length_goes_around_a_wall():
-    grid = GridSpec(0.05, (-1.0, -3.0), (120, 120))  # x in [-1, 5), y in [-3, 3)
-    occ = np.zeros(grid.shape, bool)
-    assert optimal_path_length(occ, grid, (0.0, 0.0), (4.0, 0.0), 0.2) == pytest.approx(4.0)
-    xy = grid.cell_to_world(np.indices(grid.shape).transpose(1, 2, 0))
-    wall = (np.abs(xy[..., 0] - 2.0) < 0.05) & (np.abs(xy[..., 1]) < 1.0)
-    occ[wall] = True
-    # Around the wall's end: two legs to a point 0.2 m (the radius) beyond its tip.
-    tip = 1.0 + 0.2
-    shortest = 2 * math.hypot(2.0, tip)
-    length = optimal_path_length(occ, grid, (0.0, 0.0), (4.0, 0.0), 0.2)
-    assert shortest - 0.02 <= length <= shortest + 0.1
-    closed = occ | (np.abs(xy[..., 0] - 2.0) < 0.05)
-    assert optimal_path_length(closed, grid, (0.0, 0.0), (4.0, 0.0), 0.2) == math.inf

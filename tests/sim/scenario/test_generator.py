@@ -1,6 +1,7 @@
 """The room generator and its registered families: determinism, valid layouts (no overlaps, the
 start and the goal free, a path on the true map inflated by the robot's radius, checked with
-the episode scorer's A*, not the generator's own flood fill), impossible requests refused."""
+the episode scorer's visibility graph, not the generator's own flood fill), impossible requests
+refused."""
 
 import numpy as np
 import pytest
@@ -8,7 +9,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from planning.costmap import inflate
-from sim.episodes.metrics import optimal_path_length
 from sim.scenario.footprints import (
     footprint_distance,
     footprints,
@@ -20,6 +20,7 @@ from sim.scenario.footprints import (
     wall_footprints,
 )
 from sim.scenario.generator import RoomConfig, generate_room
+from sim.scenario.geodesic import shortest_length
 from sim.scenario.loading import load_scenario
 from sim.scenario.registry import entries
 from stereo.errors import ConfigError
@@ -66,8 +67,8 @@ def test_every_member_is_a_valid_solvable_room(seed, family):
     blocked = inflate(occ, grid, r)
     for p in (start, goal):
         assert not blocked[tuple(grid.world_to_cell(p))]
-    # a path exists (A* of the episode scorer, 8-connected, no corner cutting)
-    assert np.isfinite(optimal_path_length(occ, grid, start, goal, r))
+    # a path exists (the episode scorer's visibility graph)
+    assert np.isfinite(shortest_length(spec, start, goal, r))
     # moving obstacles never come near the start or the goal
     for t in np.arange(0.0, 60.0, 0.25):
         for fp in footprints(spec, t=float(t), static=False):
