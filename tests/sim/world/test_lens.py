@@ -80,7 +80,11 @@ def test_all_axes_off_is_bit_exact_identity():
     depth[0, 0] = np.inf
     d, disp = model.truth(depth)
     assert np.array_equal(d[1:], depth[1:]) and np.isnan(d[0, 0]) and np.isnan(disp[0, 0])
-    np.testing.assert_allclose(disp[1:], K[0, 0] * B / depth[1:], rtol=1e-6)
+    # the disparity of each pixel's 3-D point, projected into a right camera B to the right
+    u, v = np.meshgrid(np.arange(SIZE[0], dtype=float), np.arange(1, SIZE[1], dtype=float))
+    points = np.stack([u, v, np.ones_like(u)], -1) @ np.linalg.inv(K).T * depth[1:, :, None]
+    right = (points - [B, 0.0, 0.0]) @ K.T
+    np.testing.assert_allclose(disp[1:], u - right[..., 0] / right[..., 2], rtol=1e-6)
     c = model.calibration
     assert np.array_equal(c.R1, np.eye(3)) and np.array_equal(c.P1[:, :3], K)
     assert c.T[0] == pytest.approx(-B)
@@ -169,7 +173,9 @@ def test_truth_depth_on_a_tilted_plane_is_exact_in_the_rectified_frame(distorted
     z_rect = 2.0 / (rays_rect @ n_rect)
     assert np.isfinite(depth).all()
     np.testing.assert_allclose(depth, z_rect, rtol=2e-6)
-    np.testing.assert_allclose(disparity, c.focal * c.rectified_baseline / z_rect, rtol=2e-6)
+    # the rectified right camera sits the rig's configured baseline B to the right (not the
+    # calibration's own T): each point's disparity is f·B/z there
+    np.testing.assert_allclose(disparity, c.P1[0, 0] * B / z_rect, rtol=2e-6)
     # the 3-D point's z in the (unrotated) left camera differs: the truth must not ignore R1
     z_left = ((rays_rect * z_rect[..., None]) @ c.R1)[..., 2]
     assert np.abs(z_left - z_rect).max() > 5e-4
