@@ -95,6 +95,8 @@ class _StackAgent:
     """What both agents share: the stack for the task, rebuilt on reset, one step per act."""
 
     name = "agent"
+    #: ``act`` takes the frame's time (an episode with ``timing:`` skips frames).
+    accepts_time = True
 
     def __init__(self, task: Task, config: AgentConfig) -> None:
         self.task = task
@@ -121,8 +123,10 @@ class _StackAgent:
         """The stack's navigator (its map, blocked cells and replans)."""
         return self.stack.navigator
 
-    def act(self, observation: dict[str, Any]) -> np.ndarray:
-        t = self._steps * self.task.control_dt
+    def act(self, observation: dict[str, Any], t: float | None = None) -> np.ndarray:
+        """The command for this observation; t: its time, s (default: one control period
+        after the previous one)."""
+        t = self._steps * self.task.control_dt if t is None else float(t)
         frame = None
         if self.stack.pipeline is not None:
             frame = StereoFrame(observation["left"], observation["right"], t, t,
@@ -149,10 +153,10 @@ class OracleAgent(_StackAgent):
     def _perception(self) -> dict[str, Any]:
         return {"known_occupied": self.task.truth_map.occupied}
 
-    def act(self, observation: dict[str, Any]) -> np.ndarray:
+    def act(self, observation: dict[str, Any], t: float | None = None) -> np.ndarray:
         task = self.task
+        t = self._steps * task.control_dt if t is None else float(t)
         if any(ob.path is not None for ob in task.scenario.obstacles):
-            t = self._steps * task.control_dt
             ahead = t + np.arange(0.0, ORACLE_HORIZON_S + 1e-9, task.control_dt)
             swept = [fp for ti in ahead
                      for fp in footprints(task.scenario, t=float(ti), static=False)]
@@ -161,7 +165,7 @@ class OracleAgent(_StackAgent):
             occ = nav.config.occupancy
             nav.map.log_odds[:] = np.where(occupied, occ.log_odds_max, occ.log_odds_min)
             nav.invalidate()
-        return super().act(observation)
+        return super().act(observation, t)
 
 
 class StereoAgent(_StackAgent):

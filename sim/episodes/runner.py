@@ -52,7 +52,7 @@ from planning.follow import FollowerConfig
 from planning.grid import OccupancyMap
 from planning.settings import NavigatorConfig
 from planning.stack import StackStep
-from sim.envs.env import Collision, StereoNavEnv
+from sim.envs.env import Collision, StereoNavEnv, velocity_action
 from sim.episodes.agents import make_agent
 from sim.episodes.diagnosis import FAILURE_METRICS, classify, map_evidence
 from sim.episodes.metrics import (
@@ -63,6 +63,7 @@ from sim.episodes.metrics import (
     spl,
     summarize_latency,
 )
+from sim.episodes.timing import IMMEDIATE, CameraTiming
 from sim.scenario.geodesic import shortest_length
 from sim.scenario.schema import ScenarioSpec
 from sim.world.calib_session import CheckRow, worst_errors
@@ -348,35 +349,42 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
     trace: StackStep | None = None
     ever_occupied = np.zeros(task.truth_map.grid.shape, bool)
     limit = max_steps if max_steps is not None else math.inf
+    # frames as the scenario's camera delivers them (without timing: each at once)
+    timed = task.scenario.timing is not None and getattr(agent, "accepts_time", False)
+    timing = CameraTiming(task.scenario.timing or IMMEDIATE, task.control_dt, seed,
+                          velocity_action(0.0, 0.0, task.action_space, task.limits))
     steps = 0
     while True:
         for stage in ("render", "physics"):
             latency[stage].append(env.timings[stage])
-        t0 = time.perf_counter()
-        action = agent.act(obs)
-        act_time = time.perf_counter() - t0
-        trace = getattr(agent, "trace", None)
         scalars: dict[str, float] = {}
-        if isinstance(trace, StackStep):
-            for stage, seconds in trace.timings.items():
-                latency[stage].append(seconds)
-            if trace.stereo is not None:
-                ever_occupied |= trace.occupancy.occupied
-                scalars = frame_metrics(trace, env.frame.truth, task.truth_map,
-                                        score_stereo=score_stereo, depth_range=depth_range,
-                                        heights=heights)
-                frames.append(scalars)
-                frame_times.append(env.sim_time)
-        else:
-            trace = None
-            latency["act"].append(act_time)
+        if timing.frame_arrives(steps):  # else the last command holds, the trace stays
+            t0 = time.perf_counter()
+            action = (agent.act(obs, t=steps * task.control_dt) if timed
+                      else agent.act(obs))
+            act_time = time.perf_counter() - t0
+            timing.submit(steps, action, act_time)
+            trace = getattr(agent, "trace", None)
+            if isinstance(trace, StackStep):
+                for stage, seconds in trace.timings.items():
+                    latency[stage].append(seconds)
+                if trace.stereo is not None:
+                    ever_occupied |= trace.occupancy.occupied
+                    scalars = frame_metrics(trace, env.frame.truth, task.truth_map,
+                                            score_stereo=score_stereo, depth_range=depth_range,
+                                            heights=heights)
+                    frames.append(scalars)
+                    frame_times.append(env.sim_time)
+            else:
+                trace = None
+                latency["act"].append(act_time)
         if recording is not None:
             recording.step(env, trace, {**scalars, "distance_to_goal_m": info["distance_to_goal"],
                                         "clearance_m": info["clearance"]})
         if trace is not None and trace.gave_up:
             termination = "stopped"
             break
-        obs, reward, terminated, truncated, info = env.step(action)
+        obs, reward, terminated, truncated, info = env.step(timing.action(steps))
         reward_total += reward
         steps += 1
         if terminated:
@@ -393,6 +401,8 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
                                     "clearance_m": info["clearance"]})
     result = _result(env, name, seed, termination, info, reward_total, steps, latency, frames,
                      frame_times, trace)
+    if task.scenario.timing is not None:
+        result = replace(result, metrics={**result.metrics, **timing.metrics()})
     session = getattr(agent, "session_check", None)
     if session is not None:  # calibrated, then drove: what it recovered, beside how it drove
         result = replace(result, calibration=session.rows, metrics={

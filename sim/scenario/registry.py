@@ -29,7 +29,8 @@ from scenarios import DIR as SCENARIOS_DIR
 from stereo.errors import ConfigError
 
 _ID = re.compile(r"^[a-z0-9][a-z0-9.]*(-[a-z0-9.]+)*-v\d+$")
-TAGS = frozenset({"smoke", "regression", "slow", "calibration", "generated"})
+#: profile: a real robot's rig, lens, noise and timing, with where each number came from.
+TAGS = frozenset({"smoke", "regression", "slow", "calibration", "generated", "profile"})
 _MEMBER = re.compile(r"^(?P<family>[^:]+):(?P<index>[^:]*)$")
 
 
@@ -117,6 +118,7 @@ SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("textureless-wall-v0", "textureless_wall.yaml", ("regression",)),
     ("low-light-v0", "low_light.yaml", ("regression",)),
     ("calib-session-v0", "calib_session.yaml", ("calibration", "regression")),
+    ("pi-webcam-v0", "pi_webcam.yaml", ("profile",)),
     # generated families (members FAMILY:INDEX; see sim.scenario.generator)
     ("gen-room-v0", "gen_room.yaml", ("generated",)),
     ("gen-corridor-v0", "gen_corridor.yaml", ("generated",)),

@@ -293,6 +293,24 @@ class EpisodeSpec(Config):
     control_dt: PositiveFloat = 0.1
 
 
+class TimingConfig(Config):
+    """How frames reach the stack, as a camera delivers them (the scenario's ``timing:``; absent:
+    every step's frame at once, the command applied at once — the accuracy suites' setting).
+
+    fps: the camera's frame rate, Hz (null: one frame per ``episode.control_dt``); a frame
+        period must be a whole number of control periods. latency_s: seconds from a frame to its
+        command reaching the wheels, a number or ``measured`` (the stack's own wall-clock time
+        per frame: the verdict then depends on the machine, and reruns are not bit-identical);
+        the robot keeps driving the previous command meanwhile. drop_rate: the share of frames
+        lost on the way (seeded); the command holds through a lost frame. The left/right skew is
+        the lens's ``capture_skew_s``.
+    """
+
+    fps: PositiveFloat | None = None
+    latency_s: Annotated[float, Field(ge=0.0)] | Literal["measured"] = 0.0
+    drop_rate: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.0
+
+
 class CameraLensConfig(Config):
     """One camera's lens and sensor. Distortion coefficients follow OpenCV's model."""
 
@@ -464,6 +482,7 @@ class ScenarioSpec(Config):
     """Bounds a regression run holds the scenario to: metric name -> number (an upper or lower
     bound, whichever way the metric improves) or ``{max: x}`` / ``{min: x}``."""
     calibration_session: CalibSessionConfig | None = None
+    timing: TimingConfig | None = None
     variants: dict[str, Variant] = Field(default_factory=dict)
 
     @field_validator("start", "goal")
@@ -507,6 +526,18 @@ class ScenarioSpec(Config):
                         f"the room: its footprint (±{ex:g}, ±{ey:g} m) must stay inside "
                         f"world.bounds [{x0:g}, {x1:g}, {y0:g}, {y1:g}]")
         return obstacles
+
+    @model_validator(mode="after")
+    def _frames_on_control_steps(self) -> ScenarioSpec:
+        if self.timing is not None and self.timing.fps is not None:
+            steps = 1.0 / (self.timing.fps * self.episode.control_dt)
+            if steps < 1.0 - 1e-9 or abs(steps - round(steps)) > 1e-6:
+                raise ValueError(f"timing.fps {self.timing.fps:g}: a frame period must be a "
+                                 f"whole number of episode.control_dt "
+                                 f"({self.episode.control_dt:g} s), e.g. fps "
+                                 f"{1.0 / self.episode.control_dt:g} or "
+                                 f"{0.5 / self.episode.control_dt:g}")
+        return self
 
     @model_validator(mode="after")
     def _session_to_calibrate_from(self) -> ScenarioSpec:

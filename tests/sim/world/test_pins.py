@@ -65,7 +65,9 @@ def test_pinning_adds_new_ids_only(tmp_path):
     doc["scenarios"]["box-2m-v0"]["spec"] = pins.merged_spec("box-2m-v0")
     path.write_text(json.dumps(doc))
     assert pins.pin_new(path) == ["gen-room-v0"]
-    assert json.loads(path.read_text())["scenarios"]["gen-room-v0"] == dropped
+    repinned = json.loads(path.read_text())["scenarios"]["gen-room-v0"]
+    assert repinned["textures"] == dropped["textures"]
+    assert pins.spec_changes(dropped["spec"], repinned["spec"]) == []
 
 
 def test_a_field_the_schema_gained_is_no_change_a_field_gone_is(tmp_path):
