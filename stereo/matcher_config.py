@@ -51,6 +51,11 @@ class MatcherConfig(Config):
       costs at d-1, d, d+1: pixel-locked, about ±0.25 px on a fronto-parallel plane) by one
       symmetric Gauss-Newton step on the two images (:func:`stereo.matching.refine_subpixel`),
       for every backend. False keeps OpenCV's values (for comparison).
+    - ``fill_left_band``: match the left band too (the columns left of :attr:`max_disparity`
+      where OpenCV has no candidates): both views are padded on the left by that many black
+      columns, so a pixel at column u gets every disparity up to u, where its match can still
+      be in the right image (:meth:`stereo.matching.Matcher.compute`). False leaves the band
+      invalid, as OpenCV does.
     """
 
     backend: Backend = "sgbm+wls"
@@ -73,6 +78,7 @@ class MatcherConfig(Config):
     confidence: bool = True
     min_texture: float = pydantic.Field(default=0.0, ge=0)
     refine_subpixel: bool = True
+    fill_left_band: bool = True
 
     @field_validator("num_disparities")
     @classmethod

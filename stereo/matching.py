@@ -2,10 +2,13 @@
 
 The output is always float32 disparity in pixels with NaN where invalid; OpenCV's x16 fixed point
 never leaves this module. "Invalid" covers the matcher's own rejections (uniqueness, left-right
-check, speckles, the left band of width ``num_disparities`` that has no match candidates, blocks
-with less texture than ``min_texture``) and any value outside the searched range
-``[min_disparity, min_disparity + num_disparities - 1]``, which the WLS filter produces at
-borders and occlusions.
+check, speckles, blocks with less texture than ``min_texture``), any value outside the searched
+range ``[min_disparity, min_disparity + num_disparities - 1]``, which the WLS filter produces at
+borders and occlusions, and matches that would lie left of the right image (u - d < 0). The
+left band of width ``max_disparity`` where OpenCV has no candidates is matched too
+(``fill_left_band``, the default): both views are padded on the left with that many black
+columns, so a pixel at column u is searched over every disparity up to u (farther its match
+would be in the padding, and no correspondence exists); without it the band is invalid.
 
 Images too small for the range are refused before OpenCV sees them
 (:meth:`MatcherConfig.check_image_size <stereo.matcher_config.MatcherConfig.check_image_size>`
@@ -205,6 +208,13 @@ def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray) 
     return cv2.copyTo(mean, take, disparity.copy())
 
 
+def _pad_left(image: np.ndarray, columns: int) -> np.ndarray:
+    """``image`` with ``columns`` black columns prepended (itself when 0)."""
+    if columns == 0:
+        return image
+    return cv2.copyMakeBorder(image, 0, 0, columns, 0, cv2.BORDER_CONSTANT, value=0)
+
+
 @functools.lru_cache(maxsize=4)
 def _pixel_grid(h: int, w: int) -> tuple[np.ndarray, np.ndarray]:
     """(H, W) float32 column and row indices (read-only, shared)."""
@@ -256,27 +266,32 @@ class Matcher:
         cfg.check_image_size(left_rect.shape[1], left_rect.shape[0])
         timings: dict[str, float] = {}
         t0 = time.perf_counter()
+        pad = max(cfg.max_disparity, 0) if cfg.fill_left_band else 0
         left, right = self._prepare(left_rect), self._prepare(right_rect)
+        padded = _pad_left(left, pad), _pad_left(right, pad)
+        guide = _pad_left(left_rect, pad)
         t1 = time.perf_counter()
         timings["prepare"] = t1 - t0
-        fixed = self._left.compute(left, right)
+        fixed = self._left.compute(*padded)
         t0, t1 = t1, time.perf_counter()
         timings["left"] = t1 - t0
         confidence = None
         if cfg.backend == "sgbm+wls":
             if self._wls is not None:
-                fixed_right = self._match_right(left, right)
+                fixed_right = self._match_right(*padded)
                 t0, t1 = t1, time.perf_counter()
                 timings["right"] = t1 - t0
-                fixed = self._wls.filter(fixed, left_rect, None, fixed_right)
+                fixed = self._wls.filter(fixed, guide, None, fixed_right)
                 if cfg.confidence:
-                    confidence = self._wls.getConfidenceMap()
+                    confidence = np.ascontiguousarray(self._wls.getConfidenceMap()[:, pad:])
                     confidence *= 1.0 / 255.0
             else:
-                fixed = self._filter_by_validity(fixed, left_rect)
+                fixed = self._filter_by_validity(fixed, guide)
             t0, t1 = t1, time.perf_counter()
             timings["wls"] = t1 - t0
-        disparity = _to_pixels(fixed, cfg)
+        disparity = _to_pixels(fixed[:, pad:], cfg)
+        if pad:  # a match left of the right image's first column is no correspondence
+            disparity[disparity > _pixel_grid(*disparity.shape)[0]] = np.nan
         t0, t1 = t1, time.perf_counter()
         timings["convert"] = t1 - t0
         if cfg.refine_subpixel:

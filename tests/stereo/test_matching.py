@@ -21,9 +21,15 @@ def plane():
 
 
 def _visible(pair, num_disparities: int) -> np.ndarray:
-    """Pixels a matcher can see: right of the band without candidates, match inside the image."""
+    """Pixels a matcher can see: their match lies inside the right image (the left band of
+    ``num_disparities`` columns included: the matcher pads it)."""
     u = np.arange(pair.disparity.shape[1])[None, :]
-    return (u >= num_disparities + 4) & (u - pair.disparity >= 4)
+    return (u >= 4) & (u - pair.disparity >= 4)
+
+
+def _unmatchable(pair) -> np.ndarray:
+    """Pixels whose match would lie left of the right image: no correspondence exists."""
+    return np.arange(pair.disparity.shape[1])[None, :] - pair.disparity < -1
 
 
 @pytest.mark.parametrize("backend", ["sgbm", "sgbm+wls"])
@@ -45,7 +51,9 @@ def test_wls_with_right_matcher_returns_confidence(plane):
     assert conf.min() >= 0.0 and conf.max() <= 1.0
     visible = _visible(plane, 48)
     assert conf[visible].mean() > 0.8  # a textured plane is left-right consistent
-    assert conf[:, :40].max() == 0.0  # no candidates in the left band
+    band = visible & (np.arange(320)[None, :] < 48)
+    assert conf[band].mean() > 0.8  # the band is matched too, where its match is in view
+    assert np.isnan(result.disparity[_unmatchable(plane)]).mean() > 0.9
     assert {"right", "wls"} <= result.timings.keys()
 
 
@@ -66,7 +74,22 @@ def test_wls_without_right_matcher_fills_from_valid_pixels(plane):
     assert result.confidence is None
     m = disparity_metrics(result.disparity, plane.disparity, mask=_visible(plane, 48))
     assert m.epe < 0.5 and m.density > 99.0
-    assert np.isnan(result.disparity[:, :48]).all()
+    # it fills holes from valid neighbours, a few pixels whose match is out of view included
+    assert np.isnan(result.disparity[_unmatchable(plane)]).mean() > 0.8
+
+
+@pytest.mark.parametrize("backend", ["sgbm", "sgbm+wls", "bm"])
+def test_the_left_band_is_matched_where_a_correspondence_exists(plane, backend):
+    cfg = MatcherConfig(backend=backend, num_disparities=48, block_size=7)
+    band = np.zeros(plane.disparity.shape, bool)
+    band[:, :48] = True
+    filled = Matcher(cfg).compute(plane.left, plane.right).disparity
+    m = disparity_metrics(filled, plane.disparity, mask=band & _visible(plane, 48))
+    assert m.density > 80.0 and m.epe < 0.5
+    assert np.isnan(filled[_unmatchable(plane)]).mean() > 0.9
+    opencv = Matcher(cfg.model_copy(update={"fill_left_band": False})).compute(
+        plane.left, plane.right).disparity
+    assert np.isnan(opencv[:, :40]).all()  # OpenCV alone has no candidates there
 
 
 def test_bm_is_the_sad_matcher_of_the_report(plane):
@@ -223,7 +246,7 @@ def test_the_pipeline_checks_the_range_against_the_calibration():
 
 def test_an_almost_empty_result_logs_one_warning(plane, caplog):
     # bm runs on a pair the range fits but finds nothing: the result is returned, with a warning
-    cfg = MatcherConfig(backend="bm", num_disparities=16)
+    cfg = MatcherConfig(backend="bm", num_disparities=16, fill_left_band=False)
     rng = np.random.default_rng(0)
     left = rng.integers(0, 256, (24, 24, 3), dtype=np.uint8)
     matcher = Matcher(cfg)
