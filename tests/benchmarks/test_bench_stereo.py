@@ -1,7 +1,9 @@
 """The stereo stack's overhead over OpenCV: rectify → match → reproject on a 640x480 raw pair with
 128 disparities, against a bare ``StereoSGBM.compute`` (3WAY) on the same rectified pair with the
-same parameters, timed interleaved in the same run; and the sub-pixel refinement the matcher
-adds to OpenCV's output, against the same bare matcher."""
+same parameters and the same left padding (the matched left band, ``fill_left_band``: 127 more
+columns), timed interleaved in the same run; what the padding costs, the bare matcher with it
+against without it (reported, no target: it is the price of a dense left band); and the
+sub-pixel refinement the matcher adds to OpenCV's output, against the bare matcher."""
 
 import statistics
 
@@ -32,10 +34,12 @@ def test_pipeline_overhead_over_bare_sgbm(report, timings):
 
     cfg = configs["sgbm"]
     bare = create_sgbm(cfg.model_copy(update={"mode": "3way"}))
-    rect = pipes["sgbm"].process(left, right)
+    # without the left band's padding, the pipeline's sgbm disparity is exactly the bare
+    # matcher's, in pixels, refined (the default pads: the band costs its extra columns)
+    rect = StereoPipeline(calib, cfg.model_copy(update={"fill_left_band": False})).process(
+        left, right)
     grey_l, grey_r = (cv2.cvtColor(i, cv2.COLOR_RGB2GRAY) for i in (rect.left_rect,
                                                                     rect.right_rect))
-    # the pipeline's sgbm disparity is exactly the bare matcher's, in pixels, refined
     fixed = bare.compute(grey_l, grey_r)
     bare_px = np.where(fixed >= 0, fixed / np.float32(16), np.float32(np.nan))
     refined = refine_subpixel(bare_px.astype(np.float32), grey_l, grey_r)
@@ -51,12 +55,18 @@ def test_pipeline_overhead_over_bare_sgbm(report, timings):
             stages[backend].append(out.timings)
         return _run
 
-    samples = timings({"bare": lambda: bare.compute(grey_l, grey_r),
+    pad = cfg.max_disparity
+    padded_l, padded_r = (cv2.copyMakeBorder(g, 0, 0, pad, 0, cv2.BORDER_CONSTANT, value=0)
+                          for g in (grey_l, grey_r))
+    samples = timings({"bare": lambda: bare.compute(padded_l, padded_r),
+                       "bare-unpadded": lambda: bare.compute(grey_l, grey_r),
                        "refine": lambda: refine_subpixel(bare_px, grey_l, grey_r),
                        **{b: run(b) for b in pipes}}, repeat=15)
     ref = samples.median("bare")
     report("stereo.refine_subpixel", 1e3 * samples.median("refine"), "ms", 1e3 * ref,
            REFINE_TARGET, ratio=samples.ratio("refine", "bare"))
+    report("stereo.left_band_padding", 1e3 * samples.median("bare"), "ms",
+           1e3 * samples.median("bare-unpadded"), ratio=samples.ratio("bare", "bare-unpadded"))
     print()
     for backend, target in TARGETS.items():
         keys = stages[backend][0].keys()
