@@ -172,14 +172,85 @@ AGENT_MATCHER = MatcherConfig(backend="sgbm", confidence=False, min_texture=0.1)
 INFLATION_MARGIN = 0.3
 
 
+#: Where the stack's pose comes from (:class:`PoseConfig`).
+POSE_SOURCES = ("truth", "commands", "wheel_odometry", "visual_odometry")
+
+
+class WheelOdometryConfig(Config):
+    """Wheel encoders (:class:`planning.odometry.WheelOdometry`): ``ticks_per_rev`` counts per
+    wheel revolution; ``wheel_radius``: m (None: the simulated AGV's; the Pi needs it).
+
+    The simulated encoders' error model (:mod:`sim.world.encoders`; ignored on a robot, whose
+    floor supplies its own), per control step, on the distance Δs the wheels rolled (m, their
+    mean) and the turn Δφ they made (rad), as nav2's and Habitat's odometry noise models
+    parametrise it: ``slip``: the encoders read both wheels ``slip`` (a fraction) farther than
+    they rolled; ``noise_per_m``: zero-mean Gaussian distance noise whose variance grows
+    linearly with the distance, its standard deviation after 1 m (m); ``rotation_noise_per_rad``
+    and ``rotation_noise_per_m``: the same for the turn, per radian turned (rad) and per metre
+    driven (rad). Seeded by the episode's seed.
+    left_pins, right_pins: on the Pi, the (A, B) BCM pins of each wheel's quadrature encoder
+    (gpiozero ``RotaryEncoder``); None: no encoders there.
+    """
+
+    ticks_per_rev: int = Field(1024, ge=1)
+    wheel_radius: float | None = Field(None, gt=0)
+    slip: float = Field(0.0, ge=0, lt=1)
+    noise_per_m: float = Field(0.0, ge=0)
+    rotation_noise_per_rad: float = Field(0.0, ge=0)
+    rotation_noise_per_m: float = Field(0.0, ge=0)
+    left_pins: tuple[int, int] | None = None
+    right_pins: tuple[int, int] | None = None
+
+
+class VisualOdometryConfig(Config):
+    """Stereo visual odometry (:class:`planning.odometry.VisualOdometry`) on the stack's own
+    rectified left images and depth.
+
+    max_features, quality, min_distance: Shi-Tomasi corners a keyframe gets
+    (``cv2.goodFeaturesToTrack``: at most this many, this fraction of the best corner's score,
+    this many px apart), where its depth is valid within max_depth m and smooth (its 3×3
+    neighbourhood within ``depth_step`` of its depth, a fraction: not on an occlusion edge);
+    they are tracked frame to frame by pyramidal Lucas-Kanade and kept when tracking back lands
+    within ``max_track_error`` px; the motion since the keyframe is ``cv2.solvePnPRansac`` of
+    the keyframe's 3-D points on their tracked pixels (``reprojection_error`` px), refined on the
+    inliers. A new keyframe starts when fewer than ``keyframe_tracks`` of its features remain
+    tracked. When fewer than ``min_inliers`` agree, the frame's motion is the ``fallback``
+    source's (``commands`` or ``wheel_odometry``) and a new keyframe starts.
+    """
+
+    max_features: int = Field(500, ge=8)
+    quality: float = Field(0.01, gt=0, lt=1)
+    min_distance: float = Field(8.0, gt=0)
+    max_depth: float = Field(4.5, gt=0)
+    depth_step: float = Field(0.03, gt=0)
+    max_track_error: float = Field(1.0, gt=0)
+    reprojection_error: float = Field(1.0, gt=0)
+    min_inliers: int = Field(20, ge=6)
+    keyframe_tracks: int = Field(120, ge=6)
+    fallback: Literal["commands", "wheel_odometry"] = "commands"
+
+
+class PoseConfig(Config):
+    """Where the stack's pose comes from (a scenario's ``agent.pose``, the Pi's ``live.pose``):
+    ``truth`` (simulation only: the simulator's pose, ideal odometry), ``commands`` (dead
+    reckoning from the commanded (v, ω)), ``wheel_odometry`` (encoder ticks, ``wheels``) or
+    ``visual_odometry`` (``visual``)."""
+
+    source: Literal[POSE_SOURCES] = "truth"
+    wheels: WheelOdometryConfig = WheelOdometryConfig()
+    visual: VisualOdometryConfig = VisualOdometryConfig()
+
+
 class AgentConfig(Config):
     """What a robot's stack runs with: matcher (:class:`stereo.matcher_config.MatcherConfig`,
-    default :data:`AGENT_MATCHER`), navigator (mapping, inflation, replanning) and follower
-    (pure pursuit). Every field has a default, so ``{}`` is today's agent."""
+    default :data:`AGENT_MATCHER`), navigator (mapping, inflation, replanning), follower
+    (pure pursuit) and pose (:class:`PoseConfig`). Every field has a default, so ``{}`` is
+    today's agent."""
 
     matcher: MatcherConfig = AGENT_MATCHER
     navigator: NavigatorConfig = NavigatorConfig()
     follower: FollowerConfig = FollowerConfig()
+    pose: PoseConfig = PoseConfig()
 
     def resolve(self, *, matcher: MatcherConfig | None = None,
                 navigator: NavigatorConfig | None = None, follower: FollowerConfig | None = None,
@@ -197,4 +268,4 @@ class AgentConfig(Config):
                                         robot_radius + INFLATION_MARGIN)})
             nav = nav.model_copy(update={"inflation": inflation})
         return AgentConfig(matcher=matcher or self.matcher, navigator=nav,
-                           follower=follower or self.follower)
+                           follower=follower or self.follower, pose=self.pose)

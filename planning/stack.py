@@ -14,9 +14,11 @@ Time: the follower's acceleration limits need the seconds since the previous com
 takes them from the frames' timestamps (:func:`frame_interval`), the first frame counting as
 one nominal ``frame_period``.
 
-Pose: the shells supply it. A pose source is anything with ``pose(frame) -> (x, y, yaw)``
-(:class:`PoseSource`): the truth in simulation, :class:`DeadReckoning` on a robot without
-odometry.
+Pose: the shells supply it, as (x, y, yaw) or as a pose source (:class:`PoseSource`:
+``pose(frame, stereo) -> (x, y, yaw)``, asked after the stereo stack so that visual odometry
+reuses its rectified images and depth): the truth in simulation, :class:`DeadReckoning` from
+the commands, wheel or visual odometry (:mod:`planning.odometry`, chosen by
+:class:`planning.settings.PoseConfig`).
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ from planning.recovery import Recoveries
 from planning.safety import GO, SafetyVerdict
 from planning.safety import check as safety_check
 from planning.settings import NavigatorConfig
-from planning.transforms import pose_matrix, transform_points
+from planning.transforms import arc_step, pose_matrix, transform_points
 from stereo.frame import StereoFrame
 from stereo.matcher_config import MatcherConfig
 from stereo.pipeline import StereoOutput, StereoPipeline
@@ -45,7 +47,7 @@ from stereo.stereo_calibration import StereoCalibration
 
 #: The stages a step times, in loop order (``latency_<stage>_ms`` in episode metrics); a step's
 #: timings also hold ``"total"``.
-STAGES = ("rectify", "match", "reproject", "occupancy", "plan", "follow")
+STAGES = ("rectify", "match", "reproject", "pose", "occupancy", "plan", "follow")
 #: A flank the robot looks at counts as in view within this fraction of the half field of view.
 LOOK_FRACTION = 0.6
 #: Decimal places (of a second) at which frame times are differenced: 1 µs. Finer digits are
@@ -65,11 +67,13 @@ def frame_interval(t: float, t_previous: float | None, nominal: float) -> float:
 
 @runtime_checkable
 class PoseSource(Protocol):
-    """Anything that says where the robot was when a frame was taken."""
+    """Anything that says where the robot was when a frame was taken (:mod:`planning.odometry`:
+    dead reckoning, wheel and visual odometry; the Pi's pose log)."""
 
-    def pose(self, frame: StereoFrame) -> np.ndarray:
+    def pose(self, frame: StereoFrame, stereo: StereoOutput | None = None) -> np.ndarray:
         """(3,) float64 (x, y, yaw) of the robot frame when ``frame``'s left image was taken:
-        world (or start) frame, REP-103, m and rad."""
+        world (or start) frame, REP-103, m and rad. stereo: the stack's output for the frame
+        (its rectified images and depth; None without perception), for sources that see."""
         ...
 
 
@@ -78,9 +82,10 @@ class DeadReckoning:
     sent through it.
 
     It is a :class:`planning.drive.Drive` in front of ``drive``: commands and stops pass on to
-    it (None: nothing is driven, so the pose stays at ``start``). :meth:`pose` advances the
-    pose by the last command sent, held since the previous frame (:func:`frame_interval`), along
-    the exact arc of constant (v, ω). start: (x, y, yaw), m and rad.
+    it (None: nothing is driven; the commands are only remembered, as the simulator's agent
+    sends its own). :meth:`pose` advances the pose by the last command sent, held since the
+    previous frame (:func:`frame_interval`), along the exact arc of constant (v, ω) (a robot
+    that was never commanded stays at ``start``). start: (x, y, yaw), m and rad.
     """
 
     def __init__(self, drive: Drive | None = None,
@@ -94,7 +99,7 @@ class DeadReckoning:
         """Send (v, ω) (m/s, rad/s) to the drive and remember it."""
         if self.drive is not None:
             self.drive.command(v, omega)
-            self._command = (float(v), float(omega))
+        self._command = (float(v), float(omega))
 
     def stop(self) -> None:
         """Stop the drive."""
@@ -102,18 +107,12 @@ class DeadReckoning:
             self.drive.stop()
         self._command = (0.0, 0.0)
 
-    def pose(self, frame: StereoFrame) -> np.ndarray:
+    def pose(self, frame: StereoFrame, stereo: StereoOutput | None = None) -> np.ndarray:
         dt = frame_interval(frame.t_left, self._t, 0.0)
         self._t = frame.t_left
         v, w = self._command
         if dt > 0 and (v or w):
-            x, y, yaw = self._pose
-            if abs(w) < 1e-9:
-                x, y = x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw)
-            else:
-                x += v / w * (math.sin(yaw + w * dt) - math.sin(yaw))
-                y -= v / w * (math.cos(yaw + w * dt) - math.cos(yaw))
-            self._pose = np.array([x, y, math.remainder(yaw + w * dt, math.tau)])
+            self._pose = arc_step(self._pose, v * dt, w * dt)
         return self._pose.copy()
 
 
@@ -246,11 +245,12 @@ class NavigationStack:
         self._t: float | None = None
         self._steps = 0
 
-    def step(self, frame: StereoFrame | None, pose: np.ndarray, *,
+    def step(self, frame: StereoFrame | None, pose: np.ndarray | PoseSource, *,
              t: float | None = None) -> StackStep:
         """One frame. frame: the stereo pair (None without perception); pose: (x, y, yaw) of the
-        robot when it was taken, m and rad; t: its time, s (default ``frame.t_left``; needed
-        without a frame)."""
+        robot when it was taken, m and rad, or a :class:`PoseSource` asked for it once the
+        stereo stack has run (it gets the frame's :class:`StereoOutput`; stage "pose"); t: its
+        time, s (default ``frame.t_left``; needed without a frame)."""
         t0 = time.perf_counter()
         if t is None:
             if frame is None:
@@ -258,19 +258,23 @@ class NavigationStack:
             t = frame.t_left
         dt = frame_interval(t, self._t, self.frame_period)
         self._t = float(t)
-        pose = np.asarray(pose, np.float64)
+        source = pose if isinstance(pose, PoseSource) else None
         nav = self.navigator
         timings: dict[str, float] = {}
         stereo = T_world_cam = None
         nearest = math.inf
         points_robot = None
-        if self.pipeline is None:
-            occupancy = self._fixed_map
-        else:
+        if self.pipeline is not None:
             if frame is None:
                 raise ValueError("a stack with a pipeline needs a frame at every step")
             stereo = self.pipeline.process(frame.left, frame.right)
             timings.update((k, stereo.timings[k]) for k in ("rectify", "match", "reproject"))
+        t1 = time.perf_counter()
+        pose = np.asarray(pose if source is None else source.pose(frame, stereo), np.float64)
+        timings["pose"] = time.perf_counter() - t1
+        if self.pipeline is None:
+            occupancy = self._fixed_map
+        else:
             t1 = time.perf_counter()
             points = stereo.cloud.points
             T_world_cam = pose_matrix(pose) @ self.T_robot_rect

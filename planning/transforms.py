@@ -6,6 +6,8 @@ robot frames: x forward, y left, z up; camera frames: OpenCV (x right, y down, z
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 R_ROBOT_CAM_LEVEL = np.array([[0.0, 0.0, 1.0],
@@ -57,3 +59,40 @@ def invert(T_a_b: np.ndarray) -> np.ndarray:
     R = T_a_b[:3, :3]
     return homogeneous(R.T, -R.T @ T_a_b[:3, 3])
 
+
+
+def arc_step(pose: np.ndarray, ds: float, dyaw: float) -> np.ndarray:
+    """(x, y, yaw) advanced by ``ds`` m along its heading while turning ``dyaw`` rad, along the
+    exact arc of constant curvature (a straight line for dyaw ~ 0); yaw wrapped to [-π, π]."""
+    x, y, yaw = (float(v) for v in pose)
+    if abs(dyaw) < 1e-9:
+        x, y = x + ds * np.cos(yaw), y + ds * np.sin(yaw)
+    else:
+        r = ds / dyaw
+        x += r * (np.sin(yaw + dyaw) - np.sin(yaw))
+        y -= r * (np.cos(yaw + dyaw) - np.cos(yaw))
+    return np.array([x, y, math.remainder(yaw + dyaw, math.tau)])
+
+
+def relative_pose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Planar poses (..., 3) (x, y, yaw) -> the pose of b in a's frame (inv(a)·b), (..., 3),
+    yaw wrapped to [-π, π]."""
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
+    dx, dy = b[..., 0] - a[..., 0], b[..., 1] - a[..., 1]
+    dyaw = np.remainder(b[..., 2] - a[..., 2] + np.pi, 2 * np.pi) - np.pi
+    return np.stack([c * dx + s * dy, -s * dx + c * dy, dyaw], axis=-1)
+
+
+def compose_pose(a: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Planar pose a (3,) followed by d (3,) in a's frame (a·d), yaw wrapped to [-π, π]."""
+    x, y, yaw = (float(v) for v in a)
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([x + c * d[0] - s * d[1], y + s * d[0] + c * d[1],
+                     math.remainder(yaw + float(d[2]), math.tau)])
+
+
+def planar_pose(T_world_robot: np.ndarray) -> np.ndarray:
+    """(x, y, yaw) of a (4, 4) pose: its translation's x, y and the heading of its x axis."""
+    T = np.asarray(T_world_robot, np.float64)
+    return np.array([T[0, 3], T[1, 3], np.arctan2(T[1, 0], T[0, 0])])

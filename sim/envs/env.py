@@ -13,9 +13,11 @@ stereo pair.
 
 Observation (``Dict``): ``left``, ``right`` (H, W, 3) uint8 RGB as the cameras deliver them
 (lens model applied, not rectified); ``pose`` (x, y, yaw) float32 in m, rad (world frame REP-103,
-yaw in [-π, π]); ``goal`` (x, y) float32 m. With ``truth=True`` also ``depth`` (H, W) float32 m
-(z-depth of the rectified left camera) and ``disparity`` (H, W) float32 px, both 0 where there
-is no surface (a Box cannot hold NaN).
+yaw in [-π, π]); ``goal`` (x, y) float32 m; ``wheel_ticks`` (left, right) int64, the wheel
+encoders' cumulative counts since reset (:mod:`sim.world.encoders`, under the error model of
+the scenario's ``agent.pose.wheels``, seeded by the episode's seed). With ``truth=True`` also
+``depth`` (H, W) float32 m (z-depth of the rectified left camera) and ``disparity`` (H, W)
+float32 px, both 0 where there is no surface (a Box cannot hold NaN).
 
 Action (``Box``, float32): (v, ω) as fractions of the AGV's limits in [-1, 1]² (the default,
 ``actions="normalized"``: v = a₀·max_v, ω = a₁·max_omega), or in SI units within the limits
@@ -70,6 +72,7 @@ from sim.envs.reward import reward_terms
 from sim.scenario.footprints import footprint_distance, footprints, rasterize, robot_radius
 from sim.scenario.loading import load_scenario, sample_variant
 from sim.scenario.schema import RewardConfig, ScenarioSpec
+from sim.world.encoders import SimEncoders
 from sim.world.mj import load_mujoco
 from sim.world.truth_map import clearance_along, obstacle_distance
 from stereo.errors import ConfigError
@@ -175,6 +178,7 @@ class StereoNavEnv(gym.Env):
             "pose": spaces.Box(np.append(lo_xy, -np.pi).astype(np.float32),
                                np.append(hi_xy, np.pi).astype(np.float32), dtype=np.float32),
             "goal": spaces.Box(lo_xy, hi_xy, dtype=np.float32),
+            "wheel_ticks": spaces.Box(-2**62, 2**62, (2,), np.int64),
         }
         if self.with_truth:
             focal = spec.rig.camera_matrix(w, h)[0, 0]
@@ -200,6 +204,7 @@ class StereoNavEnv(gym.Env):
         self.timings: dict[str, float] = {}
         self.driven: list[np.ndarray] = []
         self._overlay: dict[str, Any] = {}
+        self._encoders: SimEncoders | None = None
         self._steps = 0
         self._path_length = 0.0
         self._min_clearance = math.inf
@@ -260,6 +265,7 @@ class StereoNavEnv(gym.Env):
         t0 = time.perf_counter()
         self._build(spec)
         self._rig.reset()
+        self._encoders = SimEncoders(self._rig.agv, spec.agent.pose.wheels, episode_seed)
         self.scenario = spec
         self.collision = None
         self._overlay = {}
@@ -291,6 +297,7 @@ class StereoNavEnv(gym.Env):
             if self.collision is not None:
                 break
         pose = rig.agv.pose
+        self._encoders.update()
         t1 = time.perf_counter()
         self.frame = rig.read()
         self.timings = {"physics": t1 - t0, "render": time.perf_counter() - t1}
@@ -412,6 +419,7 @@ class StereoNavEnv(gym.Env):
             "right": f.right.copy(),
             "pose": np.array([pose[0], pose[1], yaw], np.float32),
             "goal": self.task.goal_xy.astype(np.float32),
+            "wheel_ticks": self._encoders.ticks,
         }
         if self.with_truth:
             obs["depth"] = np.nan_to_num(f.truth.depth, nan=0.0, posinf=0.0).astype(np.float32)

@@ -3,9 +3,13 @@ action`` and ``reset()``.
 
 Both are thin shells over :class:`planning.stack.NavigationStack`, the loop the Pi runs too
 (:mod:`hardware.live`), built by the same :func:`planning.stack.build_stack` on the true map's
-grid (world frame) with the robot's pose from the env (``observation["pose"]``, ideal
-odometry). Step k of an episode is the frame taken at k·``control_dt`` s (the env advances that
-much per step), so the stack's frame interval is the control period.
+grid (world frame). The stereo agent's pose comes from the scenario's ``agent.pose``
+(:class:`planning.settings.PoseConfig`): the env's true pose (``observation["pose"]``, ideal
+odometry; the default), dead reckoning from its own commands, wheel odometry on the env's
+encoder ticks (``observation["wheel_ticks"]``) or visual odometry on its stereo stack's
+output (:mod:`planning.odometry`), each starting at the scenario's start pose. The oracle
+always knows the true pose. Step k of an episode is the frame taken at k·``control_dt`` s (the
+env advances that much per step), so the stack's frame interval is the control period.
 
 - :class:`StereoAgent` is the real stack: rectify → disparity → point cloud → log-odds
   occupancy fusion → A* with replanning → pure pursuit → (v, ω). It believes the calibration
@@ -34,8 +38,9 @@ import numpy as np
 
 from planning.follow import FollowerConfig
 from planning.navigator import Navigator
+from planning.odometry import make_pose_source
 from planning.settings import AgentConfig, NavigatorConfig
-from planning.stack import NavigationStack, StackStep, build_stack
+from planning.stack import DeadReckoning, NavigationStack, PoseSource, StackStep, build_stack
 from sim.envs.env import Task, velocity_action
 from sim.scenario.footprints import footprints, rasterize
 from sim.scenario.registry import SCENARIOS_DIR
@@ -101,13 +106,21 @@ class _StackAgent:
         """:func:`planning.stack.build_stack`'s arguments that say what the agent sees."""
         raise NotImplementedError
 
+    def _pose_source(self) -> PoseSource | None:
+        """Where the stack's pose comes from; None: the truth (``observation["pose"]``)."""
+        return None
+
     def reset(self) -> None:
-        """Forget the map, the path and the follower's state."""
+        """Forget the map, the path, the follower's state and the pose estimate."""
         task = self.task
         self.stack: NavigationStack = build_stack(
             task.truth_map.grid, task.goal_xy, limits=task.limits, frame_period=task.control_dt,
             navigator=self.config.navigator, follower=self.config.follower,
             **self._perception())
+        start = task.scenario.start
+        self.commands = DeadReckoning(start=(start.x, start.y, start.yaw))
+        self._ticks = np.zeros(2, np.int64)
+        self.pose_source = self._pose_source()
         self.trace = None
         self._steps = 0
 
@@ -122,9 +135,12 @@ class _StackAgent:
         if self.stack.pipeline is not None:
             frame = StereoFrame(observation["left"], observation["right"], t, t,
                                 index=self._steps)
-        self.trace = self.stack.step(frame, observation["pose"], t=t)
+        self._ticks = observation["wheel_ticks"]
+        pose = observation["pose"] if self.pose_source is None else self.pose_source
+        self.trace = self.stack.step(frame, pose, t=t)
         self._steps += 1
         command = self.trace.command
+        self.commands.command(command.v, command.omega)
         return velocity_action(command.v, command.omega, self.task.action_space,
                                self.task.limits)
 
@@ -185,6 +201,17 @@ class StereoAgent(_StackAgent):
     def _perception(self) -> dict[str, Any]:
         return {"calibration": self.calibration, "matcher": self.config.matcher,
                 "mount": self.task.scenario.agv.camera}
+
+    def _pose_source(self) -> PoseSource | None:
+        pose = self.config.pose
+        if pose.source == "truth":
+            return None
+        agv, start = self.task.scenario.agv, self.task.scenario.start
+        return make_pose_source(
+            pose, commands=self.commands, read_ticks=lambda: self._ticks,
+            wheel_radius=agv.wheel_radius, wheel_base=agv.wheel_base,
+            calibration_P1=self.calibration.P1, T_robot_rect=self.stack.T_robot_rect,
+            start=(start.x, start.y, start.yaw))
 
 
 def make_agent(kind: str, task: Task, *,

@@ -13,10 +13,16 @@ undefined, e.g. the time to goal of a failed episode):
   robot's radius, smoothed), ``spl`` (success weighted by path length), ``min_clearance_m``
   (robot disc to the nearest static obstacle), ``min_clearance_moving_m`` (to the nearest moving
   one; only in scenarios that have them), ``replans``;
+- pose (agents with a stack): the drift of the pose the stack used from the true pose
+  (:func:`planning.odometry.trajectory_errors`): ``pose_ate_m`` (absolute trajectory error,
+  RMSE), ``pose_rpe_trans_pct`` and ``pose_rpe_rot_deg_per_m`` (relative pose error per metre
+  of true path, KITTI-style); ~0 with the ``truth`` source; the recording logs each step's
+  ``pose_error_m``;
 - safety: ``safety_stops`` (steps the safety layer stopped the robot), ``recoveries`` and
   ``recovery_<behaviour>`` (attempts, :mod:`planning.recovery`);
 - latency: ``latency_<stage>_ms`` and ``latency_<stage>_p95_ms`` for render, physics, rectify,
-  match, reproject, occupancy, plan, follow, and ``latency_total_ms`` (sum of the means);
+  match, reproject, pose (a pose source's own work), occupancy, plan, follow, and
+  ``latency_total_ms`` (sum of the means);
 - perception (agents that see): per frame ``epe_px``, ``bad2_pct``, ``density_pct`` of the
   disparity, ``depth_absrel_<near>_<far>m`` by true distance, and ``occ_iou``,
   ``occ_precision``, ``occ_recall`` of the agent's map against the true map within the left
@@ -48,6 +54,7 @@ import numpy as np
 
 from planning.follow import FollowerConfig
 from planning.grid import OccupancyMap
+from planning.odometry import trajectory_errors
 from planning.settings import NavigatorConfig
 from planning.stack import StackStep
 from sim.envs.env import Collision, StereoNavEnv
@@ -77,8 +84,8 @@ ORACLE_RERUN_SIZE = (64, 48)
 #: Seconds before the end over which the ``*_final`` occupancy scores are averaged.
 FINAL_WINDOW_S = 1.0
 #: Latency stages reported, in loop order.
-LATENCY_STAGES = ("render", "physics", "rectify", "match", "reproject", "occupancy", "plan",
-                  "follow")
+LATENCY_STAGES = ("render", "physics", "rectify", "match", "reproject", "pose", "occupancy",
+                  "plan", "follow")
 
 
 @dataclass(frozen=True)
@@ -337,6 +344,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
     latency: dict[str, list[float]] = defaultdict(list)
     frames: list[dict[str, float]] = []
     frame_times: list[float] = []
+    poses: list[tuple[np.ndarray, np.ndarray]] = []  # (the stack's, the true) per step
     reward_total = 0.0
     termination = "time_limit"
     trace: StackStep | None = None
@@ -354,6 +362,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
         if isinstance(trace, StackStep):
             for stage, seconds in trace.timings.items():
                 latency[stage].append(seconds)
+            poses.append((trace.pose, env.pose))
             if trace.stereo is not None:
                 ever_occupied |= trace.occupancy.occupied
                 scalars = frame_metrics(trace, env.frame.truth, task.truth_map,
@@ -365,6 +374,9 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
             trace = None
             latency["act"].append(act_time)
         if recording is not None:
+            if trace is not None:
+                scalars = {**scalars, "pose_error_m": float(np.hypot(
+                    *(trace.pose[:2] - env.pose[:2])))}
             recording.step(env, trace, {**scalars, "distance_to_goal_m": info["distance_to_goal"],
                                         "clearance_m": info["clearance"]})
         if trace is not None and trace.gave_up:
@@ -386,7 +398,7 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
         recording.step(env, trace, {"distance_to_goal_m": info["distance_to_goal"],
                                     "clearance_m": info["clearance"]})
     result = _result(env, name, seed, termination, info, reward_total, steps, latency, frames,
-                     frame_times, trace)
+                     frame_times, trace, poses)
     if not frames or termination in ("goal", "max_steps"):
         return result, None
     evidence = map_evidence(trace.occupancy.occupied, ever_occupied, task.truth_map.occupied,
@@ -399,7 +411,8 @@ def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,
 def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dict,
             reward_total: float, steps: int, latency: dict[str, list[float]],
             frames: list[dict[str, float]], frame_times: list[float],
-            trace: StackStep | None) -> EpisodeResult:
+            trace: StackStep | None,
+            poses: list[tuple[np.ndarray, np.ndarray]]) -> EpisodeResult:
     task = env.task
     driven = np.asarray(env.driven)
     success = termination == "goal"
@@ -432,6 +445,9 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
         metrics.update({f"recovery_{k}": float(v) for k, v in trace.recoveries.items()})
     if env.rig.scene.moving:
         metrics["min_clearance_moving_m"] = float(info["min_clearance_moving"])
+    if poses:
+        estimated, true = (np.array(p, np.float64) for p in zip(*poses, strict=True))
+        metrics.update(trajectory_errors(estimated, true))
     ordered = {s: latency[s] for s in (*LATENCY_STAGES, "act") if latency.get(s)}
     metrics.update(summarize_latency(ordered))
     metrics.update(aggregate_frames(frames))

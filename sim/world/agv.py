@@ -133,6 +133,12 @@ class SimAgv:
         return np.array([qpos[q], qpos[q + 1], quat_yaw(qpos[q + 3:q + 7])])
 
     @property
+    def wheel_angles(self) -> np.ndarray:
+        """(2,) float64 (left, right) wheel hinge angles, rad (positive = rolling forward; 0 at
+        the rig's reset)."""
+        return self.data.qpos[list(self.scene.wheel_qpos)].astype(np.float64)
+
+    @property
     def T_world_robot(self) -> np.ndarray:
         """(4, 4) float64 pose of the robot frame (3-D, incl. any pitch/roll) in the world."""
         b = self.scene.agv_body

@@ -135,6 +135,7 @@ class Scene:
     agv_body: int
     free_qpos: int
     free_qvel: int
+    wheel_qpos: tuple[int, int]
     wheel_qvel: tuple[int, int]
     wheel_actuators: tuple[int, int]
     floor_geom: int
@@ -414,6 +415,7 @@ def build_scene(spec: ScenarioSpec, K: np.ndarray | None = None,
         cam_right=ident(obj.mjOBJ_CAMERA, "cam_right"),
         agv_body=agv_body,
         free_qpos=int(model.jnt_qposadr[free]), free_qvel=int(model.jnt_dofadr[free]),
+        wheel_qpos=(int(model.jnt_qposadr[wheels[0]]), int(model.jnt_qposadr[wheels[1]])),
         wheel_qvel=(int(model.jnt_dofadr[wheels[0]]), int(model.jnt_dofadr[wheels[1]])),
         wheel_actuators=(ident(obj.mjOBJ_ACTUATOR, "wheel_left"),
                          ident(obj.mjOBJ_ACTUATOR, "wheel_right")),

@@ -76,10 +76,11 @@ def test_dead_reckoning_integrates_the_commands_sent_on_arcs():
     dr.stop()
     assert drive.commands == [(0.5, 0.0), (0.5, 1.0)] and drive.stopped
     np.testing.assert_allclose(dr.pose(_frame(20.0)), [0.5, 0.6, math.pi], atol=1e-6)
-    idle = DeadReckoning()  # nothing driven: the robot stays where it started
-    idle.pose(_frame(0.0))
-    idle.command(0.5, 0.0)
-    np.testing.assert_array_equal(idle.pose(_frame(1.0)), np.zeros(3))
+    own = DeadReckoning()  # no drive: the commands are only remembered (the simulator's agent)
+    own.pose(_frame(0.0))
+    np.testing.assert_array_equal(own.pose(_frame(1.0)), np.zeros(3))  # never commanded
+    own.command(0.5, 0.0)
+    np.testing.assert_allclose(own.pose(_frame(2.0)), [0.5, 0.0, 0.0], atol=1e-12)
 
 
 def test_a_step_sees_the_wall_places_the_camera_and_times_every_stage():
@@ -117,7 +118,8 @@ def test_without_perception_the_known_map_stays_and_the_plan_avoids_it():
     steps = [stack.step(None, np.zeros(3), t=0.1 * k) for k in range(3)]
     for k, s in enumerate(steps):
         assert s.index == k and s.stereo is None and s.T_world_cam is None
-        assert math.isinf(s.nearest_obstacle) and set(s.timings) == {"plan", "follow", "total"}
+        assert math.isinf(s.nearest_obstacle)
+        assert set(s.timings) == {"pose", "plan", "follow", "total"}
         np.testing.assert_array_equal(s.occupancy.occupied, occupied)
     cells = GRID.world_to_cell(steps[0].plan.path_xy)
     assert steps[0].plan.ok and not occupied[cells[:, 0], cells[:, 1]].any()
