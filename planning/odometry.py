@@ -159,10 +159,17 @@ class VisualOdometry:
         inliers = inliers.ravel()
         points, pixels = points[inliers], pixels[inliers]
         rvec, tvec = cv2.solvePnPRefineLM(points, pixels, self.K, None, rvec, tvec)
-        self._rvec, self._tvec = rvec.ravel(), tvec.ravel()
+        rvec, tvec = rvec.ravel(), tvec.ravel()
+        T_cam_key = homogeneous(cv2.Rodrigues(rvec)[0], tvec)
+        step = T_cam_key @ invert(homogeneous(cv2.Rodrigues(self._rvec)[0], self._tvec))
+        turn = math.acos(min(1.0, max(-1.0, (np.trace(step[:3, :3]) - 1) / 2)))
+        if not (np.isfinite(step).all() and np.linalg.norm(step[:3, 3]) <= cfg.max_step
+                and turn <= cfg.max_turn):
+            return None
+        self._rvec, self._tvec = rvec, tvec
         self._points, self._pixels = points, pixels
         self.inliers = len(inliers)
-        return invert(homogeneous(cv2.Rodrigues(self._rvec)[0], self._tvec))
+        return invert(T_cam_key)
 
     def _keyframe(self, gray: np.ndarray, depth: np.ndarray) -> None:
         """Start a keyframe at the current pose: corners with smooth, valid depth."""

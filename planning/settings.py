@@ -214,8 +214,10 @@ class VisualOdometryConfig(Config):
     within ``max_track_error`` px; the motion since the keyframe is ``cv2.solvePnPRansac`` of
     the keyframe's 3-D points on their tracked pixels (``reprojection_error`` px), refined on the
     inliers. A new keyframe starts when fewer than ``keyframe_tracks`` of its features remain
-    tracked. When fewer than ``min_inliers`` agree, the frame's motion is the ``fallback``
-    source's (``commands`` or ``wheel_odometry``) and a new keyframe starts.
+    tracked. When fewer than ``min_inliers`` agree, or the camera would have moved more than
+    ``max_step`` m or turned more than ``max_turn`` rad since the previous frame (a degenerate
+    solution), the frame's motion is the ``fallback`` source's (``commands`` or
+    ``wheel_odometry``) and a new keyframe starts.
     """
 
     max_features: int = Field(500, ge=8)
@@ -224,9 +226,11 @@ class VisualOdometryConfig(Config):
     max_depth: float = Field(4.5, gt=0)
     depth_step: float = Field(0.03, gt=0)
     max_track_error: float = Field(1.0, gt=0)
-    reprojection_error: float = Field(1.0, gt=0)
+    reprojection_error: float = Field(0.5, gt=0)
     min_inliers: int = Field(20, ge=6)
-    keyframe_tracks: int = Field(120, ge=6)
+    keyframe_tracks: int = Field(200, ge=6)
+    max_step: float = Field(0.3, gt=0)
+    max_turn: float = Field(0.5, gt=0)
     fallback: Literal["commands", "wheel_odometry"] = "commands"
 
 
