@@ -13,7 +13,7 @@ import pydantic
 
 from planning.drive import DriveLimits
 from planning.mount import CameraMount
-from planning.settings import AgentConfig
+from planning.settings import AgentConfig, PoseConfig
 from stereo.chessboard import check_pattern
 from stereo.config import Config, load_config
 from stereo.errors import ConfigError
@@ -134,14 +134,33 @@ class LiveConfig(AgentConfig):
     map_bounds: instead, the map's rectangle (x_min, x_max, y_min, y_max) in the frame of the
         poses and the goal, m — for poses from outside (``pi live --poses``: motion capture, or
         the simulator's world in a rehearsal); null = ``map_extent`` around the start.
+    pose: where the stack's pose comes from (:class:`planning.settings.PoseConfig`; not
+        ``truth``, which only the simulator has): ``commands`` (the default: dead reckoning from
+        the commands sent), ``wheel_odometry`` (``pose.wheels``: the encoders' ``left_pins``,
+        ``right_pins`` and ``wheel_radius``; the wheel base is ``motors.wheel_base``) or
+        ``visual_odometry``; ``pi live --poses`` overrides it.
     The navigator's ``inflation.inscribed_radius`` is the robot's radius, as written (the
     simulator sets it from the AGV's footprint).
     """
 
     camera: CameraMount = CameraMount()
+    pose: PoseConfig = PoseConfig(source="commands")
     map_extent: float = pydantic.Field(8.0, gt=1, le=100)
     map_resolution: float = pydantic.Field(0.05, ge=0.01, le=1)
     map_bounds: tuple[float, float, float, float] | None = None
+
+    @pydantic.field_validator("pose")
+    @classmethod
+    def _pose(cls, pose: PoseConfig) -> PoseConfig:
+        wheels = pose.wheels
+        if pose.source == "truth":
+            raise ValueError("source 'truth' is the simulator's; a robot has 'commands', "
+                             "'wheel_odometry' or 'visual_odometry'")
+        if pose.uses_wheels and (wheels.left_pins is None or wheels.right_pins is None
+                            or wheels.wheel_radius is None):
+            raise ValueError("wheel odometry on the Pi needs wheels.left_pins, "
+                             "wheels.right_pins and wheels.wheel_radius")
+        return pose
 
     @pydantic.model_validator(mode="after")
     def _bounds(self) -> LiveConfig:

@@ -333,6 +333,9 @@ def run_live(args) -> int:
         raise ConfigError(f"pi live needs both cameras on this Pi (role stereo, not "
                           f"{cfg.role!r}); a two-Pi rig runs live on a paired recording with "
                           "--replay")
+    if cfg.live.pose.uses_wheels and args.poses is None and cfg.motors is None:
+        raise ConfigError(f"{args.config or 'the default config'}: live.pose: wheel odometry "
+                          "needs a 'motors' section (its wheel_base)")
     if args.motors and cfg.motors is None:
         raise ConfigError(f"{args.config or 'the default config'}: --motors needs a 'motors' "
                           "section (pins, wheel_base, max_wheel_speed)")
@@ -371,8 +374,16 @@ def run_live(args) -> int:
             drive = stack.enter_context(GpioDrive(cfg.motors, pin_factory=rig.pins))
             previous = signal.signal(signal.SIGTERM, _exit_on_sigterm)  # unwind: motors stop
             stack.callback(signal.signal, signal.SIGTERM, previous)
+        encoders = None
+        if poses is None and cfg.live.pose.uses_wheels:
+            from hardware.encoders import GpioEncoders
+
+            encoders = stack.enter_context(GpioEncoders(cfg.live.pose.wheels,
+                                                        pin_factory=rig.pins))
         loop = LiveLoop(calibration, cfg.live, args.goal, frame_period=1.0 / cfg.left.fps,
-                        matcher=matcher, limits=limits, drive=drive, pose_source=poses)
+                        matcher=matcher, limits=limits, drive=drive, pose_source=poses,
+                        encoders=encoders,
+                        wheel_base=cfg.motors.wheel_base if cfg.motors else None)
         mode = "driving" if drive is not None else "observing (no --motors)"
         _print(f"live: {mode}, goal {args.goal[0]:g},{args.goal[1]:g} m; Ctrl-C stops")
         last = None

@@ -5,7 +5,9 @@ A thin shell over :class:`planning.stack.NavigationStack`, the loop the simulato
 the robot was, the stack runs stereo, mapping, planning and following, and the command goes to
 the drive if there is one. The Pi has no wheel odometry, so by default the pose is dead-reckoned
 from the commands actually sent (:class:`planning.stack.DeadReckoning`; with no drive the robot
-stays at its start pose and the loop only observes). Poses, the goal and the map are in the
+stays at its start pose and the loop only observes); ``live.pose`` may choose wheel odometry
+(encoders, :mod:`hardware.encoders`) or visual odometry on the stack's own stereo output
+(:mod:`planning.odometry`, the simulator's code). Poses, the goal and the map are in the
 start frame (REP-103: the robot's frame at the first frame) unless another grid is given. The
 same loop runs on :class:`hardware.picamera.PiStereoSource`, :class:`hardware.replay
 .FolderSource` or the simulator's rig, with :class:`hardware.motors.GpioDrive` or any other
@@ -14,13 +16,14 @@ Drive.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator, Sequence
 
 import numpy as np
 
 from hardware.camera_config import LiveConfig
 from planning.drive import Drive, DriveLimits
 from planning.grid import GridSpec
+from planning.odometry import make_pose_source
 from planning.stack import DeadReckoning, PoseSource, StackStep, build_stack
 from stereo.frame import FrameSource, StereoFrame
 from stereo.matcher_config import MatcherConfig
@@ -46,31 +49,38 @@ class LiveLoop:
     (1/fps; the first frame's interval). matcher: an explicit override of ``cfg.matcher``
     (:meth:`planning.settings.AgentConfig.resolve`, as a scenario's agent); limits: the
     drive's (default DriveLimits()); drive: None to observe
-    only; pose_source: where the robot was at each frame (default: dead reckoning from the
-    commands sent to ``drive``); grid: the map (default :func:`live_grid`, around the start).
+    only; pose_source: where the robot was at each frame (default: ``cfg.pose``'s source, dead
+    reckoning from the commands sent to ``drive`` unless it says otherwise); encoders: the
+    wheels' (left, right) tick counts now, and wheel_base (m), for wheel odometry; grid: the
+    map (default :func:`live_grid`, around the start).
     """
 
     def __init__(self, calibration: StereoCalibration, cfg: LiveConfig,
                  goal_xy: tuple[float, float] | np.ndarray, *, frame_period: float,
                  matcher: MatcherConfig | None = None, limits: DriveLimits | None = None,
                  drive: Drive | None = None, pose_source: PoseSource | None = None,
-                 grid: GridSpec | None = None) -> None:
-        if pose_source is None:
-            pose_source = DeadReckoning(drive)
-            drive = pose_source if drive is not None else None
+                 grid: GridSpec | None = None,
+                 encoders: Callable[[], Sequence[int]] | None = None,
+                 wheel_base: float | None = None) -> None:
         self.cfg = cfg
         self.agent = cfg.resolve(matcher=matcher)
-        self.pose_source = pose_source
-        self.drive = drive
         self.stack = build_stack(
             live_grid(cfg) if grid is None else grid, goal_xy,
             limits=limits or DriveLimits(), frame_period=frame_period,
             navigator=self.agent.navigator, follower=self.agent.follower,
             calibration=calibration, matcher=self.agent.matcher, mount=cfg.camera)
+        if pose_source is None:
+            commands = DeadReckoning(drive)
+            drive = commands if drive is not None else None
+            pose_source = make_pose_source(
+                cfg.pose, commands=commands, read_ticks=encoders, wheel_base=wheel_base,
+                calibration_P1=calibration.P1, T_robot_rect=self.stack.T_robot_rect)
+        self.pose_source = pose_source
+        self.drive = drive
 
     def step(self, frame: StereoFrame) -> StackStep:
         """Run the stack on one frame and send its command to the drive."""
-        step = self.stack.step(frame, self.pose_source.pose(frame))
+        step = self.stack.step(frame, self.pose_source)
         if self.drive is not None:
             self.drive.command(step.command.v, step.command.omega)
         return step

@@ -170,7 +170,7 @@ class PoseLog:
         self._t, self._poses = table[:, 0], table[:, 1:]
         self.start_t = start_t
 
-    def pose(self, frame: StereoFrame) -> np.ndarray:
+    def pose(self, frame: StereoFrame, stereo: object = None) -> np.ndarray:
         if self.start_t is None:
             self.start_t = frame.t_left
         k = np.searchsorted(self._t, frame.t_left - self.start_t + 1e-6, side="right") - 1

@@ -244,6 +244,13 @@ class PoseConfig(Config):
     wheels: WheelOdometryConfig = WheelOdometryConfig()
     visual: VisualOdometryConfig = VisualOdometryConfig()
 
+    @property
+    def uses_wheels(self) -> bool:
+        """The source reads the wheel encoders (wheel odometry, or visual odometry falling
+        back on it)."""
+        return self.source == "wheel_odometry" or (
+            self.source == "visual_odometry" and self.visual.fallback == "wheel_odometry")
+
 
 class AgentConfig(Config):
     """What a robot's stack runs with: matcher (:class:`stereo.matcher_config.MatcherConfig`,
