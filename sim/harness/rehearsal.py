@@ -109,6 +109,7 @@ def pi_config(task: Task, session: CalibSessionConfig) -> dict:
     camera = {"size": list(spec.rig.resolution), "fps": fps}
     grid = task.truth_map.grid
     agent = agent_config(task).model_dump(mode="json")
+    agent["pose"] = {"source": "commands"}  # the Pi has no truth; pi live --poses gives the sim's
     return {
         "role": "stereo",
         "left": {"camera": 0, **camera},

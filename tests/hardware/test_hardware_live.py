@@ -13,6 +13,7 @@ from hardware.live import LiveLoop, run_live
 from hardware.motors import GpioDrive
 from hardware.replay import FolderSource
 from planning.mount import CameraMount
+from planning.settings import PoseConfig
 from planning.testing import RecordingDrive
 from sim.envs.env import StereoNavEnv
 from sim.episodes.agents import StereoAgent, agent_config
@@ -91,7 +92,7 @@ class ReplayedPoses:
     def __init__(self, poses):
         self.poses = poses
 
-    def pose(self, frame):
+    def pose(self, frame, stereo=None):
         return self.poses[frame.index]
 
 
@@ -117,8 +118,10 @@ def test_live_loop_on_a_recorded_episode_sends_the_stereo_agents_commands(tmp_pa
     assert env.driven[-1][0] > 0.3 and agent.trace.replans >= 1  # it drove, and planned
     assert max(abs(w) for _, w in sim_commands) > 0.1  # round the box
 
-    cfg = LiveConfig(camera=task.scenario.agv.camera, **dict(agent_config(task)))
-    assert cfg.resolve() == agent.config  # the Pi's live config runs the scenario's agent
+    cfg = LiveConfig(camera=task.scenario.agv.camera,
+                     **{**dict(agent_config(task)), "pose": PoseConfig(source="commands")})
+    # the Pi's live config runs the scenario's agent (its poses replayed: the Pi has no truth)
+    assert cfg.resolve() == agent.config.model_copy(update={"pose": cfg.pose})
     drive = RecordingDrive()
     loop = LiveLoop(agent.calibration, cfg, task.goal_xy, frame_period=task.control_dt,
                     limits=task.limits, drive=drive,
@@ -157,3 +160,21 @@ def test_pi_live_refuses_motors_without_a_motor_section(recording, capsys):
     assert main(["pi", "live", "--calib", str(root / "calib.yaml"), "--replay", str(root),
                  "--motors", "--fake"]) == 2
     assert "--motors needs a 'motors' section" in capsys.readouterr().err
+
+
+def test_live_pose_visual_odometry_runs_the_simulators_vo_on_the_stacks_output(recording):
+    """live.pose: visual_odometry builds the VO of planning.odometry on the stack's own
+    rectified frames. The recording's four walls have unrelated textures: nothing tracks from
+    one to the next, so every later frame's motion is the fallback's (dead reckoning of a robot
+    without a drive: none)."""
+    from planning.odometry import VisualOdometry
+
+    root, calib = recording
+    cfg = LIVE.model_copy(update={"pose": PoseConfig(source="visual_odometry")})
+    loop = LiveLoop(calib, cfg, goal_xy=(1.0, 0.0), frame_period=1 / 30, matcher=MATCHER)
+    assert isinstance(loop.pose_source, VisualOdometry)
+    with FolderSource(root) as src:
+        steps = list(run_live(src, loop))
+    assert len(steps) == 4 and loop.pose_source.fallbacks == 3
+    for s in steps:
+        np.testing.assert_allclose(s.pose, np.zeros(3), atol=1e-3)

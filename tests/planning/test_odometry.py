@@ -177,3 +177,4 @@ def test_visual_odometry_recovers_the_simulators_motion_on_rendered_frames():
             err = relative_pose(true, got)
             assert np.hypot(err[0], err[1]) < 0.005 and abs(np.degrees(err[2])) < 0.2
     assert vo.fallbacks == 0 and vo.inliers >= 50
+
