@@ -135,7 +135,8 @@ def agent_overrides(check: EpisodeCheck, agent: AgentConfig, base_dir: str) -> d
     from stereo.config import parse_config
 
     out = {}
-    for name, info in AgentConfig.model_fields.items():
+    for name in ("matcher", "navigator", "follower"):  # the scenario's agent.pose applies
+        info = AgentConfig.model_fields[name]
         value = getattr(check, name)
         if value is None:
             continue

@@ -38,7 +38,7 @@ def test_made_by_id_and_module_prefixed_id():
     env = gym.make("sim.envs.registration:stereonav/StereoNav-v0", scenario="empty-room-v0",
                    width=64, height=48)
     obs, _ = env.reset(seed=1)
-    assert set(obs) == {"left", "right", "pose", "goal"}
+    assert set(obs) == {"left", "right", "pose", "goal", "wheel_ticks"}
     assert obs["left"].shape == (48, 64, 3) and obs["left"].dtype == np.uint8
     assert isinstance(env.unwrapped, StereoNavEnv)
     env.close()

@@ -11,7 +11,7 @@ import json
 import pytest
 
 from hardware.camera_config import LiveConfig
-from planning.settings import AGENT_MATCHER, AgentConfig
+from planning.settings import AGENT_MATCHER, AgentConfig, PoseConfig
 from sim.envs.env import StereoNavEnv
 from sim.episodes.agents import agent_config, make_agent
 from sim.harness.checks import run_job
@@ -76,7 +76,9 @@ def test_every_entry_point_resolves_the_scenarios_agent(jobs):
         assert cli.matcher == spec.agent.matcher == AGENT_MATCHER
         assert cli.navigator.inflation.inscribed_radius == task.robot_radius
         # the Pi's live config: the same model, the same defaults
-        assert LiveConfig().resolve() == AgentSpec().resolve() == AgentConfig()
+        assert AgentSpec().resolve() == AgentConfig()
+        # ... but its poses by default from the commands sent (a robot has no truth)
+        assert LiveConfig().resolve() == AgentConfig(pose=PoseConfig(source="commands"))
     finally:
         env.close()
 
