@@ -26,6 +26,8 @@ from __future__ import annotations
 import json
 import logging
 import os
+import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,6 +42,8 @@ logger = logging.getLogger(__name__)
 
 SIDES = ("left", "right")
 TIMES_NAME = "poses.jsonl"
+#: Longest wait of the simulated button for the cameras to show the current view, s.
+PRESS_WAIT_S = 10.0
 
 
 def _images(folder: Path) -> dict[str, Path]:
@@ -131,7 +135,10 @@ def _skew(path: Path) -> float:
 class FolderBackend(FakeBackend):
     """Fake cameras serving ``frames``; ``cameras`` maps side -> camera number.
 
-    per_press: show view n from the n-th button press on (:meth:`press`; pi calib). Otherwise
+    per_press: show view n from the n-th button press on (:meth:`press`; pi calib), and press
+    again only once every camera has delivered a frame exposed after the last press (a user
+    waits for the feedback: on a loaded machine the capture of view n is never shown view
+    n + 1). Otherwise
     the folder is a world that starts at :attr:`world_start_ns` (set it when the command starts
     consuming frames: the recording's start; until then, and before it, frame 0 shows): a frame
     exposed t s after it shows folder frame floor(t·fps), the right camera's exposure taken
@@ -148,14 +155,27 @@ class FolderBackend(FakeBackend):
         self.per_press = per_press
         self.presses = 0
         self.world_start_ns: int | None = None
+        self._pressed_ns = 0
+        self._seen: set[int] = set(cameras.values())  # cameras that showed the current view
+        self._shown = threading.Condition()
 
     def press(self) -> None:
-        """The next view (called just before each simulated button press)."""
-        self.presses += 1
+        """The next view (called just before each simulated button press), once every camera
+        has shown the current one in a frame exposed after its press."""
+        with self._shown:
+            self._shown.wait_for(lambda: self._seen >= set(self.side_of),
+                                 timeout=PRESS_WAIT_S)
+            self.presses += 1
+            self._pressed_ns = time.monotonic_ns()
+            self._seen = set()
 
     def frame_of(self, camera: int, k: int, exposed_ns: int, period_ns: int) -> int:
         if self.per_press:
-            return max(self.presses - 1, 0)
+            with self._shown:
+                if exposed_ns >= self._pressed_ns:
+                    self._seen.add(camera)
+                    self._shown.notify_all()
+                return max(self.presses - 1, 0)
         if self.world_start_ns is None:
             return 0
         since = exposed_ns - self.start_delay_ns(camera) - self.world_start_ns

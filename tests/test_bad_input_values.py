@@ -278,6 +278,12 @@ CASES = [
     Case("calib-session-start-outside-the-room", ("calib-session", "s.yaml", "--out", "o"),
          r"start: Value error, \(0, 9\) is outside world.bounds",
          _scenario("start: {x: 0.0, y: 9.0}\n", base="calib_session.yaml")),
+    # -- rehearse ---------------------------------------------------------------------------------
+    Case("rehearse-scenario-without-a-goal", ("rehearse", "s.yaml", "--out", "o"),
+         r"s.yaml.*goal: an episode needs a goal",
+         _scenario("", base="calib_session.yaml")),
+    Case("rehearse-frames-zero", ("rehearse", "box-1m-v0", "--out", "o", "--frames", "0"),
+         r"argument --frames: expected a whole number >= 1, got '0'"),
     # -- episode ----------------------------------------------------------------------------------
     Case("episode-max-steps-negative", ("episode", "box-1m-v0", "--max-steps", "-5"),
          r"^stereonav episode: error: argument --max-steps: expected a whole number >= 1, got "
@@ -293,6 +299,12 @@ CASES = [
     Case("episode-goal-outside-the-room", ("episode", "s.yaml", "--agent", "oracle"),
          r"s.yaml.*: goal: Value error, \(300, 0\) is outside world.bounds",
          _scenario("goal: {x: 300.0, y: 0.0}\n")),
+    Case("episode-unknown-pose-source", ("episode", "s.yaml", "--max-steps", "2"),
+         r"s.yaml.*: agent.pose.source: Input should be 'truth', 'commands', 'wheel_odometry' "
+         r"or 'visual_odometry'", _scenario("agent: {pose: {source: gps}}\n")),
+    Case("episode-negative-wheel-noise", ("episode", "s.yaml", "--max-steps", "2"),
+         r"s.yaml.*: agent.pose.wheels.noise_per_m: Input should be greater than or equal to 0",
+         _scenario("agent: {pose: {source: wheel_odometry, wheels: {noise_per_m: -0.01}}}\n")),
     Case("episode-unknown-recovery", ("episode", "s.yaml", "--max-steps", "2"),
          r"s.yaml.*: agent.navigator.recovery.behaviours.1: Input should be 'spin', 'back_up', "
          r"'clear' or 'wait'",
@@ -392,6 +404,17 @@ CASES = [
                                 "pi.yaml", "--frames", "1"),
          r"pi.yaml: .*live.map_extent: Input should be a finite number",
          _both(_live(), _matcher("live: {map_extent: .inf}\n", name="pi.yaml"))),
+    Case("pi-live-pose-truth", ("pi", "live", "--fake", "--calib", "calib.yaml", "--config",
+                                "pi.yaml", "--frames", "1"),
+         r"pi.yaml: .*live.pose: Value error, source 'truth' is the simulator's",
+         _both(_live(), _matcher("live: {pose: {source: truth}}\n", name="pi.yaml"))),
+    Case("pi-live-wheel-odometry-without-motors", ("pi", "live", "--fake", "--calib",
+                                                   "calib.yaml", "--config", "pi.yaml",
+                                                   "--frames", "1"),
+         r"pi.yaml: live.pose: wheel odometry needs a 'motors' section",
+         _both(_live(), _matcher("live: {pose: {source: wheel_odometry, wheels: {left_pins: "
+                                 "[5, 6], right_pins: [19, 26], wheel_radius: 0.03}}}\n",
+                                 name="pi.yaml"))),
     Case("pi-live-frames-zero", ("pi", "live", "--fake", "--calib", "calib.yaml", "--frames",
                                  "0"),
          r"^stereonav pi live: error: argument --frames: expected a whole number >= 1, got '0'",

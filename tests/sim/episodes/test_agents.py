@@ -25,8 +25,10 @@ def test_oracle_reaches_the_goal_in_every_starter_scenario(scenario):
     assert result.termination == "goal", result.diagnosis
     m = result.metrics
     assert m["success"] == 1.0 and m["collision"] == 0.0
-    assert 0.9 <= m["spl"] <= 1.0
-    assert m["path_length_m"] >= m["optimal_length_m"] - 0.3  # the goal tolerance, no more
+    # against the true shortest path (the visibility graph, less the goal tolerance): the
+    # oracle's berth round obstacles costs it 0.81 (box-0.5m-v0) to 1.0 (empty room) here
+    assert 0.8 <= m["spl"] <= 1.0
+    assert m["path_length_m"] >= m["optimal_length_m"]  # nothing is shorter than the shortest
     assert m["min_clearance_m"] > -0.06  # the disc about the axle may graze, the body does not
 
 
