@@ -72,7 +72,7 @@ COMMANDS = (
 
 #: Optional packages -> how to install them (top-level import name -> instruction).
 EXTRAS = {
-    **dict.fromkeys(("mujoco", "gymnasium", "ompl", "rerun", "matplotlib"),
+    **dict.fromkeys(("mujoco", "gymnasium", "ompl", "rerun", "matplotlib", "mcap", "mcap_ros2"),
                     "pip install 'stereonav[sim]'"),
     "gpiozero": "pip install 'stereonav[pi]'",
     "ray": "pip install 'stereonav[ray]'",

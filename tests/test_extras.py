@@ -24,7 +24,7 @@ from stereo.stereo_calibration import save_calibration
 from stereo.testing import slanted_plane_pair
 
 ROOT = Path(__file__).resolve().parents[1]
-SIM = ("mujoco", "gymnasium", "ompl", "rerun", "matplotlib")
+SIM = ("mujoco", "gymnasium", "ompl", "rerun", "matplotlib", "mcap", "mcap_ros2")
 EXTRAS = (*SIM, "gpiozero", "ray")
 
 SITECUSTOMIZE = textwrap.dedent("""\
