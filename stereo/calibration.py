@@ -238,18 +238,19 @@ def _detect_pair(pair: ImagePair, pattern: tuple[int, int]):
 
 def calibrate_stereo_folder(
     folder: str | os.PathLike[str], pattern: tuple[int, int], square: float, *,
-    progress: Callable[[Iterable, int], Iterable] | None = None,
+    progress: Callable[[Iterable, int], Iterable] | None = None, swap: bool = False,
 ) -> CalibrationResult:
     """Calibrate a rig from the chessboard pairs of ``folder`` (layouts: stereo.calibration_images).
 
     pattern: INNER corners (cols, rows), e.g. (9, 6) for a board of 10 x 7 squares.
     square: side of one square, m. progress: wraps the iterable of detections with its length,
-    e.g. ``functools.partial(stereo.cli.common.progress, desc="chessboards")``.
+    e.g. ``functools.partial(stereo.cli.common.progress, desc="chessboards")``. swap: the
+    images labelled right are the left camera's (:func:`~stereo.calibration_images.find_pairs`).
     Raises InputFileError (missing folder, unreadable image), ImageSizeError (sizes differ) and
     CalibrationError (board found in no pair, or in fewer than MIN_PAIRS, listing every file).
     """
     pattern = check_pattern(pattern)
-    found = find_pairs(folder)
+    found = find_pairs(folder, swap=swap)
     unusable = [(str(p), why) for p, why in found.unmatched]
     names, corners_left, corners_right = [], [], []
     first: tuple[Path, tuple[int, int]] | None = None

@@ -7,17 +7,30 @@ declared here once; :mod:`stereo.matching` implements exactly these.
 
 from __future__ import annotations
 
-from typing import Literal
+import re
+from typing import Annotated, Literal
 
 import pydantic
-from pydantic import field_validator
+from pydantic import AfterValidator, field_validator
 
 from stereo.config import Config
 from stereo.errors import ImageSizeError
 
 #: The matcher backends (see :mod:`stereo.matching`), declared here only.
 BACKENDS = ("sgbm", "sgbm+wls", "bm")
-Backend = Literal[BACKENDS]
+#: A plug-in matcher's backend: ``package.module:ClassName`` (:mod:`stereo.plugins`).
+PLUGIN_PATH = re.compile(r"[A-Za-z_]\w*(\.[A-Za-z_]\w*)*:[A-Za-z_]\w*")
+
+
+def _backend(value: str) -> str:
+    if value in BACKENDS or PLUGIN_PATH.fullmatch(value):
+        return value
+    raise ValueError(f"expected one of {', '.join(BACKENDS)} or a plug-in matcher "
+                     f"package.module:ClassName, got {value!r}")
+
+
+#: A built-in backend's name or a plug-in's ``package.module:ClassName``.
+Backend = Annotated[str, AfterValidator(_backend)]
 #: The backends built on semi-global matching (``mode``, ``p1``, ``p2`` apply to them).
 SGBM_BACKENDS = tuple(b for b in BACKENDS if b != "bm")
 #: OpenCV's SGBM modes by name.
@@ -30,6 +43,9 @@ DEFAULT_Z_RANGE = (0.3, 4.5)
 
 class MatcherConfig(Config):
     """Parameters of a stereo matcher (YAML: ``load_config(MatcherConfig, "stereo.yaml")``).
+
+    ``backend``: one of :data:`BACKENDS`, or ``package.module:ClassName``, a user's matcher
+    (:mod:`stereo.plugins`; the other fields are handed to it, to use or ignore).
 
     Disparities and block sizes are in pixels. ``p1``/``p2`` default to the values of OpenCV's
     stereo_match sample, ``8·cn·block_size²`` and ``32·cn·block_size²`` with ``cn`` the number of

@@ -21,7 +21,7 @@ from stereo.geometry import (
     reproject,
 )
 from stereo.matcher_config import MatcherConfig
-from stereo.matching import Matcher
+from stereo.plugins import create_matcher
 from stereo.rectify import Rectifier
 from stereo.stereo_calibration import StereoCalibration
 
@@ -67,7 +67,7 @@ class StereoPipeline:
                  z_range: tuple[float, float] = DEFAULT_Z_RANGE,
                  rectified: bool = False) -> None:
         self.calibration = calibration
-        self.matcher = Matcher(matcher_config)
+        self.matcher = create_matcher(matcher_config)
         self.matcher.config.check_image_size(*calibration.image_size)
         self.rectifier = None if rectified else Rectifier(calibration)
         self.z_range = (float(z_range[0]), float(z_range[1]))

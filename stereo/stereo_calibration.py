@@ -340,6 +340,10 @@ BASELINE_RANGE_M = (0.005, 5.0)
 FOV_RANGE_DEG = (3.0, 160.0)
 
 
+#: The checks of :func:`calibration_problems` that a left/right swap fails.
+SWAP_CHECKS = ("q-sign", "right-on-plus-x")
+
+
 def calibration_problems(calib: StereoCalibration) -> list[str]:
     """Every failed sanity check as ``"<check>: <what is wrong>"`` (empty when all pass).
 

@@ -57,6 +57,15 @@ def _inputs(folder: Path) -> None:
     (folder / "m16.yaml").write_text("backend: sgbm\nnum_disparities: 16\nblock_size: 5\n")
 
 
+def _plugin(source: str):
+    """The inputs and mymatch.py beside them: a plug-in matcher (the command runs in the folder,
+    so ``mymatch:NAME`` imports)."""
+    def setup(folder: Path) -> None:
+        _inputs(folder)
+        (folder / "mymatch.py").write_text(source)
+    return setup
+
+
 def _sized_pair(size):
     def setup(folder: Path) -> None:
         _pair(folder, size)
@@ -212,6 +221,30 @@ CASES = [
                                     "m16.yaml", "--out", "d.pfm"),
          r"^stereonav disparity: error: bad.jpg: corrupt or truncated JPEG \(Corrupt JPEG data: "
          r"premature end of data segment\)$", _corrupt_left),
+    Case("disparity-num-disparities-not-16x", ("disparity", *PAIR, "--rectified",
+                                                "--num-disparities", "40", "--out", "d.pfm"),
+         r"^stereonav disparity: error: --num-disparities 40: num_disparities: Value error, "
+         r"must be a positive multiple of 16 \(got 40\)$", _inputs),
+    Case("disparity-block-size-even", ("disparity", *PAIR, "--rectified", "--config", "m16.yaml",
+                                       "--block-size", "4", "--out", "d.pfm"),
+         r"^stereonav disparity: error: m16.yaml with --block-size 4: block_size: Value error, "
+         r"must be an odd number >= 1 \(got 4\)$", _inputs),
+    Case("disparity-plugin-does-not-import", ("disparity", *PAIR, "--rectified", "--config",
+                                              "m16.yaml", "--backend", "nosuch.matchers:Net",
+                                              "--out", "d.pfm"),
+         r"^stereonav disparity: error: backend nosuch.matchers:Net: cannot import "
+         r"nosuch.matchers \(ModuleNotFoundError: No module named 'nosuch'\)$", _inputs),
+    Case("disparity-plugin-not-a-matcher", ("disparity", *PAIR, "--rectified", "--config",
+                                            "m16.yaml", "--backend", "mymatch:Net", "--out",
+                                            "d.pfm"),
+         r"^stereonav disparity: error: backend mymatch:Net: compute returned list as "
+         r"disparity, expected a float array of shape \(24, 32\)",
+         _plugin("class Net:\n    def __init__(self, config):\n        pass\n\n"
+                 "    def compute(self, left, right):\n        return [1, 2]\n")),
+    Case("measure-plugin-without-compute", (*MEASURE, "--points", "22,10", "24,12",
+                                            "--backend", "mymatch:Net"),
+         r"^stereonav measure: error: backend mymatch:Net: Net has no compute\(left, right\) "
+         r"method", _plugin("class Net:\n    pass\n")),
     # -- measure ----------------------------------------------------------------------------------
     Case("measure-default-range", ("measure", *PAIR, "--calib", "calib.yaml", "--points",
                                    "10,10", "20,12"), RANGE + r" in a 32x24 px image", _inputs),

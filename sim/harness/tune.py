@@ -181,10 +181,10 @@ def _init(frames: list[TuneFrame]) -> None:
 
 def _score(config, frame_ids: Sequence[int], objective: str) -> tuple[list[float], float]:
     """Per-frame objective values and the seconds the matcher took."""
-    from stereo.matching import Matcher
     from stereo.metrics import disparity_metrics
+    from stereo.plugins import create_matcher
 
-    matcher = Matcher(config)
+    matcher = create_matcher(config)
     values, seconds = [], 0.0
     for i in frame_ids:
         f = _FRAMES[i]
@@ -324,9 +324,9 @@ def tune(frames: list[TuneFrame], *, trials: int = 24, seed: int = 0, objective:
 def confidence_auc(config, frames: Sequence[TuneFrame]) -> float:
     """AUC of the matcher's confidence for pixels within 2 px of the truth, over ``frames``."""
     from sim.harness.stats import rank_auc
-    from stereo.matching import Matcher
+    from stereo.plugins import create_matcher
 
-    matcher = Matcher(config)
+    matcher = create_matcher(config)
     scores, good = [], []
     for f in frames:
         out = matcher.compute(f.left, f.right)

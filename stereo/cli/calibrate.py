@@ -15,7 +15,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "calibrate",
         description="Calibrate a stereo rig from chessboard pairs in DIR (DIR/left/NAME with "
-                    "DIR/right/NAME, or DIR/left*/right* files). Prints the quality report and "
+                    "DIR/right/NAME, or names that differ only by the side word: "
+                    "left/left01.jpg with right/right01.jpg, img_L_3.png with img_R_3.png). "
+                    "Says how it paired the files, prints the quality report and "
                     "writes the calibration as OpenCV FileStorage YAML, unless it fails the "
                     "sanity checks (exit status 2).")
     p.add_argument("dir", metavar="DIR", help="folder of calibration image pairs")
@@ -28,6 +30,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "(.png or .jpg)")
     p.add_argument("--ros-dir", metavar="DIR",
                    help="also write ROS camera_info files left.yaml and right.yaml there")
+    p.add_argument("--swap", action="store_true",
+                   help="the cameras were labelled the wrong way round: take the left images "
+                        "from the right side and the right images from the left")
     p.add_argument("--force", action="store_true",
                    help="write the calibration even if it fails the sanity checks (left/right "
                         "swapped, implausible baseline or focal, rectified rows disagree)")
@@ -59,7 +64,7 @@ def parse_square(text: str) -> float:
     return value
 
 
-def _encode_preview(folder: str, path: str, result) -> bytes:
+def _encode_preview(folder: str, path: str, result, swap: bool) -> bytes:
     """The first used pair of ``result`` rectified, side by side, a horizontal line every 32 px,
     encoded for ``path``'s suffix."""
     from pathlib import Path
@@ -73,7 +78,7 @@ def _encode_preview(folder: str, path: str, result) -> bytes:
     from stereo.rectify import Rectifier
 
     name = result.report.used[0].name
-    pair = next(p for p in find_pairs(folder).pairs if p.name == name)
+    pair = next(p for p in find_pairs(folder, swap=swap).pairs if p.name == name)
     images = [cv2.cvtColor(read_image(p), cv2.COLOR_RGB2BGR) for p in (pair.left, pair.right)]
     both = np.hstack(Rectifier(result.calibration).rectify(*images))
     for y in range(16, both.shape[0], 32):
@@ -90,9 +95,15 @@ def run_calibrate(args: argparse.Namespace) -> int:
 
     from stereo.atomic import OutputSet, write_bytes_atomic, write_text_atomic
     from stereo.calibration import calibrate_stereo_folder
+    from stereo.calibration_images import find_pairs
     from stereo.cli.common import progress
+    from stereo.errors import CalibrationError
     from stereo.outputs import check_outputs, file_output, folder_output
-    from stereo.stereo_calibration import calibration_to_yaml, export_ros_camera_info
+    from stereo.stereo_calibration import (
+        SWAP_CHECKS,
+        calibration_to_yaml,
+        export_ros_camera_info,
+    )
 
     pattern, square = parse_pattern(args.pattern), parse_square(args.square)
     ros = Path(args.ros_dir) if args.ros_dir else None
@@ -101,15 +112,26 @@ def run_calibrate(args: argparse.Namespace) -> int:
                    folder_output("--ros-dir", ros, reuse=True),
                    *(file_output("--ros-dir", ros / f"{side}.yaml" if ros else None)
                      for side in ("left", "right"))])
+    print(find_pairs(args.dir, swap=args.swap).how)
     result = calibrate_stereo_folder(
-        args.dir, pattern, square, progress=functools.partial(progress, desc="chessboards"))
+        args.dir, pattern, square, progress=functools.partial(progress, desc="chessboards"),
+        swap=args.swap)
     # Everything is computed before anything is written: a failure leaves no output behind.
     calib_text = calibration_to_yaml(result.calibration)
-    preview = _encode_preview(args.dir, args.preview, result) if args.preview else None
+    preview = (_encode_preview(args.dir, args.preview, result, args.swap) if args.preview
+               else None)
     print(result.format())
     print()
     if not args.force:
-        result.check()
+        try:
+            result.check()
+        except CalibrationError as exc:
+            swapped = any(p.startswith(SWAP_CHECKS) for p in result.report.problems)
+            if not swapped:
+                raise
+            hint = ("without --swap: these are the cameras as labelled" if args.swap else
+                    "if the cameras were labelled the wrong way round, rerun with --swap")
+            raise CalibrationError(f"{exc} ({hint})") from None
     written = [args.out]
     with OutputSet():  # all of them or none
         write_text_atomic(args.out, calib_text)

@@ -15,6 +15,14 @@ DISPARITY_SUFFIXES = (".pfm", ".png")
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
 
 
+#: Matcher fields with an option of their own (``--num-disparities`` sets num_disparities).
+MATCHER_OPTIONS = {
+    "--num-disparities": "disparities searched, a positive multiple of 16",
+    "--min-disparity": "smallest disparity searched, px",
+    "--block-size": "matching block size, an odd number of px",
+}
+
+
 def _add_stack_options(p: argparse.ArgumentParser) -> None:
     from stereo.matcher_config import BACKENDS
 
@@ -23,8 +31,12 @@ def _add_stack_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--rectified", action="store_true",
                    help="the pair is already rectified: skip rectification")
     p.add_argument("--config", metavar="YAML", help="matcher configuration (MatcherConfig fields)")
-    p.add_argument("--backend", choices=BACKENDS,
-                   help="matcher backend (overrides the configuration's)")
+    p.add_argument("--backend", metavar="BACKEND",
+                   help=f"matcher backend: {', '.join(BACKENDS)} or a plug-in "
+                        "package.module:ClassName (overrides the configuration's)")
+    for option, what in MATCHER_OPTIONS.items():
+        p.add_argument(option, type=int, metavar="PX", help=f"{what} (overrides the "
+                       "configuration's)")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -73,9 +85,14 @@ def _matcher_config(args: argparse.Namespace):
     from stereo.matcher_config import MatcherConfig
 
     cfg = load_config(MatcherConfig, args.config) if args.config else MatcherConfig()
-    if args.backend:
-        source = f"{args.config} with --backend {args.backend}" if args.config else "--backend"
-        cfg = parse_config(MatcherConfig, {**cfg.model_dump(), "backend": args.backend}, source)
+    given = {option: getattr(args, option[2:].replace("-", "_"))
+             for option in ("--backend", *MATCHER_OPTIONS)}
+    given = {option: value for option, value in given.items() if value is not None}
+    if given:
+        options = " ".join(f"{option} {value}" for option, value in given.items())
+        source = f"{args.config} with {options}" if args.config else options
+        fields = {option[2:].replace("-", "_"): value for option, value in given.items()}
+        cfg = parse_config(MatcherConfig, {**cfg.model_dump(), **fields}, source)
     return cfg
 
 
@@ -145,8 +162,8 @@ def run_disparity(args: argparse.Namespace) -> int:
                   inputs=(args.left, args.right, args.calib, args.config))
 
     from stereo.io import colorize_disparity, write_disparity, write_image, write_ply
-    from stereo.matching import Matcher
     from stereo.pipeline import StereoPipeline
+    from stereo.plugins import create_matcher
     from stereo.stereo_calibration import load_calibration
 
     cfg = _matcher_config(args)
@@ -162,7 +179,7 @@ def run_disparity(args: argparse.Namespace) -> int:
                              rectified=args.rectified).process(left, right)
         disparity, timings = out.disparity, out.timings
     else:
-        result = Matcher(cfg).compute(left, right)
+        result = create_matcher(cfg).compute(left, right)
         disparity, timings = result.disparity, {f"match.{k}": v for k, v in
                                                 result.timings.items()}
     meta = {"units": "px", "content": "disparity of the rectified left image",

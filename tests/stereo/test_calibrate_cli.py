@@ -129,6 +129,30 @@ def test_swapped_cameras_fail_the_checks_unless_forced(session, tmp_path, capsys
     assert status == 2 and not out_yaml.exists()
     assert "FAILED sanity checks" in out
     assert len(err.strip().splitlines()) == 1 and "right-on-plus-x" in err and "swapped" in err
+    assert "rerun with --swap" in err
     status, _, _ = run(capsys, folder, "--pattern", "9x6", "--square", "0.04", "--out", out_yaml,
                        "--force")
     assert status == 0 and load_calibration(out_yaml).T[0] > 0
+    out_yaml.unlink()
+    status, out, _ = run(capsys, folder, "--pattern", "9x6", "--square", "0.04", "--out",
+                         out_yaml, "--swap")
+    assert status == 0, out
+    assert "left right/view_00.png with right left/view_00.png (--swap" in out
+    swapped_back = load_calibration(out_yaml)
+    check_calibration(swapped_back)
+    assert swapped_back.T[0] < 0 and abs(swapped_back.baseline - RIG.baseline) < 0.01 * RIG.baseline
+
+
+def test_opencv_sample_naming_is_paired_and_said(session, tmp_path, capsys):
+    """left/left01.png with right/right01.png (OpenCV's sample data), said in the output."""
+    folder = tmp_path / "opencv"
+    for side in ("left", "right"):
+        (folder / side).mkdir(parents=True)
+        for i, src in enumerate(sorted((session / side).iterdir())):
+            shutil.copy(src, folder / side / f"{side}{i + 1:02d}.png")
+    status, out, err = run(capsys, folder, "--pattern", "9x6", "--square", "0.04", "--out",
+                           tmp_path / "calib.yaml")
+    assert status == 0, err
+    assert out.splitlines()[0] == ("paired 7 views by names that differ only by the side word: "
+                                   "left left/left01.png with right right/right01.png")
+    check_calibration(load_calibration(tmp_path / "calib.yaml"))

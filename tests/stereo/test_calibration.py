@@ -232,6 +232,38 @@ def test_pairs_from_prefixed_names_in_one_folder(tmp_path):
     assert [p.name for p, _ in found.unmatched] == ["left_03.png"]
 
 
+@pytest.mark.parametrize(("left", "right", "name"), [
+    ("left/left01.jpg", "right/right01.jpg", "01.jpg"),
+    ("left/cam_L_7.png", "right/cam_R_7.png", "cam_7.png"),
+    ("img_L_3.png", "img_R_3.png", "img_3.png"),
+    ("scene-left-2.png", "scene-right-2.png", "scene-2.png"),
+    ("L01.png", "R01.png", "01.png"),
+])
+def test_pairs_whose_names_differ_only_by_the_side_word(tmp_path, left, right, name):
+    extra = left.replace(".", "x.")  # a left image with no partner
+    for n in (left, right, extra, "notes_L.txt", "other.png"):
+        (tmp_path / n).parent.mkdir(exist_ok=True)
+        (tmp_path / n).write_bytes(b"")
+    found = find_pairs(tmp_path)
+    assert [(p.name, p.left, p.right) for p in found.pairs] == [
+        (name, tmp_path / left, tmp_path / right)]
+    assert [p for p, _ in found.unmatched] == [tmp_path / extra]
+    assert found.how.startswith("paired 1 view by ") and left in found.how and right in found.how
+    swapped = find_pairs(tmp_path, swap=True)
+    assert [(p.left, p.right) for p in swapped.pairs] == [(tmp_path / right, tmp_path / left)]
+    assert "--swap" in swapped.how
+
+
+def test_equal_names_win_over_side_words(tmp_path):
+    for side in ("left", "right"):
+        (tmp_path / side).mkdir()
+        for n in ("left_1.png", "right_1.png"):
+            (tmp_path / side / n).write_bytes(b"")
+    found = find_pairs(tmp_path)
+    assert [p.name for p in found.pairs] == ["left_1.png", "right_1.png"]
+    assert "by equal names" in found.how
+
+
 def test_missing_folder_and_folder_without_pairs(tmp_path):
     with pytest.raises(InputFileError, match=r"nope: calibration folder not found"):
         find_pairs(tmp_path / "nope")

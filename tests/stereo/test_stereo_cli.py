@@ -77,6 +77,27 @@ def test_rectified_pair_without_geometry_gives_disparity_only(pair_dir, tmp_path
     assert read_disparity(tmp_path / "d.pfm").shape == (160, 256)
 
 
+def test_range_and_block_options_override_the_configuration(pair_dir, tmp_path, capsys):
+    """stereo.yaml says 48 disparities from 0: --min-disparity 20 --num-disparities 16 keeps
+    every value in [20, 35] px and the plane right inside it; --block-size changes the result
+    (bad values are refused in tests/test_bad_input_values.py)."""
+    d, pair = pair_dir
+    results = []
+    for block in ("7", "5"):
+        code, _, err = _run(capsys, "disparity", d / "left.png", d / "right.png", "--rectified",
+                            "--config", d / "stereo.yaml", "--min-disparity", "20",
+                            "--num-disparities", "16", "--block-size", block, "--out",
+                            tmp_path / f"d{block}.pfm")
+        assert code == 0, err
+        results.append(read_disparity(tmp_path / f"d{block}.pfm"))
+    disparity = results[0]
+    have = np.isfinite(disparity)
+    assert disparity[have].min() >= 20 and disparity[have].max() <= 35
+    inside = (pair.disparity > 21) & (pair.disparity < 34)
+    assert np.mean(np.abs(disparity - pair.disparity)[inside] < 1) > 0.9
+    assert not np.array_equal(results[0], results[1], equal_nan=True)
+
+
 def test_measure_prints_distance_with_uncertainty(pair_dir, capsys):
     d, pair = pair_dir
     code, out, err = _run(capsys, "measure", d / "left.png", d / "right.png", "--calib",
