@@ -4,7 +4,8 @@ Each package owns its commands (``stereo.cli``, ``planning.cli``, ``hardware.cli
 ``sim.cli``); a command module adds its subcommands through ``register(subparsers)``.
 :data:`COMMANDS` lists them explicitly, and only the module of the command being run is
 imported, so ``stereonav --help`` stays fast and a command never loads what another needs: a
-core install (no simulator) runs ``calibrate``, ``disparity``, ``measure``, ``plan`` and ``pi``.
+core install (no simulator) runs ``calibrate``, ``disparity``, ``measure``, ``eval``, ``plan`` and
+``pi``.
 
 Errors a user can cause (:class:`stereo.errors.StereonavError`) print one line and exit with
 status 2; ``--debug`` shows the traceback instead. So does a command that needs a package of an
@@ -68,6 +69,8 @@ COMMANDS = (
             "disparity, depth and point cloud of one stereo pair"),
     Command("measure", "stereo.cli.disparity",
             "3-D distance between two pixels of the left image"),
+    Command("eval", "stereo.cli.eval",
+            "score the stack on a benchmark folder (Middlebury, KITTI 2015, ETH3D)"),
 )
 
 #: Optional packages -> how to install them (top-level import name -> instruction).

@@ -101,6 +101,15 @@ def disparity_metrics(estimate: np.ndarray, truth: np.ndarray, *,
     )
 
 
+def bad_pixels(estimate: np.ndarray, truth: np.ndarray, threshold: float, *,
+               mask: np.ndarray | None = None, missing_as_error: bool = True) -> float:
+    """% of the valid-truth pixels (in ``mask``) whose error exceeds ``threshold`` px: the
+    bad-x rate of :func:`disparity_metrics` at any threshold (Middlebury's bad-4...)."""
+    est, gt, count = _selection(estimate, truth, mask, positive=False)
+    return _rate(int(np.count_nonzero(np.abs(est - gt) > threshold)), est.size, count,
+                 missing_as_error)
+
+
 def depth_metrics(estimate: np.ndarray, truth: np.ndarray, *,
                   mask: np.ndarray | None = None,
                   missing_as_error: bool = True) -> DepthMetrics:

@@ -28,12 +28,21 @@ Render N stereo frames of SCENARIO (registry id or YAML file) with their exact t
   map.png, map.yaml                   the true obstacle map (ROS map_server)
   poses.jsonl                         per frame: index, t_left, t_right, x, y, yaw, T_world_cam
   scenario.yaml                       the scenario as rendered (variant and seed applied)
+With --export middlebury|kitti|eth3d, DIR holds the frames (rectified) and their truth in that
+benchmark's layout instead (stereonav eval reads it; so do the benchmarks' own tools):
+  middlebury  NNNNNN/im0.png, im1.png, disp0.pfm, mask0nocc.png, calib.txt
+  eth3d       NNNNNN/im0.png, im1.png, disp0GT.pfm, mask0nocc.png, calib.txt
+  kitti       training/image_2/NNNNNN_10.png, image_3/, disp_occ_0/, disp_noc_0/,
+              calib_cam_to_cam/NNNNNN.txt
+with scenario.yaml beside. --mcap FILE also writes the frames as ROS 2 messages (MCAP).
 The robot stands still unless --drive V,OMEGA is given: then it drives that command (m/s, rad/s;
 clipped to the AGV's limits, reached under its acceleration limits), frames --dt seconds apart.
 DIR must be empty or not exist (nothing is overwritten); it appears complete or not at all."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from stereo.datasets import LAYOUTS
+
     p = sub.add_parser("render",
                        description=RENDER_HELP,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -50,6 +59,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--dt", type=positive_float, default=0.1, metavar="S",
                    help="simulated time between frames, s (0.1)")
     p.add_argument("--size", metavar="WxH", help="image size (default: the rig's resolution)")
+    p.add_argument("--export", choices=LAYOUTS,
+                   help="write the frames in this benchmark's layout instead")
     p.add_argument("--map-resolution", type=bounded_float(*MAP_RESOLUTION_RANGE, "m"),
                    default=0.05, metavar="M", help="cell size of the obstacle map, m (0.05; "
                    f"{MAP_RESOLUTION_RANGE[0]:g} to {MAP_RESOLUTION_RANGE[1]:g})")
@@ -89,7 +100,7 @@ def run_render(args: argparse.Namespace) -> int:
     from planning.grid import OccupancyMap
     from planning.map_io import save_map
     from sim.scenario.loading import load_scenario, sample_variant
-    from sim.world.frame_folder import FrameFolder
+    from sim.world.frame_folder import BenchmarkExport, FrameFolder
     from sim.world.rig import SimStereoRig
     from sim.world.truth_map import truth_occupancy
     from stereo.atomic import OutputSet, write_text_atomic
@@ -125,12 +136,14 @@ def run_render(args: argparse.Namespace) -> int:
     # The frames go to a temporary folder beside --out, renamed onto it once complete.
     with OutputSet() as outputs, SimStereoRig(spec, width=width, height=height) as rig:
         staged = outputs.folder(out)
-        save_calibration(rig.calibration, staged / "calibration.yaml")
-        save_map(staged / "map.yaml", OccupancyMap(grid, occupied, np.zeros_like(occupied)))
         write_text_atomic(staged / "scenario.yaml", dump_config(spec))
+        if args.export is None:
+            save_calibration(rig.calibration, staged / "calibration.yaml")
+            save_map(staged / "map.yaml", OccupancyMap(grid, occupied, np.zeros_like(occupied)))
         if args.drive is not None:
             rig.agv.command(*args.drive)
-        frames = FrameFolder(staged)
+        frames = FrameFolder(staged) if args.export is None else BenchmarkExport(
+            staged, args.export, rig.calibration)
         for i in progress(range(args.frames), total=args.frames, desc="render"):
             if i:
                 rig.step(args.dt)

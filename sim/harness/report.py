@@ -10,7 +10,6 @@ metric across the stored runs made like this one (:func:`render_trends`).
 
 from __future__ import annotations
 
-import base64
 import html
 import math
 import os
@@ -26,41 +25,9 @@ from sim.harness.suite import Job
 from sim.harness.verdicts import Evaluation
 from sim.scenario.suite_schema import SWEEP_AXES, SuiteSpec
 from stereo.atomic import write_text_atomic
-
-_CSS = """
-body{font-family:sans-serif;margin:1.5em;color:#222}
-table{border-collapse:collapse;margin:.5em 0 1.5em}
-td,th{border:1px solid #bbb;padding:2px 8px;font-size:13px;text-align:right}
-th{background:#eee} td.l{text-align:left}
-tr.pass td{background:#e3f6e3} tr.fail td{background:#f9d0d0} tr.regress td{background:#fbe3b8}
-tr.info td{background:#fff} tr.failed td{background:#f9d0d0}
-.verdict{font-size:20px;font-weight:bold} .ok{color:#1a7f1a} .bad{color:#b00}
-img{max-width:100%;border:1px solid #ddd;margin:4px 0}
-details{margin:.3em 0} pre{background:#f4f4f4;padding:6px;white-space:pre-wrap}
-"""
-
-
-def _fmt(v: object) -> str:
-    if isinstance(v, float):
-        return "NaN" if math.isnan(v) else f"{v:.4g}"
-    return html.escape(str(v))
-
-
-def _table(headers: Sequence[str], rows: Sequence[Sequence[object]],
-           classes: Sequence[str] | None = None, left: int = 1) -> str:
-    head = "".join(f"<th>{html.escape(h)}</th>" for h in headers)
-    body = []
-    for i, row in enumerate(rows):
-        cls = f' class="{classes[i]}"' if classes else ""
-        cells = "".join(f'<td class="l">{_fmt(c)}</td>' if j < left else f"<td>{_fmt(c)}</td>"
-                        for j, c in enumerate(row))
-        body.append(f"<tr{cls}>{cells}</tr>")
-    return f"<table><tr>{head}</tr>{''.join(body)}</table>"
-
-
-def _img(png: bytes, alt: str) -> str:
-    data = base64.b64encode(png).decode("ascii")
-    return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
+from stereo.html_page import CSS as _CSS
+from stereo.html_page import img as _img
+from stereo.html_page import table as _table
 
 
 def _job_figures(job: Job, result: CheckResult) -> list[str]:

@@ -18,7 +18,9 @@ from pathlib import Path
 from typing import Any
 
 from stereo.atomic import write_text_atomic
+from stereo.datasets import write_pair
 from stereo.io import write_image, write_pfm
+from stereo.rectify import Rectifier
 
 POSES_NAME = "poses.jsonl"
 
@@ -46,3 +48,25 @@ class FrameFolder:
 
     def close(self) -> None:
         write_text_atomic(self.folder / POSES_NAME, "".join(p + "\n" for p in self._poses))
+
+
+class BenchmarkExport:
+    """Writes frames (with truth) into ``folder`` in a public benchmark's layout
+    (:func:`stereo.datasets.write_pair`: ``middlebury``, ``kitti`` or ``eth3d``), the images
+    rectified through the rig's calibration so that they and the truth line up as the
+    benchmarks' do. Frame NNNNNN is scene ``NNNNNN`` (``NNNNNN_10`` in KITTI)."""
+
+    def __init__(self, folder: str | Path, layout: str, calibration: Any) -> None:
+        self.folder, self.layout = Path(folder), layout
+        self._rectifier = Rectifier(calibration)
+        P1, P2 = calibration.P1, calibration.P2
+        self._geometry = {"focal": float(P1[0, 0]), "baseline": calibration.rectified_baseline,
+                          "principal": (float(P1[0, 2]), float(P2[0, 2]), float(P1[1, 2]))}
+
+    def write(self, frame: Any) -> None:
+        left, right = self._rectifier.rectify(frame.left, frame.right)
+        write_pair(self.folder, self.layout, f"{frame.index:06d}", left, right,
+                   frame.truth.disparity, **self._geometry)
+
+    def close(self) -> None:
+        """Nothing left to write (each frame is complete)."""
