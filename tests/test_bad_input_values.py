@@ -66,6 +66,22 @@ def _plugin(source: str):
     return setup
 
 
+def _scene(calib: str | None = None, disparity_size=SMALL):
+    """ds/s1: a Middlebury scene of the 32x24 pair (calib.txt given, or a valid one; disp0.pfm
+    of ``disparity_size``)."""
+    def setup(folder: Path) -> None:
+        from stereo.io import write_pfm
+
+        scene = folder / "ds" / "s1"
+        scene.mkdir(parents=True)
+        _pair(scene, names=("im0.png", "im1.png"))
+        write_pfm(scene / "disp0.pfm", np.full(disparity_size[::-1], 4.0, np.float32))
+        (scene / "calib.txt").write_text(calib if calib is not None else (
+            "cam0=[40 0 16; 0 40 12; 0 0 1]\ncam1=[40 0 16; 0 40 12; 0 0 1]\ndoffs=0\n"
+            "baseline=100\nwidth=32\nheight=24\nndisp=8\n"))
+    return setup
+
+
 def _sized_pair(size):
     def setup(folder: Path) -> None:
         _pair(folder, size)
@@ -245,6 +261,21 @@ CASES = [
                                             "--backend", "mymatch:Net"),
          r"^stereonav measure: error: backend mymatch:Net: Net has no compute\(left, right\) "
          r"method", _plugin("class Net:\n    pass\n")),
+    # -- eval -------------------------------------------------------------------------------------
+    Case("eval-no-known-layout", ("eval", "ds", "--out", "o"),
+         r"^stereonav eval: error: ds: no benchmark layout found \(looked for Middlebury or "
+         r"ETH3D scenes: im0.png, im1.png and calib.txt.*KITTI 2015: image_2/ and image_3/",
+         lambda folder: (folder / "ds").mkdir()),
+    Case("eval-calib-without-ndisp", ("eval", "ds", "--out", "o"),
+         r"^stereonav eval: error: ds/s1/calib.txt: no ndisp \(the scene's disparity range\)$",
+         _scene("cam0=[40 0 16; 0 40 12; 0 0 1]\ncam1=[40 0 16; 0 40 12; 0 0 1]\ndoffs=0\n"
+                "baseline=100\nwidth=32\nheight=24\n")),
+    Case("eval-disparity-of-another-size", ("eval", "ds", "--out", "o"),
+         r"^stereonav eval: error: ds/s1/disp0.pfm: 30x24 px but im0.png is 32x24 px$",
+         _scene(disparity_size=(30, 24))),
+    Case("render-export-unknown-layout", ("render", "box-1m-v0", "--out", "o", "--export",
+                                          "sintel"),
+         r"^stereonav render: error: argument --export: invalid choice: 'sintel'"),
     # -- measure ----------------------------------------------------------------------------------
     Case("measure-default-range", ("measure", *PAIR, "--calib", "calib.yaml", "--points",
                                    "10,10", "20,12"), RANGE + r" in a 32x24 px image", _inputs),
