@@ -246,8 +246,9 @@ def read_pair(pair: BenchmarkPair) -> PairData:
 def _rates(estimate: np.ndarray, truth: np.ndarray, mask: np.ndarray | None,
            thresholds: tuple[float, ...]) -> dict[str, float]:
     m = disparity_metrics(estimate, truth, mask=mask)
-    out = {f"bad-{t:g}": bad_pixels(estimate, truth, t, mask=mask) for t in thresholds}
-    return {**out, "avgerr": m.epe, "density": m.density}
+    rates = bad_pixels(estimate, truth, thresholds, mask=mask)
+    return {**{f"bad-{t:g}": r for t, r in zip(thresholds, rates, strict=True)},
+            "avgerr": m.epe, "density": m.density}
 
 
 def _middlebury(est: np.ndarray, data: PairData) -> tuple[dict[str, dict[str, float]], list[str]]:

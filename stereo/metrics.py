@@ -101,13 +101,14 @@ def disparity_metrics(estimate: np.ndarray, truth: np.ndarray, *,
     )
 
 
-def bad_pixels(estimate: np.ndarray, truth: np.ndarray, threshold: float, *,
-               mask: np.ndarray | None = None, missing_as_error: bool = True) -> float:
-    """% of the valid-truth pixels (in ``mask``) whose error exceeds ``threshold`` px: the
-    bad-x rate of :func:`disparity_metrics` at any threshold (Middlebury's bad-4...)."""
+def bad_pixels(estimate: np.ndarray, truth: np.ndarray, thresholds: Sequence[float], *,
+               mask: np.ndarray | None = None, missing_as_error: bool = True) -> list[float]:
+    """% of the valid-truth pixels (in ``mask``) whose error exceeds each threshold (px): the
+    bad-x rates of :func:`disparity_metrics` at any thresholds (Middlebury's bad-4...)."""
     est, gt, count = _selection(estimate, truth, mask, positive=False)
-    return _rate(int(np.count_nonzero(np.abs(est - gt) > threshold)), est.size, count,
-                 missing_as_error)
+    err = np.abs(est - gt)
+    return [_rate(int(np.count_nonzero(err > t)), err.size, count, missing_as_error)
+            for t in thresholds]
 
 
 def depth_metrics(estimate: np.ndarray, truth: np.ndarray, *,

@@ -17,7 +17,7 @@ up to a multiple of 16; 192 for KITTI) and score it with the benchmark's own mea
 A pixel without a disparity counts as bad; density (% of the truth's pixels estimated) is given
 with every figure, avgerr is over the estimated pixels. Writes into OUT (empty or new):
   results.json          every pair's range, measures, density and time, and the means
-  report.html           the tables, and per pair the left image, disparity and errors > 2 px
+  report.html           the tables, and per pair the disparity and its errors > 2 px
   disparity/NAME.pfm    the stack's disparity of each pair (px, inf = none)"""
 
 
@@ -57,36 +57,45 @@ def _label(region: str, measure: str) -> str:
     return f"{measure} {region}{unit}"
 
 
-def _thumbnail(rgb):
+def _png(rgb) -> bytes:
     import cv2
 
-    h, w = rgb.shape[:2]
-    scale = min(1.0, 320 / w)
-    small = cv2.resize(rgb, (round(w * scale), round(h * scale)), interpolation=cv2.INTER_AREA)
-    _, png = cv2.imencode(".png", cv2.cvtColor(small, cv2.COLOR_RGB2BGR))
+    _, png = cv2.imencode(".png", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR),
+                          [cv2.IMWRITE_PNG_COMPRESSION, 1])
     return png.tobytes()
 
 
-def _pictures(data, disparity, max_disparity: int) -> tuple[bytes, bytes, bytes | None]:
-    """Left image, colour disparity, and errors > 2 px in red (missing in grey) over grey."""
+#: Width of the report's pictures, px.
+THUMBNAIL_WIDTH = 320
+
+
+def _pictures(data, disparity, max_disparity: int) -> tuple[bytes, bytes]:
+    """Colour disparity, and errors > 2 px in red (missing in grey) over the dimmed left image
+    (the left image itself without truth), at :data:`THUMBNAIL_WIDTH` (nearest samples of the
+    disparities)."""
+    import cv2
     import numpy as np
 
     from stereo.io import colorize_disparity
 
-    errors = None
-    if data.truth is not None:
-        known = np.isfinite(data.truth)
-        grey = data.left.mean(axis=2, keepdims=True).astype(np.uint8).repeat(3, axis=2) // 2
-        bad = known & (np.abs(disparity - data.truth) > 2)
-        grey[bad] = (230, 30, 30)
-        grey[known & ~np.isfinite(disparity)] = (150, 150, 150)
-        errors = _thumbnail(grey)
-    return (_thumbnail(data.left), _thumbnail(colorize_disparity(disparity, max_disparity)),
-            errors)
+    h, w = disparity.shape
+    size = (min(w, THUMBNAIL_WIDTH), max(1, round(h * min(w, THUMBNAIL_WIDTH) / w)))
+    left = cv2.resize(data.left, size, interpolation=cv2.INTER_AREA)
+    est = cv2.resize(disparity, size, interpolation=cv2.INTER_NEAREST)
+    disparity_png = _png(colorize_disparity(est, max_disparity))
+    if data.truth is None:
+        return disparity_png, _png(left)
+    truth = cv2.resize(data.truth, size, interpolation=cv2.INTER_NEAREST)
+    known = np.isfinite(truth)
+    dim = cv2.cvtColor(cv2.cvtColor(left, cv2.COLOR_RGB2GRAY) // 2, cv2.COLOR_GRAY2RGB)
+    with np.errstate(invalid="ignore"):
+        dim[known & (np.abs(est - truth) > 2)] = (230, 30, 30)
+    dim[known & ~np.isfinite(est)] = (150, 150, 150)
+    return disparity_png, _png(dim)
 
 
 def _html(results: dict, tables: dict[str, tuple[list[str], list[list]]],
-          pictures: dict[str, tuple[bytes, bytes, bytes | None]]) -> str:
+          pictures: dict[str, tuple[bytes, bytes]]) -> str:
     import html
 
     from stereo.html_page import CSS, img, table
@@ -103,10 +112,9 @@ def _html(results: dict, tables: dict[str, tuple[list[str], list[list]]],
     notes = sorted({n for p in results["pairs"] for n in p["notes"]})
     if notes:
         parts.append("<ul>" + "".join(f"<li>{html.escape(n)}</li>" for n in notes) + "</ul>")
-    for name, (left, disp, errors) in pictures.items():
-        parts.append(f"<details><summary>{html.escape(name)}</summary>"
-                     + img(left, "left") + img(disp, "disparity")
-                     + (img(errors, "errors > 2 px (red), missing (grey)") if errors else "")
+    for name, (disp, errors) in pictures.items():
+        parts.append(f"<details><summary>{html.escape(name)}</summary>" + img(disp, "disparity")
+                     + img(errors, "errors > 2 px (red), missing (grey) over the left image")
                      + "</details>")
     parts.append("</body></html>")
     return "\n".join(parts)
