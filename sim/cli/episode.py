@@ -49,6 +49,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="write a Rerun recording (open it with `rerun OUT.rrd`)")
     p.add_argument("--video", metavar="OUT.mp4", default=None,
                    help="write a top-down video of the episodes")
+    p.add_argument("--mcap", metavar="OUT.mcap", default=None,
+                   help="write the frames, disparity, depth, point clouds, maps, paths and "
+                        "poses as ROS 2 messages (Foxglove, ros2 bag play)")
     p.add_argument("--json", metavar="OUT.json", default=None,
                    help="write every episode's metrics as JSON")
     p.add_argument("--frames", metavar="DIR", default=None,
@@ -76,6 +79,7 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"--episodes must be at least 1, got {args.episodes}")
     check_outputs([file_output("--record", args.record, (".rrd",)),
                    file_output("--video", args.video, (".mp4",)),
+                   file_output("--mcap", args.mcap, (".mcap",)),
                    file_output("--json", args.json, (".json",)),
                    folder_output("--frames", args.frames)],
                   inputs=(args.scenario, args.calibration, args.matcher))
@@ -93,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
     results = []
     # --record, --video, --json and --frames: all of them or none
     with OutputSet() as outputs, EpisodeRecording(
-            record=args.record, video=args.video, episodes=args.episodes,
+            record=args.record, video=args.video, episodes=args.episodes, mcap=args.mcap,
             frames=outputs.folder(args.frames) if args.frames else None,
             fps=1.0 / spec.episode.control_dt) as recording:
         for i in progress(range(args.episodes), total=args.episodes,
@@ -140,4 +144,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"recording: {args.record} (open with: rerun {args.record})")
     if args.video:
         print(f"video: {args.video}")
+    if args.mcap:
+        print(f"mcap: {args.mcap}")
     return 0

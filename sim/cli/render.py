@@ -61,6 +61,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--size", metavar="WxH", help="image size (default: the rig's resolution)")
     p.add_argument("--export", choices=LAYOUTS,
                    help="write the frames in this benchmark's layout instead")
+    p.add_argument("--mcap", metavar="FILE.mcap",
+                   help="also write the frames, their truth (depth, disparity, point cloud), the "
+                        "obstacle map and the poses as ROS 2 messages (Foxglove, ros2 bag play)")
     p.add_argument("--map-resolution", type=bounded_float(*MAP_RESOLUTION_RANGE, "m"),
                    default=0.05, metavar="M", help="cell size of the obstacle map, m (0.05; "
                    f"{MAP_RESOLUTION_RANGE[0]:g} to {MAP_RESOLUTION_RANGE[1]:g})")
@@ -92,13 +95,28 @@ def _parse_size(text: str | None) -> tuple[int | None, int | None]:
     return w, h
 
 
+def _log_truth(mcap, frame, truth_map) -> None:
+    """A rendered frame and its truth (depth, disparity, the cloud they give) into an MCAP log;
+    the obstacle map with the first."""
+    from stereo.geometry import cloud_from_points, reproject
+
+    truth = frame.truth
+    cloud = cloud_from_points(reproject(truth.disparity, truth.calibration.Q), frame.left)
+    mcap.log_frame(frame, disparity=truth.disparity, depth=truth.depth,
+                   points_cam=cloud.points, colors=cloud.colors)
+    if truth_map is not None:
+        mcap.log_map(frame.t_left, truth_map)
+
+
 def run_render(args: argparse.Namespace) -> int:
+    import contextlib
     from pathlib import Path
 
     import numpy as np
 
     from planning.grid import OccupancyMap
     from planning.map_io import save_map
+    from sim.episodes.mcap_log import McapLog
     from sim.scenario.loading import load_scenario, sample_variant
     from sim.world.frame_folder import BenchmarkExport, FrameFolder
     from sim.world.rig import SimStereoRig
@@ -106,7 +124,7 @@ def run_render(args: argparse.Namespace) -> int:
     from stereo.atomic import OutputSet, write_text_atomic
     from stereo.config import dump_config
     from stereo.errors import ConfigError
-    from stereo.outputs import check_outputs, folder_output
+    from stereo.outputs import check_outputs, file_output, folder_output
     from stereo.stereo_calibration import save_calibration
 
     if args.frames < 1:
@@ -118,7 +136,7 @@ def run_render(args: argparse.Namespace) -> int:
                           f"{args.map_resolution}")
     width, height = _parse_size(args.size)
     out = Path(args.out)
-    check_outputs([folder_output("--out", out)])
+    check_outputs([folder_output("--out", out), file_output("--mcap", args.mcap, (".mcap",))])
     spec = load_scenario(args.scenario)
     if args.seed is not None:
         spec = sample_variant(spec, args.seed)
@@ -134,12 +152,14 @@ def run_render(args: argparse.Namespace) -> int:
 
     occupied, grid = truth_occupancy(spec, args.map_resolution)
     # The frames go to a temporary folder beside --out, renamed onto it once complete.
-    with OutputSet() as outputs, SimStereoRig(spec, width=width, height=height) as rig:
+    with OutputSet() as outputs, SimStereoRig(spec, width=width, height=height) as rig, \
+            (McapLog(args.mcap) if args.mcap else contextlib.nullcontext()) as mcap:
         staged = outputs.folder(out)
+        truth_map = OccupancyMap(grid, occupied, np.zeros_like(occupied))
         write_text_atomic(staged / "scenario.yaml", dump_config(spec))
         if args.export is None:
             save_calibration(rig.calibration, staged / "calibration.yaml")
-            save_map(staged / "map.yaml", OccupancyMap(grid, occupied, np.zeros_like(occupied)))
+            save_map(staged / "map.yaml", truth_map)
         if args.drive is not None:
             rig.agv.command(*args.drive)
         frames = FrameFolder(staged) if args.export is None else BenchmarkExport(
@@ -147,7 +167,10 @@ def run_render(args: argparse.Namespace) -> int:
         for i in progress(range(args.frames), total=args.frames, desc="render"):
             if i:
                 rig.step(args.dt)
-            frames.write(rig.read())
+            frame = rig.read()
+            frames.write(frame)
+            if mcap is not None:
+                _log_truth(mcap, frame, truth_map if i == 0 else None)
         frames.close()
     print(f"rendered {args.frames} frame(s) of {spec.name or args.scenario} "
           f"({rig.image_size[0]}x{rig.image_size[1]}) into {out}")

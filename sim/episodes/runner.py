@@ -150,7 +150,8 @@ def _same_rectification(a: StereoCalibration, b: StereoCalibration) -> bool:
 
 
 class EpisodeRecording(StagedOutput):
-    """Where episodes are written: a Rerun ``.rrd`` (``record``), an MP4 (``video``) and/or
+    """Where episodes are written: a Rerun ``.rrd`` (``record``), an MP4 (``video``), ROS 2
+    messages in an MCAP file (``mcap``: :mod:`sim.episodes.mcap_log`) and/or
     the frames the agent acted on, in a frame folder (``frames``: a folder the caller staged;
     :mod:`sim.world.frame_folder`, with each frame's command ``v``, ``omega``, ``status``).
 
@@ -161,13 +162,15 @@ class EpisodeRecording(StagedOutput):
     def __init__(self, *, record: str | os.PathLike[str] | None = None,
                  video: str | os.PathLike[str] | None = None,
                  frames: str | os.PathLike[str] | None = None, fps: float = 10.0,
-                 episodes: int = 1) -> None:
+                 episodes: int = 1, mcap: str | os.PathLike[str] | None = None) -> None:
+        from sim.episodes.mcap_log import McapLog
         from sim.episodes.recording import EpisodeRecorder
         from sim.episodes.video import VideoWriter
 
         self.recorder = (EpisodeRecorder(record, recording_id=f"stereonav-{Path(record).name}")
                          if record is not None else None)
         self.video = VideoWriter(video, fps) if video is not None else None
+        self.mcap = McapLog(mcap) if mcap is not None else None
         self.frames_root = Path(frames) if frames is not None else None
         self.frames: FrameFolder | None = None
         self.episodes = episodes
@@ -181,6 +184,8 @@ class EpisodeRecording(StagedOutput):
         if self.frames_root is not None:
             self._close_frames()
             self.frames = FrameFolder(self.frames_root / self._prefix)
+        if self.mcap is not None:
+            self.mcap.new_episode()
         if self.recorder is not None:
             task = env.task
             self.recorder.log_setup(truth_map=task.truth_map, goal_xy=task.goal_xy,
@@ -194,6 +199,8 @@ class EpisodeRecording(StagedOutput):
             command = trace.command  # the frame the agent acted on (not the last one again)
             self.frames.write(env.frame, v=command.v, omega=command.omega,
                               status=command.status)
+        if self.mcap is not None and trace is not None and trace is not self._last:
+            self._log_mcap(env.frame, trace)
         self._last = trace
         planned = trace.plan.path_xy if trace is not None and len(trace.plan.path_xy) else None
         estimate = trace.occupancy if trace is not None and trace.stereo is not None else None
@@ -232,6 +239,19 @@ class EpisodeRecording(StagedOutput):
                 picture = cv2.resize(picture, self._video_size, interpolation=cv2.INTER_AREA)
             self.video.write(picture)
 
+    def _log_mcap(self, frame: Any, trace: StackStep) -> None:
+        """The frame the agent acted on, what the stack made of it (disparity, depth, cloud),
+        its map and plan."""
+        stereo, t = trace.stereo, float(frame.t_left)
+        self.mcap.log_frame(frame, disparity=None if stereo is None else stereo.disparity,
+                            depth=None if stereo is None else stereo.depth,
+                            points_cam=None if stereo is None else stereo.cloud.points,
+                            colors=None if stereo is None else stereo.cloud.colors,
+                            prefix=self._prefix)
+        self.mcap.log_map(t, trace.occupancy, prefix=self._prefix)
+        if len(trace.plan.path_xy):
+            self.mcap.log_plan(t, trace.plan.path_xy, prefix=self._prefix)
+
     def _close_frames(self) -> None:
         if self.frames is not None:
             self.frames.close()
@@ -243,12 +263,16 @@ class EpisodeRecording(StagedOutput):
             self.recorder.close()
         if self.video is not None:
             self.video.close()
+        if self.mcap is not None:
+            self.mcap.close()
 
     def abort(self) -> None:
         if self.recorder is not None:
             self.recorder.abort()
         if self.video is not None:
             self.video.abort()
+        if self.mcap is not None:
+            self.mcap.abort()
 
 
 
