@@ -117,7 +117,7 @@ def test_size_mismatch_is_an_error(plane):
     ({"backend": "bm", "block_size": 3}, "block_size: Value error, must be between 5 and 255"),
     ({"p1": 100, "p2": 50}, "p2: Value error, must be greater than p1"),
     ({"mode": "fast"}, "mode: Input should be 'sgbm', 'hh', 'hh4' or '3way'"),
-    ({"backend": "sad"}, "backend: Input should be"),
+    ({"backend": "sad"}, "backend: Value error, expected one of sgbm, sgbm+wls, bm or a plug-in"),
     ({"uniqueness_ratio": 101}, "uniqueness_ratio: Input should be less than or equal to 100"),
     ({"use_right_matcher": False}, "confidence: Value error, the confidence map needs"),
     ({"backend": "bm", "match_color": True}, "match_color: Value error, the bm backend"),
