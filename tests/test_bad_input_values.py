@@ -57,6 +57,31 @@ def _inputs(folder: Path) -> None:
     (folder / "m16.yaml").write_text("backend: sgbm\nnum_disparities: 16\nblock_size: 5\n")
 
 
+def _plugin(source: str):
+    """The inputs and mymatch.py beside them: a plug-in matcher (the command runs in the folder,
+    so ``mymatch:NAME`` imports)."""
+    def setup(folder: Path) -> None:
+        _inputs(folder)
+        (folder / "mymatch.py").write_text(source)
+    return setup
+
+
+def _scene(calib: str | None = None, disparity_size=SMALL):
+    """ds/s1: a Middlebury scene of the 32x24 pair (calib.txt given, or a valid one; disp0.pfm
+    of ``disparity_size``)."""
+    def setup(folder: Path) -> None:
+        from stereo.io import write_pfm
+
+        scene = folder / "ds" / "s1"
+        scene.mkdir(parents=True)
+        _pair(scene, names=("im0.png", "im1.png"))
+        write_pfm(scene / "disp0.pfm", np.full(disparity_size[::-1], 4.0, np.float32))
+        (scene / "calib.txt").write_text(calib if calib is not None else (
+            "cam0=[40 0 16; 0 40 12; 0 0 1]\ncam1=[40 0 16; 0 40 12; 0 0 1]\ndoffs=0\n"
+            "baseline=100\nwidth=32\nheight=24\nndisp=8\n"))
+    return setup
+
+
 def _sized_pair(size):
     def setup(folder: Path) -> None:
         _pair(folder, size)
@@ -212,6 +237,45 @@ CASES = [
                                     "m16.yaml", "--out", "d.pfm"),
          r"^stereonav disparity: error: bad.jpg: corrupt or truncated JPEG \(Corrupt JPEG data: "
          r"premature end of data segment\)$", _corrupt_left),
+    Case("disparity-num-disparities-not-16x", ("disparity", *PAIR, "--rectified",
+                                                "--num-disparities", "40", "--out", "d.pfm"),
+         r"^stereonav disparity: error: --num-disparities 40: num_disparities: Value error, "
+         r"must be a positive multiple of 16 \(got 40\)$", _inputs),
+    Case("disparity-block-size-even", ("disparity", *PAIR, "--rectified", "--config", "m16.yaml",
+                                       "--block-size", "4", "--out", "d.pfm"),
+         r"^stereonav disparity: error: m16.yaml with --block-size 4: block_size: Value error, "
+         r"must be an odd number >= 1 \(got 4\)$", _inputs),
+    Case("disparity-plugin-does-not-import", ("disparity", *PAIR, "--rectified", "--config",
+                                              "m16.yaml", "--backend", "nosuch.matchers:Net",
+                                              "--out", "d.pfm"),
+         r"^stereonav disparity: error: backend nosuch.matchers:Net: cannot import "
+         r"nosuch.matchers \(ModuleNotFoundError: No module named 'nosuch'\)$", _inputs),
+    Case("disparity-plugin-not-a-matcher", ("disparity", *PAIR, "--rectified", "--config",
+                                            "m16.yaml", "--backend", "mymatch:Net", "--out",
+                                            "d.pfm"),
+         r"^stereonav disparity: error: backend mymatch:Net: compute returned list as "
+         r"disparity, expected a float array of shape \(24, 32\)",
+         _plugin("class Net:\n    def __init__(self, config):\n        pass\n\n"
+                 "    def compute(self, left, right):\n        return [1, 2]\n")),
+    Case("measure-plugin-without-compute", (*MEASURE, "--points", "22,10", "24,12",
+                                            "--backend", "mymatch:Net"),
+         r"^stereonav measure: error: backend mymatch:Net: Net has no compute\(left, right\) "
+         r"method", _plugin("class Net:\n    pass\n")),
+    # -- eval -------------------------------------------------------------------------------------
+    Case("eval-no-known-layout", ("eval", "ds", "--out", "o"),
+         r"^stereonav eval: error: ds: no benchmark layout found \(looked for Middlebury or "
+         r"ETH3D scenes: im0.png, im1.png and calib.txt.*KITTI 2015: image_2/ and image_3/",
+         lambda folder: (folder / "ds").mkdir()),
+    Case("eval-calib-without-ndisp", ("eval", "ds", "--out", "o"),
+         r"^stereonav eval: error: ds/s1/calib.txt: no ndisp \(the scene's disparity range\)$",
+         _scene("cam0=[40 0 16; 0 40 12; 0 0 1]\ncam1=[40 0 16; 0 40 12; 0 0 1]\ndoffs=0\n"
+                "baseline=100\nwidth=32\nheight=24\n")),
+    Case("eval-disparity-of-another-size", ("eval", "ds", "--out", "o"),
+         r"^stereonav eval: error: ds/s1/disp0.pfm: 30x24 px but im0.png is 32x24 px$",
+         _scene(disparity_size=(30, 24))),
+    Case("render-export-unknown-layout", ("render", "box-1m-v0", "--out", "o", "--export",
+                                          "sintel"),
+         r"^stereonav render: error: argument --export: invalid choice: 'sintel'"),
     # -- measure ----------------------------------------------------------------------------------
     Case("measure-default-range", ("measure", *PAIR, "--calib", "calib.yaml", "--points",
                                    "10,10", "20,12"), RANGE + r" in a 32x24 px image", _inputs),
