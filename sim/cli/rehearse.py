@@ -40,10 +40,14 @@ def run(args: argparse.Namespace) -> int:
     from sim.harness.rehearsal import rehearse
     from sim.scenario.loading import load_scenario
     from stereo.atomic import OutputSet
+    from stereo.errors import ConfigError
     from stereo.outputs import check_outputs, folder_output
 
     check_outputs([folder_output("--out", args.out)], inputs=(args.scenario,))
     spec = load_scenario(args.scenario)
+    if spec.goal is None:
+        raise ConfigError(f"{args.scenario}: goal: an episode needs a goal (x, y) to drive the "
+                          "rehearsal's drive to")
     seed = spec.seed if args.seed is None else args.seed
 
     def said(step) -> None:
