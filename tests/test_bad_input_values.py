@@ -115,6 +115,19 @@ def _suite(scenario_text: str, checks: str = "[{kind: stereo, frames: 1}]"):
     return setup
 
 
+def _thresholds_suite(thresholds: str | None):
+    """suite.yaml naming thr.yaml as its thresholds (with ``thresholds`` as its text; None: no
+    such file), on s.yaml = box-1m-v0."""
+    def setup(folder: Path) -> None:
+        _scenario("")(folder)
+        (folder / "suite.yaml").write_text("name: t\nthresholds: thr.yaml\n"
+                                           "checks: [{kind: stereo, frames: 1}]\n"
+                                           "scenarios: [{scenario: s.yaml}]\n")
+        if thresholds is not None:
+            (folder / "thr.yaml").write_text("suite: t\nk: 3.0\nseeds: [0, 1]\n" + thresholds)
+    return setup
+
+
 def _matcher(text: str, name: str = "m.yaml"):
     def setup(folder: Path) -> None:
         (folder / name).write_text(text)
@@ -306,6 +319,38 @@ CASES = [
     Case("run-max-frames-zero", ("run", "smoke", "--max-frames", "0"),
          r"^stereonav run: error: argument --max-frames: expected a whole number >= 1, got '0' "
          r"\(see stereonav run --help\)$"),
+    Case("run-seeds-zero", ("run", "smoke", "--seeds", "0"),
+         r"^stereonav run: error: argument --seeds: expected a whole number >= 1, got '0' "
+         r"\(see stereonav run --help\)$"),
+    Case("run-thresholds-unknown-metric", ("run", "suite.yaml"),
+         r"^stereonav run: error: .*thr.yaml: jobs: s/v0/stereo: epe_pxx: no stereo check "
+         r"produces this metric$",
+         _thresholds_suite("jobs: {s/v0/stereo: {epe_pxx: {max: 1, mean: 1, std: 0, worst: 1, "
+                           "n: 2}}}\n")),
+    Case("run-thresholds-unknown-job", ("run", "suite.yaml"),
+         r"thr.yaml: jobs: s/v1/stereo: no job of the suite has this name",
+         _thresholds_suite("jobs: {s/v1/stereo: {epe_px: {max: 1, mean: 1, std: 0, worst: 1, "
+                           "n: 2}}}\n")),
+    Case("run-thresholds-wrong-side", ("run", "suite.yaml"),
+         r"thr.yaml: jobs: s/v0/stereo: epe_px: lower is better: give max, not min",
+         _thresholds_suite("jobs: {s/v0/stereo: {epe_px: {min: 1, mean: 1, std: 0, worst: 1, "
+                           "n: 2}}}\n")),
+    Case("run-thresholds-not-a-thresholds-file", ("run", "suite.yaml"),
+         r"thr.yaml: .*k: Input should be greater than 0", _thresholds_suite("k: 0\n")),
+    Case("run-thresholds-file-missing", ("run", "suite.yaml"),
+         r"thr.yaml: thresholds file not found", _thresholds_suite(None)),
+    Case("run-derive-one-seed", ("run", "suite.yaml", "--derive-thresholds"),
+         r"^stereonav run: error: --derive-thresholds needs --seeds N with N >= 2",
+         _thresholds_suite(None)),
+    Case("run-derive-thresholds-wrong-ending",
+         ("run", "smoke", "--seeds", "2", "--derive-thresholds", "t.json"),
+         r"--derive-thresholds t.json: .*\.yaml"),
+    Case("run-derive-without-a-thresholds-file",
+         ("run", "suite.yaml", "--seeds", "2", "--derive-thresholds"),
+         r"--derive-thresholds: .*suite.yaml names no thresholds: file \(give one: "
+         r"--derive-thresholds FILE\)$", _suite("")),
+    Case("run-seeds-update-baseline", ("run", "smoke", "--seeds", "2", "--update-baseline"),
+         r"--update-baseline records the suite's own seeds: not with --seeds"),
     Case("tune-small-rig-resolution", ("tune", "suite.yaml", "--out", "t.yaml"),
          r"suite.yaml: scenario s.yaml: check stereo at rig.resolution 96x72", _suite(SMALL_RIG)),
     Case("tune-seed-negative", ("tune", "smoke", "--out", "t.yaml", "--seed", "-1"),

@@ -22,6 +22,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("stereo", "planning", "sim", "hardware", "scenarios")
 DATA = ("scenarios/*.yaml", "scenarios/suites/*.yaml", "scenarios/baselines/*.json",
+        "scenarios/thresholds/*.yaml",
         "hardware/example-pi.yaml")
 
 

@@ -8,6 +8,7 @@ from stereo.cli.common import (
     bounded_int,
     format_table,
     nonnegative_int,
+    positive_float,
     positive_int,
     progress,
 )
@@ -18,6 +19,7 @@ MAX_JOBS = 256
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from sim.harness.thresholds import K
     from sim.harness.tune import OBJECTIVES
     from stereo.matcher_config import SGBM_BACKENDS
 
@@ -51,6 +53,16 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "calibration sessions keep their views)")
     p.add_argument("--all-metrics", action="store_true",
                    help="also print the per-range-bin metrics (always in the report)")
+    p.add_argument("--seeds", type=positive_int, metavar="N",
+                   help="run every job with N seeds from its own (s .. s+N-1): the spread "
+                        "over seeds, held to the same thresholds")
+    p.add_argument("--derive-thresholds", nargs="?", const="", metavar="FILE",
+                   help="with --seeds N (N >= 2): write each job's thresholds, K standard "
+                        "deviations beyond the mean over the seeds in the worse direction "
+                        "(rates: the worst seen), to FILE (default: the file the suite's "
+                        "thresholds: names)")
+    p.add_argument("--k", type=positive_float, default=K, metavar="K",
+                   help=f"standard deviations for --derive-thresholds (default {K:g})")
     p.set_defaults(func=cmd_run)
 
     t = sub.add_parser(
@@ -113,8 +125,12 @@ def cmd_run(args: argparse.Namespace) -> int:
         args.suite, executor=args.executor, jobs=args.jobs, address=args.address,
         report_dir=args.report, results_path=args.results, baseline_path=args.baseline,
         update_baseline=args.update_baseline, force=args.force, max_frames=args.max_frames,
+        seeds=args.seeds, derive_thresholds=args.derive_thresholds is not None,
+        thresholds_out=args.derive_thresholds or None, k=args.k,
         progress=lambda it, total, desc: progress(it, total=total, desc=desc))
     _print_outcome(outcome, args.all_metrics)
+    if args.derive_thresholds is not None:
+        return _print_derived(outcome)
     run = outcome.run
     print(f"\n{len(run.results)}/{len(run.jobs)} jobs in {run.wall_s:.1f} s "
           f"({run.executor}, {args.jobs} {'jobs' if args.executor == 'local' else 'CPUs'}); "
@@ -150,6 +166,26 @@ def cmd_run(args: argparse.Namespace) -> int:
     if outcome.write_error is not None:  # the run is shown above; the files are not written
         raise outcome.write_error
     return EXIT_REGRESSION if problems else 0
+
+
+def _print_derived(outcome) -> int:
+    """The thresholds a --derive-thresholds run proposed; 1 when none were written."""
+    run, spec = outcome.run, outcome.derived
+    print(f"\n{len(run.results)}/{len(run.jobs)} jobs in {run.wall_s:.1f} s")
+    if spec is None:
+        failed = outcome.evaluation.failed_jobs
+        print(f"\nFAIL: no thresholds written to {outcome.derived_path}: "
+              f"{len(failed) or 'some'} job(s) did not complete")
+        for key, err in failed:
+            print(f"  {key}: job failed: {err}")
+        if outcome.write_error is not None:
+            raise outcome.write_error
+        return EXIT_REGRESSION
+    print(f"\nthresholds written: {outcome.derived_path}: "
+          f"{sum(len(m) for m in spec.jobs.values())} bounds on {len(spec.jobs)} jobs, "
+          f"{spec.k:g} std beyond the mean over seeds {', '.join(map(str, spec.seeds))} in the "
+          "worse direction (rates: the worst seen)")
+    return 0
 
 
 def cmd_tune(args: argparse.Namespace) -> int:

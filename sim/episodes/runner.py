@@ -28,7 +28,10 @@ undefined, e.g. the time to goal of a failed episode):
   0.0 (all 0.0 on success and at the step cap). A failed episode of an agent that sees is
   rerun with the oracle on the same seed (:attr:`EpisodeResult.oracle`) to tell them apart;
   :attr:`EpisodeResult.failure` names the class and :attr:`EpisodeResult.diagnosis` says why
-  in words, with the evidence.
+  in words, with the evidence;
+- against the oracle (``compare_oracle``: the oracle reruns every episode, not only failed
+  ones): ``spl_vs_oracle``, the episode's SPL over the oracle's on the same seed (NaN when the
+  oracle did not reach the goal).
 
 Disparity and depth are scored only when the agent believes the true calibration (otherwise its
 rectified frame is not the truth's); the occupancy scores are in the world frame and always apply.
@@ -92,7 +95,8 @@ class EpisodeResult:
     metrics: the flat scores (see the module docstring); diagnosis: why a failed episode
     failed, in words ("" on success); failure: its class, "perception", "planning/control" or
     "calibration" ("" on success or at the step cap); oracle: the oracle's rerun of the same
-    seed when a failed agent that sees was diagnosed, else None.
+    seed when a failed agent that sees was diagnosed or ``compare_oracle`` asked for it, else
+    None.
     """
 
     scenario: str
@@ -249,7 +253,8 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
                 matcher: MatcherConfig | None = None, navigator: NavigatorConfig | None = None,
                 follower: FollowerConfig | None = None, width: int | None = None,
                 height: int | None = None, record: str | os.PathLike[str] | None = None,
-                recording: EpisodeRecording | None = None) -> EpisodeResult:
+                recording: EpisodeRecording | None = None,
+                compare_oracle: bool = False) -> EpisodeResult:
     """Run one episode and score it.
 
     scenario: registry id, scenario file or :class:`ScenarioSpec`. agent: ``"stereo"``,
@@ -265,7 +270,8 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
     navigator and follower, the scenario's full time) to classify the failure
     (:mod:`sim.episodes.diagnosis`).
     record: write a Rerun recording of this episode there; recording: or log into an open
-    :class:`EpisodeRecording` (several episodes, video).
+    :class:`EpisodeRecording` (several episodes, video). compare_oracle: rerun the oracle on
+    every episode (not only failed ones) and score ``spl_vs_oracle``.
     """
     env = StereoNavEnv(scenario, truth=True, render_mode="rgb_array", width=width,
                        height=height, randomize=randomize)
@@ -282,12 +288,18 @@ def run_episode(scenario: str | os.PathLike[str] | ScenarioSpec, agent: Any = "s
         if own is not None:
             own.close()
         env.close()
-    if evidence is None:
+    if evidence is None and not compare_oracle:
         return result
-    w, h = ORACLE_RERUN_SIZE  # no step cap: the failed episode ended before its cap did
+    w, h = ORACLE_RERUN_SIZE  # a failed episode ended before its cap did: the oracle has none
     oracle = run_episode(scenario, "oracle", seed=result.seed, randomize=randomize, width=w,
-                         height=h, **overrides)
-    return _diagnosed(result, oracle, *evidence)
+                         height=h, max_steps=max_steps if evidence is None else None,
+                         **overrides)
+    if compare_oracle:
+        ratio = (result.metrics["spl"] / oracle.metrics["spl"] if oracle.metrics["spl"] > 0
+                 else float("nan"))
+        result = replace(result, metrics={**result.metrics, "spl_vs_oracle": ratio},
+                         oracle=oracle)
+    return result if evidence is None else _diagnosed(result, oracle, *evidence)
 
 
 def _run(env: StereoNavEnv, agent: Any, seed: int | None, max_steps: int | None,

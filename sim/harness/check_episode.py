@@ -15,6 +15,12 @@ check's ``matcher``, ``navigator`` and ``follower`` are explicit overrides
 rerun (:mod:`sim.episodes.diagnosis`): ``failure_perception_rate``, ``failure_planning_rate``
 (planning or control) and ``failure_calibration_rate``, the diagnoses in words in the
 ``diagnoses`` artifact (the report lists them), the oracle's reruns drawn beside the driven paths.
+The stereo agent's episodes are all rerun with the oracle, for ``spl_vs_oracle`` (its SPL over
+the oracle's on the same seed).
+
+:data:`THRESHOLDS` are what every episode outside a sweep must achieve (the scenario's own
+``thresholds:`` replace them metric by metric; a trimmed run, ``--max-frames``, is held to none:
+a capped episode cannot reach its goal).
 """
 
 from __future__ import annotations
@@ -45,8 +51,14 @@ DIRECTIONS = {
     "path_length_m": LOWER, "reward_total": HIGHER,
     "epe_px_mean": LOWER, "bad2_pct_mean": LOWER, "density_pct_mean": HIGHER,
     "occ_iou_mean": HIGHER, "occ_precision_mean": HIGHER, "occ_recall_mean": HIGHER,
-    "occ_precision_final": HIGHER, "occ_recall_final": HIGHER,
+    "occ_precision_final": HIGHER, "occ_recall_final": HIGHER, "spl_vs_oracle": HIGHER,
 }
+
+#: Every agent reaches the goal without touching anything; the stereo agent's path is at least
+#: SPL_VS_ORACLE of the oracle's (SPL ratio on the same seed): the worst of mean - 3 std over
+#: the scenes it drives today (README, "Where it stands").
+SPL_VS_ORACLE = 0.9
+THRESHOLDS = {"success_rate": 1.0, "collision_rate": 0.0, "spl_vs_oracle": SPL_VS_ORACLE}
 
 
 def _believed_calibration(job: Job, spec):
@@ -75,7 +87,8 @@ def run(job: Job) -> CheckResult:
         max_steps = min(max_steps or job.max_frames, job.max_frames)
     overrides = agent_overrides(check, spec.agent, job.base_dir)
     results = [run_episode(spec, check.agent, seed=job.seed + i, max_steps=max_steps,
-                           randomize=False, calibration=calibration, **overrides)
+                           randomize=False, calibration=calibration,
+                           compare_oracle=check.agent == "stereo", **overrides)
                for i in range(check.episodes)]
     names = sorted({k for r in results for k in r.metrics})
     metrics, timings = {}, {}

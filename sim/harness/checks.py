@@ -5,7 +5,9 @@ A check kind (:data:`~sim.scenario.suite_schema.CHECK_KINDS`) is run by ``run`` 
 returns a :class:`CheckResult`. Modules are imported only when a job of their kind runs, so a
 worker loads only what its job needs. Each check module also declares ``DIRECTIONS``: metric
 name (or fnmatch pattern) -> ``"lower"`` / ``"higher"`` (which way is better), used for thresholds
-and baselines; a per-range-bin metric ``name[lo-hi m]`` goes the way ``name`` goes.
+and baselines; a per-range-bin metric ``name[lo-hi m]`` goes the way ``name`` goes. A module may
+declare ``THRESHOLDS`` too: metric -> bound every job of its kind outside a sweep is held to
+unless the scenario's ``thresholds:`` set that metric.
 """
 
 from __future__ import annotations
@@ -70,6 +72,12 @@ def directions(kind: str) -> Mapping[str, str]:
     """The ``DIRECTIONS`` table of a check kind's module."""
     module = CHECKS[kind].split(":")[0]
     return importlib.import_module(module).DIRECTIONS
+
+
+def default_thresholds(kind: str) -> Mapping[str, float]:
+    """The ``THRESHOLDS`` table of a check kind's module (empty when it declares none)."""
+    module = CHECKS[kind].split(":")[0]
+    return getattr(importlib.import_module(module), "THRESHOLDS", {})
 
 
 def direction_of(kind: str, metric: str) -> str | None:

@@ -63,6 +63,13 @@ class Job:
         return 2.0
 
     @property
+    def seedless_key(self) -> str:
+        """The key without its seed, ``scenario/v<variant>/<check>[@axis=value]``: what the
+        runs of a job over several seeds share (a thresholds file's job names)."""
+        scen, variant, _, rest = self.key.split("/", 3)
+        return f"{scen}/{variant}/{rest}"
+
+    @property
     def key(self) -> str:
         """Stable name: ``scenario/v<variant>/s<seed>/<check>[@axis=value]``."""
         scen = Path(self.scenario).stem if self.scenario.endswith((".yaml", ".yml")) \
@@ -172,8 +179,11 @@ def _check_matchers(spec, checks: list, base: Path) -> None:
 
 
 def expand_jobs(suite: SuiteSpec, suite_path: Path, *, max_frames: int | None = None,
-                figures: bool = False) -> list[Job]:
+                figures: bool = False, seeds: int | None = None) -> list[Job]:
     """Every job of a suite in a fixed order (entries, seeds, variants, checks, sweep values).
+
+    seeds: run every entry's seeds ``s, s + 1, ..., s + seeds - 1`` instead of its seeds ``s``
+    (a measurement of the spread over seeds).
 
     Loads each scenario once: a missing or invalid one, or a check whose matcher range does not
     fit the scenario's images, is an error naming the suite file before anything runs.
@@ -190,8 +200,8 @@ def expand_jobs(suite: SuiteSpec, suite_path: Path, *, max_frames: int | None = 
             _check_matchers(spec, checks, base)
         except StereonavError as exc:  # name the suite too: the scenario may be anyone's
             raise type(exc)(f"{suite_path}: scenario {entry.scenario}: {exc}") from None
-        seeds = entry.seeds if entry.seeds is not None else [spec.seed]
-        for seed in seeds:
+        own = entry.seeds if entry.seeds is not None else [spec.seed]
+        for seed in own if seeds is None else sorted({s + i for s in own for i in range(seeds)}):
             for variant in range(entry.n_variants + 1):
                 for check in checks:
                     jobs.append(Job(

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from sim.harness.baseline import Baseline
 from sim.harness.checks import HIGHER, LOWER, CheckResult
 from sim.harness.suite import Job
-from sim.scenario.suite_schema import SuiteSpec
+from sim.scenario.suite_schema import SuiteSpec, Tolerance
 
 
 @dataclass(frozen=True)
@@ -36,8 +36,11 @@ class Bound:
         return f"{self.op} {self.limit:g}"
 
 
-def bound_from(spec: float | Mapping[str, float], direction: str | None) -> Bound | None:
+def bound_from(spec: float | Mapping[str, float] | Bound, direction: str | None
+               ) -> Bound | None:
     """A scenario's threshold entry as a bound (None when it cannot apply)."""
+    if isinstance(spec, Bound):
+        return spec
     if isinstance(spec, Mapping):
         if "max" in spec:
             return Bound("<=", float(spec["max"]))
@@ -49,6 +52,13 @@ def bound_from(spec: float | Mapping[str, float], direction: str | None) -> Boun
     if direction == HIGHER:
         return Bound(">=", float(spec))
     return None
+
+
+def tighter(a: Bound | None, b: Bound | None) -> Bound | None:
+    """The stricter of two bounds on one metric; ``a`` when they bound opposite sides."""
+    if a is None or b is None or a.op != b.op:
+        return a or b
+    return min(a, b, key=lambda x: x.limit) if a.op == "<=" else max(a, b, key=lambda x: x.limit)
 
 
 @dataclass(frozen=True)
@@ -101,28 +111,33 @@ class Evaluation:
         return not self.problems()
 
     def problems(self) -> list[str]:
-        """One line per reason the run fails."""
+        """One line per job the run fails on, naming every reason (``; ``-separated)."""
         out = [f"{key}: job failed: {err}" for key, err in self.failed_jobs]
+        reasons: dict[str, list[str]] = {}
         for v in self.verdicts:
             if v.status == "fail":
-                out.append(f"{v.key}: {v.metric} = {v.value:.6g} misses its threshold {v.bound}")
+                reasons.setdefault(v.key, []).append(
+                    f"{v.metric} = {v.value:.6g} misses its threshold {v.bound}")
             elif v.status == "regress":
-                out.append(f"{v.key}: {v.metric} regressed: baseline {v.baseline:.6g}, "
-                           f"now {v.value:.6g}")
-        out += [f"{key}: {metric} missing (baseline {value:.6g})"
-                for key, metric, value in self.missing]
-        return out
+                reasons.setdefault(v.key, []).append(
+                    f"{v.metric} regressed: baseline {v.baseline:.6g}, now {v.value:.6g}")
+        for key, metric, value in self.missing:
+            reasons.setdefault(key, []).append(f"{metric} missing (baseline {value:.6g})")
+        return out + [f"{key}: {'; '.join(items)}" for key, items in reasons.items()]
 
 
 def evaluate(suite: SuiteSpec, pairs: Sequence[tuple[Job, CheckResult]],
              thresholds: Callable[[Job], Mapping[str, float | Mapping[str, float]]],
              direction_of: Callable[[str, str], str | None],
-             baseline: Baseline | None) -> Evaluation:
+             baseline: Baseline | None,
+             tolerance: Callable[[Job, str], Tolerance] | None = None) -> Evaluation:
     """Judge every metric of every finished job.
 
-    thresholds(job): the scenario's threshold entries (metric -> bound spec); entries naming
-    metrics of other checks are ignored here.
+    thresholds(job): the job's threshold entries (metric -> bound spec or :class:`Bound`);
+    entries naming metrics of other checks are ignored here.
     direction_of(kind, metric): which way is better.
+    tolerance(job, metric): how far it may move for the worse against the baseline (default:
+    the suite's ``tolerance_for``).
     """
     verdicts, failed_jobs, missing = [], [], []
     for job, result in pairs:
@@ -133,7 +148,7 @@ def evaluate(suite: SuiteSpec, pairs: Sequence[tuple[Job, CheckResult]],
         ref = baseline.metrics.get(job.key, {}) if baseline is not None else {}
         for metric, value in sorted(result.metrics.items()):
             direction = direction_of(job.check.kind, metric)
-            tol = suite.tolerance_for(metric)
+            tol = tolerance(job, metric) if tolerance else suite.tolerance_for(metric)
             base = ref.get(metric)
             spec = bounds.get(metric)
             verdicts.append(Verdict(

@@ -157,6 +157,9 @@ class SuiteSpec(Config):
     checks: list[CheckSpec] = Field(default_factory=list)
     scenarios: list[SuiteScenario] = Field(default_factory=list)
     sweep: SweepSpec | None = None
+    thresholds: str | None = Field(
+        None, description="the suite's derived thresholds (ThresholdsSpec), a path relative "
+                          "to the suite file")
 
     @field_validator("name")
     @classmethod
@@ -197,3 +200,34 @@ class SuiteSpec(Config):
             if fnmatchcase(metric, pattern):
                 return tol
         return self.tolerance
+
+
+class DerivedBound(Config):
+    """One metric of one job in a thresholds file: the bound (``max`` for a metric where lower
+    is better, ``min`` where higher is) and the spread over seeds it was derived from."""
+
+    max: float | None = None
+    min: float | None = None
+    mean: float
+    std: float = Field(ge=0, description="sample standard deviation over the seeds")
+    worst: float = Field(description="the worst value over the seeds")
+    n: int = Field(ge=1, description="seeds measured")
+
+    @model_validator(mode="after")
+    def _one_bound(self) -> DerivedBound:
+        if (self.max is None) == (self.min is None):
+            raise ValueError("give exactly one of max and min")
+        return self
+
+
+class ThresholdsSpec(Config):
+    """A suite's thresholds file (``scenarios/thresholds/<suite>.yaml``), written by
+    ``stereonav run SUITE --seeds N --derive-thresholds``: per job (its key without the seed,
+    ``box-1m-v0/v0/stereo``) and metric, a bound at the mean plus ``k`` standard deviations over
+    ``seeds`` in the worse direction (rates: the worst value seen)."""
+
+    format: Literal[1] = 1
+    suite: str
+    k: float = Field(gt=0)
+    seeds: list[int] = Field(min_length=1)
+    jobs: dict[str, dict[str, DerivedBound]] = Field(default_factory=dict)
