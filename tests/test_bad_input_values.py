@@ -349,8 +349,6 @@ CASES = [
          ("run", "suite.yaml", "--seeds", "2", "--derive-thresholds"),
          r"--derive-thresholds: .*suite.yaml names no thresholds: file \(give one: "
          r"--derive-thresholds FILE\)$", _suite("")),
-    Case("run-seeds-update-baseline", ("run", "smoke", "--seeds", "2", "--update-baseline"),
-         r"--update-baseline records the suite's own seeds: not with --seeds"),
     Case("tune-small-rig-resolution", ("tune", "suite.yaml", "--out", "t.yaml"),
          r"suite.yaml: scenario s.yaml: check stereo at rig.resolution 96x72", _suite(SMALL_RIG)),
     Case("tune-seed-negative", ("tune", "smoke", "--out", "t.yaml", "--seed", "-1"),

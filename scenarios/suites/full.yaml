@@ -7,6 +7,8 @@ description: >-
   episodes of the oracle and the stereo agent, and a sweep of the yaw between the cameras.
 timeout_s: 900
 tolerance: {rel: 0.05, abs: 1.0e-6}
+# Per-job bounds from the spread over seeds (stereonav run full --seeds N --derive-thresholds):
+thresholds: ../thresholds/full.yaml
 # Floors where 5 % of a small number is noise (first matching pattern wins):
 tolerances:
   "depth_*bias_pct*": {rel: 0.05, abs: 1.0}    # percentage points

@@ -7,6 +7,8 @@ description: >-
   a sweep of the baseline error the stack believes.
 timeout_s: 300
 tolerance: {rel: 0.05, abs: 1.0e-6}
+# Per-job bounds from the spread over seeds (stereonav run smoke --seeds N --derive-thresholds):
+thresholds: ../thresholds/smoke.yaml
 # Floors where 5 % of a small number is noise (first matching pattern wins):
 tolerances:
   "depth_*bias_pct*": {rel: 0.05, abs: 1.0}    # percentage points

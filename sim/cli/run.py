@@ -130,7 +130,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         progress=lambda it, total, desc: progress(it, total=total, desc=desc))
     _print_outcome(outcome, args.all_metrics)
     if args.derive_thresholds is not None:
-        return _print_derived(outcome)
+        return _print_derived(outcome, args.update_baseline)
     run = outcome.run
     print(f"\n{len(run.results)}/{len(run.jobs)} jobs in {run.wall_s:.1f} s "
           f"({run.executor}, {args.jobs} {'jobs' if args.executor == 'local' else 'CPUs'}); "
@@ -168,10 +168,20 @@ def cmd_run(args: argparse.Namespace) -> int:
     return EXIT_REGRESSION if problems else 0
 
 
-def _print_derived(outcome) -> int:
-    """The thresholds a --derive-thresholds run proposed; 1 when none were written."""
+def _print_derived(outcome, update_baseline: bool) -> int:
+    """The thresholds a --derive-thresholds run proposed (and what it misses of the scenarios'
+    and the checks' own thresholds); 1 when none were written."""
     run, spec = outcome.run, outcome.derived
     print(f"\n{len(run.results)}/{len(run.jobs)} jobs in {run.wall_s:.1f} s")
+    problems = outcome.evaluation.problems()
+    if problems:
+        print(f"\nmissed thresholds of the scenarios and checks ({len(problems)} job(s)):")
+        for line in problems:
+            print(f"  {line}")
+    if update_baseline:
+        print(f"baseline {'written' if outcome.baseline_written else 'NOT written'}: "
+              f"{outcome.baseline_path}" + ("" if outcome.baseline_written or not
+                                           outcome.baseline_refused else " (--force)"))
     if spec is None:
         failed = outcome.evaluation.failed_jobs
         print(f"\nFAIL: no thresholds written to {outcome.derived_path}: "

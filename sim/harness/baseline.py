@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Collection
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
@@ -51,14 +52,18 @@ def load_baseline(path: str | os.PathLike[str]) -> Baseline | None:
 
 
 def write_baseline(run: SuiteRun, path: str | os.PathLike[str],
-                   previous: Baseline | None = None) -> list[str]:
+                   previous: Baseline | None = None,
+                   only: Collection[str] | None = None) -> list[str]:
     """Write the metrics of ``run``'s successful jobs as the new baseline, atomically.
 
     Jobs that failed keep their previous baseline entries (returned, so the caller can say so);
-    entries of jobs no longer in the suite are dropped."""
+    entries of jobs no longer in the suite are dropped. only: the job keys to record (None:
+    every job; a run over extra seeds records the suite's own)."""
     metrics: dict[str, dict[str, float | str]] = {}
     kept = []
     for i, job in enumerate(run.jobs):
+        if only is not None and job.key not in only:
+            continue
         result = run.results.get(i)
         if result is not None and result.ok:
             metrics[job.key] = {k: json_float(float(v)) for k, v in sorted(result.metrics.items())}

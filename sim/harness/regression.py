@@ -139,7 +139,8 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     Every output location is checked before any job starts (an OutputError naming the option).
     max_frames: cap on frames/steps per job (trimmed runs; not for baselines of full runs).
     seeds: run every job with ``seeds`` seeds from its own (:func:`expand_jobs`); the jobs of
-        other seeds have no baseline entries, the suite's thresholds file holds them all.
+        other seeds have no baseline entries (``update_baseline`` writes those of the suite's
+        own seeds), the suite's thresholds file holds them all.
     derive_thresholds: propose the suite's thresholds from this run's spread over ``seeds``
         (>= 2) seeds, ``k`` standard deviations beyond the mean (:mod:`sim.harness.thresholds`),
         and write them to ``thresholds_out`` (default: the file the suite's ``thresholds:``
@@ -154,8 +155,9 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
                            figures=report_dir is not None, seeds=seeds)
     check_threshold_names(job_list)
     require_job_packages(job_list)  # before any file is written or worker started
-    if seeds is not None and update_baseline:
-        raise ConfigError("--update-baseline records the suite's own seeds: not with --seeds")
+    # a baseline records the jobs of the suite's own seeds, whatever else ran
+    own_keys = ({j.key for j in expand_jobs(suite, suite_path, max_frames=max_frames)}
+                if seeds is not None else None)
     named = thresholds_path(suite, suite_path)
     derived_path = None
     if derive_thresholds:
@@ -222,7 +224,7 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     try:
         with OutputSet():
             if update_baseline and not refused:
-                kept = write_baseline(run, base_path, previous=baseline)
+                kept = write_baseline(run, base_path, previous=baseline, only=own_keys)
             if derived is not None:
                 write_thresholds(derived, derived_path)
             if report_dir:

@@ -21,8 +21,7 @@ RANDOM = ("ompl_best_length_m",)
 def _run(executor: str, tmp_path, max_frames=None):
     t0 = time.perf_counter()
     outcome = run_regression("smoke", executor=executor, jobs=2, max_frames=max_frames,
-                             results_path=tmp_path / f"{executor}.json",
-                             baseline_path=tmp_path / "no-baseline.json")
+                             results_path=tmp_path / f"{executor}.json")
     return outcome, time.perf_counter() - t0
 
 

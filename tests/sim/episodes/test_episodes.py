@@ -74,6 +74,25 @@ def test_any_policy_drives_and_a_collision_is_reported():
     assert result.agent == "Ahead"
 
 
+def test_spl_vs_oracle_is_the_ratio_to_the_oracles_rerun_of_the_same_seed():
+    spec = parse_config(ScenarioSpec, {
+        "rig": {"resolution": [64, 48]}, "goal": {"x": 2.0, "y": 0.0},
+        "obstacles": [{"type": "box", "name": "crate", "pose": {"x": 1.0, "y": 0.3},
+                       "size": [0.3, 0.4, 0.5]}]})
+    oracle = run_episode(spec, "oracle", seed=0, compare_oracle=True)
+    assert oracle.termination == "goal" and oracle.oracle is not None
+    assert np.array_equal(oracle.oracle.driven_xy, oracle.driven_xy)  # itself, same seed
+    assert oracle.metrics["spl_vs_oracle"] == 1.0 and oracle.metrics["spl"] > 0.0
+    assert "spl_vs_oracle" not in run_episode(spec, "oracle", seed=0).metrics  # not asked
+    from gymnasium import spaces
+
+    from planning.drive import DriveLimits
+    ahead = run_episode(spec, Ahead(spaces.Box(-1.0, 1.0, (2,), np.float32), DriveLimits()),
+                        seed=0, compare_oracle=True)
+    assert ahead.termination != "goal" and ahead.metrics["spl_vs_oracle"] == 0.0
+    assert ahead.oracle.metrics["spl"] == oracle.metrics["spl"]
+
+
 def test_cli_runs_episodes_with_recording_and_video(tmp_path, capsys):
     rrd, mp4, out = tmp_path / "ep.rrd", tmp_path / "ep.mp4", tmp_path / "ep.json"
     status = main(["episode", "box-2m-v0", "--agent", "oracle", "--episodes", "2", "--seed", "3",

@@ -41,6 +41,7 @@ def test_a_second_run_is_identical_and_a_regression_is_named(first_run, capsys):
     d, _ = first_run
     suite = yaml.safe_load((SUITES_DIR / "smoke.yaml").read_text())
     suite["scenarios"] = [e for e in suite["scenarios"] if e["scenario"] != "calib-session-v0"]
+    del suite["thresholds"]  # smoke's file names the calibration job this copy leaves out
     (d / "smoke.yaml").write_text(yaml.safe_dump(suite))
     base_path = d / "baseline.json"
     base = json.loads(base_path.read_text())
