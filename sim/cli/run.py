@@ -193,8 +193,8 @@ def _print_derived(outcome, update_baseline: bool) -> int:
         return EXIT_REGRESSION
     print(f"\nthresholds written: {outcome.derived_path}: "
           f"{sum(len(m) for m in spec.jobs.values())} bounds on {len(spec.jobs)} jobs, "
-          f"{spec.k:g} std beyond the mean over seeds {', '.join(map(str, spec.seeds))} in the "
-          "worse direction (rates: the worst seen)")
+          f"{spec.k:g} std beyond the mean over {spec.seeds} seeds in the worse direction "
+          "(rates: the worst seen)")
     return 0
 
 

@@ -49,7 +49,7 @@ def thresholds_path(suite: SuiteSpec, suite_path: Path) -> Path | None:
     suites name ``../thresholds/<suite>.yaml``: :data:`THRESHOLDS_DIR`). None: it names none."""
     if suite.thresholds is None:
         return None
-    return suite_path.resolve().parent / suite.thresholds
+    return (suite_path.resolve().parent / suite.thresholds).resolve()
 
 
 def load_thresholds(path: Path, jobs: Sequence[Job]) -> ThresholdsSpec:
@@ -97,17 +97,16 @@ def derive_bound(values: Sequence[float], direction: str, metric: str, k: float 
                         n=int(v.size))
 
 
-def derive(suite: str, pairs: Sequence[tuple[Job, CheckResult]], k: float = K
+def derive(suite: str, pairs: Sequence[tuple[Job, CheckResult]], seeds: int, k: float = K
            ) -> ThresholdsSpec:
-    """A thresholds file from the results of a run over several seeds (failed jobs left out:
+    """A thresholds file from the results of a run over ``seeds`` seeds (failed jobs left out:
     the caller refuses to derive from a run that has any)."""
     values: dict[tuple[str, str], list[float]] = defaultdict(list)
-    kinds, seeds = {}, set()
+    kinds = {}
     for job, result in pairs:
         if not result.ok:
             continue
         kinds[job.seedless_key] = job.check.kind
-        seeds.add(job.seed)
         for metric, value in result.metrics.items():
             values[job.seedless_key, metric].append(float(value))
     jobs: dict[str, dict[str, DerivedBound]] = defaultdict(dict)
@@ -116,12 +115,12 @@ def derive(suite: str, pairs: Sequence[tuple[Job, CheckResult]], k: float = K
         bound = None if direction is None else derive_bound(vs, direction, metric, k)
         if bound is not None:
             jobs[key][metric] = bound
-    return ThresholdsSpec(suite=suite, k=k, seeds=sorted(seeds), jobs=dict(jobs))
+    return ThresholdsSpec(suite=suite, k=k, seeds=seeds, jobs=dict(jobs))
 
 
 def write_thresholds(spec: ThresholdsSpec, path: str | os.PathLike[str]) -> None:
     """Write the file atomically, with a header saying how it was made."""
-    header = (f"# Derived by `stereonav run {spec.suite} --seeds {len(spec.seeds)} "
+    header = (f"# Derived by `stereonav run {spec.suite} --seeds {spec.seeds} "
               f"--derive-thresholds` on {datetime.now(UTC).date()}: per job (its key without "
               f"the seed)\n# and metric, a bound {spec.k:g} std beyond the mean over the seeds "
               "in the worse direction (rates: the worst seen).\n"

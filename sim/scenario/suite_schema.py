@@ -224,10 +224,11 @@ class ThresholdsSpec(Config):
     """A suite's thresholds file (``scenarios/thresholds/<suite>.yaml``), written by
     ``stereonav run SUITE --seeds N --derive-thresholds``: per job (its key without the seed,
     ``box-1m-v0/v0/stereo``) and metric, a bound at the mean plus ``k`` standard deviations over
-    ``seeds`` in the worse direction (rates: the worst value seen)."""
+    ``seeds`` seeds (each job's own seed s and the following ones, s .. s + seeds - 1) in the
+    worse direction (rates: the worst value seen)."""
 
     format: Literal[1] = 1
     suite: str
     k: float = Field(gt=0)
-    seeds: list[int] = Field(min_length=1)
+    seeds: int = Field(ge=2)
     jobs: dict[str, dict[str, DerivedBound]] = Field(default_factory=dict)
