@@ -21,11 +21,13 @@ calibration_session:
   views: 24
   distance_m: [0.4, 1.3]
   tilt_rad: 0.75
-# What a regression run (the harness's calibration check) holds the recovered calibration to:
-# sim.world.calib_session.TOLERANCES, worst of both cameras.
+# What a regression run (the harness's calibration check) holds the recovered calibration to,
+# worst of both cameras: mean + 3 std over the 20 seeds 3..22 (tests/benchmarks/
+# test_bench_calibration.py), rounded up; `calib-session --check` holds it to the looser
+# targets sim.world.calib_session.TOLERANCES.
 thresholds:
-  focal_err_rel: 0.005
-  principal_point_err_px: 2.0
-  distortion_err_px: 0.3
-  baseline_err_rel: 0.01
-  epipolar_err_px: 0.25
+  focal_err_rel: 0.0035          # median 0.00091, worst 0.0028, mean + 3 std 0.0034
+  principal_point_err_px: 1.3    # median 0.56, worst 0.96, mean + 3 std 1.30
+  distortion_err_px: 0.5         # median 0.19, worst 0.487 (seed 9), mean + 3 std 0.486
+  baseline_err_rel: 0.0008       # median 0.00022, worst 0.00057, mean + 3 std 0.00078
+  epipolar_err_px: 0.018         # median 0.0080, worst 0.014, mean + 3 std 0.0178

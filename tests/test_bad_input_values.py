@@ -124,7 +124,7 @@ def _thresholds_suite(thresholds: str | None):
                                            "checks: [{kind: stereo, frames: 1}]\n"
                                            "scenarios: [{scenario: s.yaml}]\n")
         if thresholds is not None:
-            (folder / "thr.yaml").write_text("suite: t\nk: 3.0\nseeds: [0, 1]\n" + thresholds)
+            (folder / "thr.yaml").write_text("suite: t\nk: 3.0\nseeds: 2\n" + thresholds)
     return setup
 
 

@@ -87,8 +87,8 @@ def test_derived_file_round_trips_and_holds_each_job(suite_file, tmp_path):
     suite, jobs, run = _results(
         suite_file, [_metrics(0.3, 1.0), _metrics(0.4, 1.0), _metrics(0.35, 0.0)])
     assert sorted({j.seed for j in jobs}) == [0, 1, 2]
-    spec = derive(suite.name, run.pairs(), k=3.0)
-    assert spec.seeds == [0, 1, 2]
+    spec = derive(suite.name, run.pairs(), 3, k=3.0)
+    assert spec.seeds == 3
     assert set(spec.jobs) == {"room/v0/stereo", "room/v1/stereo", "room/v0/episode-stereo",
                               "room/v0/episode-stereo@camera_yaw=0.01"}
     assert "informational" not in spec.jobs["room/v0/stereo"]  # no direction: no bound
@@ -148,6 +148,6 @@ def test_a_failed_episode_is_named_in_one_line(suite_file):
 def test_thresholds_file_for_other_jobs_is_refused(suite_file, tmp_path):
     suite, jobs, run = _results(suite_file, [_metrics(0.3, 1.0), _metrics(0.4, 1.0)])
     out = tmp_path / "t_thresholds.yaml"
-    write_thresholds(derive(suite.name, run.pairs()), out)
+    write_thresholds(derive(suite.name, run.pairs(), 2), out)
     with pytest.raises(ConfigError, match=r"t_thresholds.yaml: jobs: room/v1/stereo: no job"):
         load_thresholds(out, [j for j in jobs if j.variant == 0])
