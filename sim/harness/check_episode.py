@@ -54,10 +54,12 @@ DIRECTIONS = {
     "occ_precision_final": HIGHER, "occ_recall_final": HIGHER, "spl_vs_oracle": HIGHER,
 }
 
-#: Every agent reaches the goal without touching anything; the stereo agent's path is at least
-#: SPL_VS_ORACLE of the oracle's (SPL ratio on the same seed): the worst of mean - 3 std over
-#: the scenes it drives today (README, "Where it stands").
-SPL_VS_ORACLE = 0.9
+#: Every agent reaches the goal without touching anything; the stereo agent's SPL is at least
+#: SPL_VS_ORACLE of the oracle's on the same seed: mean - 3 std (0.728) of the 14 episodes it
+#: completed on full's box-1m, box-2m, cluttered-room and textureless-wall (seeds 0-2, box-1m
+#: 0-4; per scene 0.98, 1.00, 0.84, 0.89), a floor for any scene; the suites' derived
+#: thresholds hold each job to its own spread.
+SPL_VS_ORACLE = 0.72
 THRESHOLDS = {"success_rate": 1.0, "collision_rate": 0.0, "spl_vs_oracle": SPL_VS_ORACLE}
 
 
