@@ -53,8 +53,6 @@ class RegressionOutcome:
     #: ``update_baseline`` without ``force`` on a run with failed jobs or missed thresholds:
     #: the baseline was not written (the evaluation's problems say why).
     baseline_refused: bool = False
-    #: The suite's derived thresholds the run was held to (None: none named, or deriving).
-    thresholds: ThresholdsSpec | None = None
     #: ``derive_thresholds``: what was derived (None when a job failed: nothing is written)
     #: and where it was written.
     derived: ThresholdsSpec | None = None
@@ -157,7 +155,7 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
     require_job_packages(job_list)  # before any file is written or worker started
     # a baseline records the jobs of the suite's own seeds, whatever else ran
     own_keys = ({j.key for j in expand_jobs(suite, suite_path, max_frames=max_frames)}
-                if seeds is not None else None)
+                if seeds is not None and update_baseline else None)
     named = thresholds_path(suite, suite_path)
     derived_path = None
     if derive_thresholds:
@@ -193,7 +191,7 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
         file_output("--derive-thresholds", derived_path, (".yaml", ".yml"))])
     run = SuiteRun(suite.name, job_list, executor,
                    meta={"suite_file": str(suite_path), "workers": jobs,
-                         "max_frames": max_frames})
+                         "max_frames": max_frames, "seeds": seeds})
 
     def judge() -> Evaluation:
         return evaluate(suite, run.pairs(), lambda job: thresholds_for(job, held),
@@ -234,5 +232,4 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
         kept, report_path, error, derived = [], None, exc, None
     return RegressionOutcome(suite, suite_path, run, evaluation, baseline, base_path,
                              update_baseline and not refused and error is None, kept,
-                             report_path, results_path, error, refused, held, derived,
-                             derived_path)
+                             report_path, results_path, error, refused, derived, derived_path)

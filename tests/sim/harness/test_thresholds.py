@@ -151,3 +151,35 @@ def test_thresholds_file_for_other_jobs_is_refused(suite_file, tmp_path):
     write_thresholds(derive(suite.name, run.pairs(), 2), out)
     with pytest.raises(ConfigError, match=r"t_thresholds.yaml: jobs: room/v1/stereo: no job"):
         load_thresholds(out, [j for j in jobs if j.variant == 0])
+
+
+def test_derive_then_run_is_held_to_the_file(tmp_path, capsys):
+    """End to end: `run --seeds 2 --derive-thresholds` writes the file the suite names, a run at
+    the suite's own seed meets it, and one metric's bound moved below its value fails the run,
+    naming the job."""
+    import yaml
+
+    from scenarios import DIR as SCENARIOS
+    from stereo.console import main
+
+    (tmp_path / "small.yaml").write_text(f"extends: {SCENARIOS / 'box_1m.yaml'}\n"
+                                         "rig: {resolution: [96, 72]}\n")
+    (tmp_path / "s.yaml").write_text(
+        "name: s\nthresholds: s_thresholds.yaml\nscenarios: [{scenario: small.yaml}]\n"
+        "checks: [{kind: stereo, frames: 1, matcher: {num_disparities: 16, block_size: 5}}]\n")
+    suite, out = str(tmp_path / "s.yaml"), tmp_path / "s_thresholds.yaml"
+    run = ["run", suite, "--jobs", "1", "--results", str(tmp_path / "r.json")]
+    assert main([*run, "--seeds", "2", "--derive-thresholds"]) == 0
+    assert f"thresholds written: {out}" in capsys.readouterr().out
+    doc = yaml.safe_load(out.read_text())
+    assert doc["seeds"] == 2 and set(doc["jobs"]) == {"small/v0/stereo"}
+    epe = doc["jobs"]["small/v0/stereo"]["epe_px"]
+    assert epe["n"] == 2 and epe["max"] >= epe["worst"] >= epe["mean"]
+    assert main(run) == 0
+    assert "\nPASS" in capsys.readouterr().out
+    epe["max"] = epe["mean"] / 2  # tighter than both seeds
+    out.write_text(yaml.safe_dump(doc))
+    assert main(run) == 1
+    problems = capsys.readouterr().out.split("FAIL:", 1)[1].splitlines()[1:]
+    assert [p.strip().split(":")[0] for p in problems if p.strip()] == ["small/v0/s0/stereo"]
+    assert "epe_px" in problems[0] and f"misses its threshold <= {epe['max']:g}" in problems[0]
