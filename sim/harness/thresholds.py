@@ -29,7 +29,6 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from scenarios import DIR as SCENARIOS_DIR
 from sim.harness import checks
 from sim.harness.checks import LOWER, CheckResult
 from sim.harness.suite import Job
@@ -38,15 +37,13 @@ from stereo.atomic import write_text_atomic
 from stereo.config import load_config
 from stereo.errors import ConfigError, InputFileError
 
-#: Where the shipped suites' thresholds files live (package data).
-THRESHOLDS_DIR = SCENARIOS_DIR / "thresholds"
 #: Standard deviations between the mean and a derived bound, unless told otherwise.
 K = 3.0
 
 
 def thresholds_path(suite: SuiteSpec, suite_path: Path) -> Path | None:
     """The file the suite's ``thresholds:`` names, relative to the suite file (the shipped
-    suites name ``../thresholds/<suite>.yaml``: :data:`THRESHOLDS_DIR`). None: it names none."""
+    suites name ``../thresholds/<suite>.yaml``, ``scenarios/thresholds/``). None: it names none."""
     if suite.thresholds is None:
         return None
     return (suite_path.resolve().parent / suite.thresholds).resolve()
