@@ -175,7 +175,8 @@ def _print_derived(outcome, update_baseline: bool) -> int:
     print(f"\n{len(run.results)}/{len(run.jobs)} jobs in {run.wall_s:.1f} s")
     problems = outcome.evaluation.problems()
     if problems:
-        print(f"\nmissed thresholds of the scenarios and checks ({len(problems)} job(s)):")
+        print(f"\nmissed thresholds of the scenarios and checks ({len(problems)} job(s), "
+              "none derived for them):")
         for line in problems:
             print(f"  {line}")
     if update_baseline:

@@ -215,7 +215,8 @@ def run_regression(suite_ref: str | os.PathLike[str], *, executor: str = "local"
             results.close()
     evaluation = judge()
     refused = update_baseline and not force and bool(evaluation.problems())
-    derived = (derive(suite.name, run.pairs(), seeds, k)
+    derived = (derive(suite.name, run.pairs(), seeds, k,
+                      exclude={v.key for v in evaluation.verdicts if v.status == "fail"})
                if derive_thresholds and run.complete and not evaluation.failed_jobs else None)
     kept: list[str] = []
     report_path = None

@@ -8,7 +8,10 @@ with a direction (:func:`sim.harness.checks.direction_of`), a bound in the worse
   unless ``--k`` says otherwise), never tighter than the worst value seen, so every seed the
   bound was derived from meets it;
 - rates (``*_rate``, fractions of episodes such as ``success_rate``): the worst value seen;
-- a metric that was NaN (not measurable) for some seed gets no bound.
+- a metric that was NaN (not measurable) for some seed gets no bound;
+- a job that missed a threshold of its scenario or check (:func:`sim.harness.regression
+  .thresholds_for` without the file) for some seed gets no entry: it is held to those alone
+  until it meets them and is derived again.
 
 The file (:class:`~sim.scenario.suite_schema.ThresholdsSpec`) keeps the mean, std, worst and
 number of seeds beside each bound. A run holds each job to its entry as well as to its
@@ -22,7 +25,7 @@ from __future__ import annotations
 
 import os
 from collections import defaultdict
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -94,14 +97,18 @@ def derive_bound(values: Sequence[float], direction: str, metric: str, k: float 
                         n=int(v.size))
 
 
-def derive(suite: str, pairs: Sequence[tuple[Job, CheckResult]], seeds: int, k: float = K
-           ) -> ThresholdsSpec:
+def derive(suite: str, pairs: Sequence[tuple[Job, CheckResult]], seeds: int, k: float = K,
+           exclude: Collection[str] = ()) -> ThresholdsSpec:
     """A thresholds file from the results of a run over ``seeds`` seeds (failed jobs left out:
-    the caller refuses to derive from a run that has any)."""
+    the caller refuses to derive from a run that has any). exclude: job keys (with their seed)
+    that missed a threshold of their scenario or check: their job gets no entry, for no seed
+    (the spread of a job that does not work is no reference: a stereo episode that stops at a
+    door would bound the path length of one that drives through it)."""
     values: dict[tuple[str, str], list[float]] = defaultdict(list)
     kinds = {}
+    failing = {job.seedless_key for job, _ in pairs if job.key in exclude}
     for job, result in pairs:
-        if not result.ok:
+        if not result.ok or job.seedless_key in failing:
             continue
         kinds[job.seedless_key] = job.check.kind
         for metric, value in result.metrics.items():

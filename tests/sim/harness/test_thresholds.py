@@ -183,3 +183,17 @@ def test_derive_then_run_is_held_to_the_file(tmp_path, capsys):
     problems = capsys.readouterr().out.split("FAIL:", 1)[1].splitlines()[1:]
     assert [p.strip().split(":")[0] for p in problems if p.strip()] == ["small/v0/s0/stereo"]
     assert "epe_px" in problems[0] and f"misses its threshold <= {epe['max']:g}" in problems[0]
+
+
+def test_a_job_that_misses_its_own_thresholds_gets_no_derived_entry(suite_file):
+    """A stereo episode that fails on one seed (success 0 < the default 1) is held to the
+    defaults alone: bounds from a failing job's spread would hold a working one back."""
+    suite, _, run = _results(suite_file, [_metrics(0.3, 1.0), _metrics(0.4, 0.0)])
+    ev = evaluate(suite, run.pairs(), thresholds_for,
+                  lambda k, m: {"success_rate": HIGHER, "epe_px": LOWER}.get(m), None)
+    failing = {v.key for v in ev.verdicts if v.status == "fail"}
+    assert failing == {"room/v0/s1/episode-stereo"}
+    spec = derive(suite.name, run.pairs(), 2, exclude=failing)
+    assert "room/v0/episode-stereo" not in spec.jobs  # neither seed's values
+    assert "room/v0/episode-stereo@camera_yaw=0.01" in spec.jobs  # sweeps have no defaults
+    assert "room/v0/stereo" in spec.jobs
