@@ -10,6 +10,8 @@ variants:
   obstacles.0.pose.y: [-0.2, 0.2]
   obstacles.0.pose.yaw: [-0.4, 0.4]
   lighting.ambient: [0.25, 0.45]
+# mean + 3 std of full's and smoke's stereo checks over seeds and variants (19 jobs: epe
+# 0.23 +- 0.12, worst 0.56 px; bad2 19.4 +- 1.1, worst 21.6 %), rounded up
 thresholds:
-  epe_px: 3.0
-  bad2_pct: 30.0
+  epe_px: 0.6
+  bad2_pct: 23.0

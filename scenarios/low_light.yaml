@@ -8,6 +8,8 @@ lens:
   left: {gain: 4.0}
   right: {gain: 4.0}
   noise: {read_sigma_dn: 1.5, electrons_at_white: 2000.0}
-thresholds: {epe_px: 6.0, bad2_pct: 60.0}
+# mean + 3 std of full's stereo checks over 3 seeds and 3 variants (epe 0.83 +- 0.04, worst
+# 0.93 px; bad2 27.9 +- 0.2, worst 28.3 %), rounded up
+thresholds: {epe_px: 1.0, bad2_pct: 29.0}
 variants:
   lighting.ambient: [0.04, 0.08]   # replaces box_2m's range (mappings merge key by key)
