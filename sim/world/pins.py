@@ -36,9 +36,13 @@ PINS_FORMAT = 1
 _SAMPLE_KINDS = ("noise", "bricks", "checker")
 
 
+#: Fields that say how a scenario is scored or described, not what it is: free to change.
+NOT_CONTENT = {"thresholds", "description"}
+
+
 def merged_spec(scenario_id: str) -> dict:
-    """The fully merged spec of a registered id, as JSON data."""
-    return load_scenario(scenario_id).model_dump(mode="json")
+    """The fully merged spec of a registered id, as JSON data, without :data:`NOT_CONTENT`."""
+    return load_scenario(scenario_id).model_dump(mode="json", exclude=NOT_CONTENT)
 
 
 def _leaves(doc: Any, prefix: str = "") -> dict[str, Any]:
@@ -56,7 +60,8 @@ def _leaves(doc: Any, prefix: str = "") -> dict[str, Any]:
 def spec_changes(pinned: dict, now: dict) -> list[str]:
     """How ``now`` differs from the ``pinned`` spec: changed values and fields gone (fields
     the schema gained since are not changes)."""
-    old, new = _leaves(pinned), _leaves(now)
+    old, new = (_leaves({k: v for k, v in doc.items() if k not in NOT_CONTENT})
+                for doc in (pinned, now))
     out = [f"{path} {old[path]!r} -> {new[path]!r}" for path in old
            if path in new and new[path] != old[path]]
     out += [f"{path} {old[path]!r} gone" for path in old if path not in new
