@@ -3,8 +3,8 @@ name: smoke
 description: >-
   Stereo accuracy on rendered frames (textured boxes at 1 and 2 m, a randomised variant, the
   textureless failure case), a calibration session recovered against the true rig, planning on
-  the true maps (A* against OMPL), closed-loop episodes of the oracle and the stereo agent, and
-  a sweep of the baseline error the stack believes.
+  the true maps (A* against OMPL), closed-loop episodes of the oracle and the stereo agent (one
+  that calibrates from a session first), and a sweep of the baseline error the stack believes.
 timeout_s: 300
 tolerance: {rel: 0.05, abs: 1.0e-6}
 # Per-job bounds from the spread over seeds (stereonav run smoke --seeds N --derive-thresholds):
@@ -31,6 +31,8 @@ scenarios:
     checks:
       - {kind: stereo, frames: 2, drive: [0.2, 0.0]}
       - {kind: planning}
+      # calibrate, then drive: calib-session-v0's board poses on this rig, then the episode
+      - {kind: episode, agent: stereo, name: episode-calibrated, calibrate_with: calib-session-v0}
   - scenario: textureless-wall-v0
   - scenario: corridor-gap-v0
     checks: [{kind: planning}]
