@@ -20,273 +20,307 @@ jobs:
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     reward_total: {min: 11.426237125165688, mean: 11.43, std: 0.0, worst: 11.43, n: 5}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    spl: {min: 0.9650064437073457, mean: 0.965, std: 1.241e-16, worst: 0.965, n: 5}
+    spl: {min: 0.8593970144140609, mean: 0.8594, std: 0.0, worst: 0.8594, n: 5}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     time_to_goal_s: {max: 5.4999999999998375, mean: 5.5, std: 0.0, worst: 5.5, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
   box-1m-v0/v0/episode-stereo:
-    bad2_pct_mean: {max: 20.11794028604478, mean: 20.01, std: 0.03583, worst: 20.04, n: 5}
+    bad2_pct_mean: {max: 5.028554334057119, mean: 4.957, std: 0.02394, worst: 4.98, n: 5}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    density_pct_mean: {min: 79.93216022239962, mean: 80.04, std: 0.03583, worst: 80.01, n: 5}
-    distance_to_goal_m: {max: 0.2699071702970648, mean: 0.2368, std: 0.01104, worst: 0.2434, n: 5}
-    epe_px_mean: {max: 0.06746829769110375, mean: 0.06366, std: 0.001269, worst: 0.06537, n: 5}
+    density_pct_mean: {min: 95.47018246037493, mean: 95.55, std: 0.02553, worst: 95.52, n: 5}
+    distance_to_goal_m: {max: 0.2811170013330063, mean: 0.2339, std: 0.01572, worst: 0.243, n: 5}
+    epe_px_mean: {max: 0.18081676569394442, mean: 0.1775, std: 0.00112, worst: 0.1787, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    min_clearance_m: {min: 0.017828289927798793, mean: 0.06257, std: 0.01491, worst: 0.05168, n: 5}
-    occ_iou_mean: {min: 0.4141009902637183, mean: 0.4244, std: 0.003438, worst: 0.419, n: 5}
-    occ_precision_final: {min: 0.9443878238886629, mean: 0.964, std: 0.006552, worst: 0.9551, n: 5}
-    occ_precision_mean: {min: 0.9623607339958655, mean: 0.9665, std: 0.001383, worst: 0.9645, n: 5}
-    occ_recall_final: {min: 0.851836248109614, mean: 0.8802, std: 0.009448, worst: 0.868, n: 5}
-    occ_recall_mean: {min: 0.8597565382049462, mean: 0.8762, std: 0.005492, worst: 0.8665, n: 5}
-    path_length_m: {max: 2.689134954998213, mean: 2.656, std: 0.01112, worst: 2.676, n: 5}
+    min_clearance_m: {min: 0.06954827540995683, mean: 0.08056, std: 0.003671, worst: 0.07888, n: 5}
+    occ_iou_mean: {min: 0.445991864911264, mean: 0.4542, std: 0.00274, worst: 0.4508, n: 5}
+    occ_precision_final: {min: 0.9407930343343197, mean: 0.9651, std: 0.008086, worst: 0.9561, n: 5}
+    occ_precision_mean: {min: 0.9691332713044939, mean: 0.9754, std: 0.002083, worst: 0.9718, n: 5}
+    occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
+    occ_recall_mean: {min: 0.9716289193534963, mean: 0.9754, std: 0.001259, worst: 0.9739, n: 5}
+    path_length_m: {max: 2.727116348754068, mean: 2.662, std: 0.02179, worst: 2.701, n: 5}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    reward_total: {min: 10.89155338708516, mean: 10.93, std: 0.01322, worst: 10.92, n: 5}
+    reward_total: {min: 10.95716854116986, mean: 10.97, std: 0.004295, worst: 10.97, n: 5}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    spl: {min: 0.937531299286004, mean: 0.9494, std: 0.003952, worst: 0.9423, n: 5}
-    spl_vs_oracle: {min: 0.971528537865728, mean: 0.9838, std: 0.004095, worst: 0.9765, n: 5}
+    spl: {min: 0.8231270433603096, mean: 0.8436, std: 0.006833, worst: 0.8315, n: 5}
+    spl_vs_oracle: {min: 0.9577960239034805, mean: 0.9817, std: 0.007951, worst: 0.9675, n: 5}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    time_to_goal_s: {max: 10.254164078649303, mean: 10.12, std: 0.04472, worst: 10.2, n: 5}
+    time_to_goal_s: {max: 10.162492235949287, mean: 9.76, std: 0.1342, worst: 10.0, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
   box-1m-v0/v0/stereo:
-    bad0.5_pct: {max: 25.947250365568653, mean: 24.66, std: 0.4285, worst: 25.27, n: 5}
-    bad1_pct: {max: 23.478683026016718, mean: 22.15, std: 0.443, worst: 22.85, n: 5}
-    bad2_pct: {max: 19.324773733514004, mean: 18.63, std: 0.2309, worst: 19.01, n: 5}
-    bad2_pct[0.3-1m]: {max: 9.082342026880532, mean: 8.52, std: 0.1875, worst: 8.737, n: 5}
-    bad2_pct[1-2m]: {max: 41.7685740342996, mean: 41.76, std: 0.002099, worst: 41.77, n: 5}
-    bad2_pct[2-3m]: {max: 45.801656621738545, mean: 42.87, std: 0.9782, worst: 44.6, n: 5}
-    bad2_pct[3-4.5m]: {max: 59.33441123461308, mean: 54.01, std: 1.774, worst: 57.16, n: 5}
-    bad3_pct: {max: 17.956522119600624, mean: 17.68, std: 0.09065, worst: 17.79, n: 5}
-    confidence_auc: {min: 0.581913527961457, mean: 0.6811, std: 0.03306, worst: 0.6524, n: 5}
-    d1_pct: {max: 17.956522119600624, mean: 17.68, std: 0.09065, worst: 17.79, n: 5}
-    density_pct: {min: 82.45009493766263, mean: 82.45, std: 0.0, worst: 82.45, n: 5}
-    density_pct[0.3-1m]: {min: 92.62607945467497, mean: 92.63, std: 0.0, worst: 92.63, n: 5}
-    density_pct[1-2m]: {min: 58.238663036334614, mean: 58.24, std: 0.0, worst: 58.24, n: 5}
-    density_pct[2-3m]: {min: 58.23672335994446, mean: 58.24, std: 0.0, worst: 58.24, n: 5}
-    density_pct[3-4.5m]: {min: 47.19176413255361, mean: 47.19, std: 0.0, worst: 47.19, n: 5}
-    depth_abs_bias_pct: {max: 0.03178945110747082, mean: 0.02789, std: 0.001299, worst: 0.02936, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.029148472206878925, mean: 0.0256, std: 0.001183, worst: 0.02738,
+    bad0.5_pct: {max: 13.418093049013358, mean: 12.18, std: 0.4112, worst: 12.64, n: 5}
+    bad1_pct: {max: 10.152988210364708, mean: 8.96, std: 0.3978, worst: 9.401, n: 5}
+    bad2_pct: {max: 4.956080008794483, mean: 4.549, std: 0.1358, worst: 4.759, n: 5}
+    bad2_pct[0.3-1m]: {max: 4.535771057448453, mean: 3.931, std: 0.2015, worst: 4.182, n: 5}
+    bad2_pct[1-2m]: {max: 8.280681917380967, mean: 8.219, std: 0.02042, worst: 8.25, n: 5}
+    bad2_pct[2-3m]: {max: 7.494871360119583, mean: 5.756, std: 0.5795, worst: 6.449, n: 5}
+    bad2_pct[3-4.5m]: {max: 18.778351278403104, mean: 16.88, std: 0.6312, worst: 17.82, n: 5}
+    bad3_pct: {max: 3.5552438906499604, mean: 3.372, std: 0.06115, worst: 3.468, n: 5}
+    confidence_auc: {min: 0.5976785768149263, mean: 0.6467, std: 0.01636, worst: 0.6252, n: 5}
+    d1_pct: {max: 3.5552438906499604, mean: 3.372, std: 0.06115, worst: 3.468, n: 5}
+    density_pct: {min: 96.74173652421614, mean: 96.76, std: 0.007114, worst: 96.76, n: 5}
+    density_pct[0.3-1m]: {min: 97.36587719511361, mean: 97.37, std: 0.0008176, worst: 97.37, n: 5}
+    density_pct[1-2m]: {min: 91.71685850349303, mean: 91.78, std: 0.02218, worst: 91.75, n: 5}
+    density_pct[2-3m]: {min: 95.40288592799841, mean: 95.6, std: 0.06483, worst: 95.49, n: 5}
+    density_pct[3-4.5m]: {min: 82.71429801491794, mean: 83.54, std: 0.2758, worst: 83.24, n: 5}
+    depth_abs_bias_pct: {max: 0.03103633408677961, mean: 0.02656, std: 0.001492, worst: 0.02874, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.02875849524665924, mean: 0.02455, std: 0.001402, worst: 0.02658,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.03956642489942602, mean: 0.01215, std: 0.009139, worst: 0.02602,
+    depth_abs_bias_pct[1-2m]: {max: 0.021169590338460657, mean: 0.00863, std: 0.00418, worst: 0.01354,
       n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 4.326491332585235, mean: 1.699, std: 0.8759, worst: 2.741, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 2.680750612988988, mean: 0.7039, std: 0.659, worst: 1.768, n: 5}
-    depth_absrel: {max: 0.010195560214463242, mean: 0.008258, std: 0.0006459, worst: 0.009247, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.0035544276890844438, mean: 0.003106, std: 0.0001495, worst: 0.0033,
+    depth_abs_bias_pct[2-3m]: {max: 10.56695330375465, mean: 3.836, std: 2.244, worst: 6.284, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 1.087442340648903, mean: 0.5295, std: 0.186, worst: 0.7911, n: 5}
+    depth_absrel: {max: 0.01101158643590023, mean: 0.009779, std: 0.0004108, worst: 0.01015, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.0036677059125344606, mean: 0.003273, std: 0.0001317, worst: 0.003429,
       n: 5}
-    depth_absrel[1-2m]: {max: 0.00567404706706068, mean: 0.005446, std: 7.591e-05, worst: 0.005507, n: 5}
-    depth_absrel[2-3m]: {max: 0.07847984050141933, mean: 0.05368, std: 0.008267, worst: 0.06607, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.08852466210189784, mean: 0.05239, std: 0.01204, worst: 0.07338, n: 5}
-    depth_delta1.25_pct: {min: 81.83186378669677, mean: 82.14, std: 0.1036, worst: 82.0, n: 5}
-    depth_rmse_m: {max: 0.18213147776592847, mean: 0.1231, std: 0.01967, worst: 0.1528, n: 5}
-    epe_px: {max: 0.20644537704135008, mean: 0.1701, std: 0.01212, worst: 0.1867, n: 5}
-    epe_px[0.3-1m]: {max: 0.16922325733968155, mean: 0.1456, std: 0.00786, worst: 0.1556, n: 5}
-    epe_px[1-2m]: {max: 0.11915356586034598, mean: 0.117, std: 0.0007121, worst: 0.1178, n: 5}
-    epe_px[2-3m]: {max: 0.9899844415579339, mean: 0.6707, std: 0.1064, worst: 0.8275, n: 5}
-    epe_px[3-4.5m]: {max: 0.9165913110809734, mean: 0.4867, std: 0.1433, worst: 0.74, n: 5}
-    occ_iou: {min: 0.024770818251250437, mean: 0.2619, std: 0.07903, worst: 0.1515, n: 5}
-    occ_precision: {min: -0.08177256807878597, mean: 0.5555, std: 0.2124, worst: 0.2738, n: 5}
-    occ_recall: {min: 0.8666666666666665, mean: 0.8667, std: 1.241e-16, worst: 0.8667, n: 5}
+    depth_absrel[1-2m]: {max: 0.007033142753157508, mean: 0.005345, std: 0.0005626, worst: 0.00635, n: 5}
+    depth_absrel[2-3m]: {max: 0.07837149301509334, mean: 0.05379, std: 0.008193, worst: 0.06359, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.054774773077146996, mean: 0.04077, std: 0.004667, worst: 0.04635, n: 5}
+    depth_delta1.25_pct: {min: 96.0327569108091, mean: 96.29, std: 0.0853, worst: 96.22, n: 5}
+    depth_rmse_m: {max: 0.1678767726998358, mean: 0.1367, std: 0.01041, worst: 0.151, n: 5}
+    epe_px: {max: 0.20135761488128465, mean: 0.1794, std: 0.007321, worst: 0.1881, n: 5}
+    epe_px[0.3-1m]: {max: 0.1756556661480852, mean: 0.1546, std: 0.00703, worst: 0.1628, n: 5}
+    epe_px[1-2m]: {max: 0.14332598942316244, mean: 0.1136, std: 0.009896, worst: 0.1313, n: 5}
+    epe_px[2-3m]: {max: 0.955065319962788, mean: 0.6581, std: 0.09898, worst: 0.7857, n: 5}
+    epe_px[3-4.5m]: {max: 0.508270390512211, mean: 0.3695, std: 0.04624, worst: 0.4235, n: 5}
+    occ_iou: {min: 0.1329526145641227, mean: 0.2386, std: 0.03521, worst: 0.1915, n: 5}
+    occ_precision: {min: 0.23273411428907145, mean: 0.4743, std: 0.08051, worst: 0.3659, n: 5}
+    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
   box-1m-v0/v1/stereo:
-    bad0.5_pct: {max: 32.53621227029383, mean: 26.54, std: 2.0, worst: 28.63, n: 5}
-    bad1_pct: {max: 29.127810925588257, mean: 23.91, std: 1.74, worst: 25.78, n: 5}
-    bad2_pct: {max: 23.794365459266036, mean: 20.02, std: 1.259, worst: 21.58, n: 5}
-    bad2_pct[0.3-1m]: {max: 20.795670079874302, mean: 13.56, std: 2.412, worst: 17.2, n: 5}
-    bad2_pct[1-2m]: {max: 37.27408632084712, mean: 16.71, std: 6.855, worst: 28.75, n: 5}
-    bad2_pct[2-3m]: {max: 67.1919098184793, mean: 40.14, std: 9.018, worst: 48.47, n: 5}
-    bad2_pct[3-4.5m]: {max: 66.3734446062835, mean: 51.87, std: 4.835, worst: 56.24, n: 5}
-    bad3_pct: {max: 21.95884120513542, mean: 18.75, std: 1.071, worst: 20.2, n: 5}
-    confidence_auc: {min: 0.5297631919080055, mean: 0.7372, std: 0.06914, worst: 0.6522, n: 5}
-    d1_pct: {max: 21.95884120513542, mean: 18.75, std: 1.071, worst: 20.2, n: 5}
-    density_pct: {min: 78.9053251046285, mean: 81.92, std: 1.006, worst: 80.13, n: 5}
-    density_pct[0.3-1m]: {min: 82.17480412003016, mean: 88.85, std: 2.226, worst: 84.96, n: 5}
-    density_pct[1-2m]: {min: 62.674066247154514, mean: 83.42, std: 6.915, worst: 71.25, n: 5}
-    density_pct[2-3m]: {min: 39.21954289109513, mean: 62.49, std: 7.757, worst: 57.75, n: 5}
-    density_pct[3-4.5m]: {min: 36.62004870245901, mean: 49.63, std: 4.335, worst: 46.85, n: 5}
-    depth_abs_bias_pct: {max: 0.035709104548810516, mean: 0.009875, std: 0.008611, worst: 0.02279, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04144395059228238, mean: 0.00962, std: 0.01061, worst: 0.02625,
+    bad0.5_pct: {max: 19.450134808701783, mean: 13.75, std: 1.9, worst: 15.44, n: 5}
+    bad1_pct: {max: 14.327090265227193, mean: 10.09, std: 1.413, worst: 11.06, n: 5}
+    bad2_pct: {max: 6.9025649970025995, mean: 5.163, std: 0.5799, worst: 5.505, n: 5}
+    bad2_pct[0.3-1m]: {max: 9.52841617916924, mean: 6.233, std: 1.098, worst: 7.384, n: 5}
+    bad2_pct[1-2m]: {max: 4.277450667250027, mean: 2.771, std: 0.5022, worst: 3.576, n: 5}
+    bad2_pct[2-3m]: {max: 15.597835316094534, mean: 6.686, std: 2.971, worst: 11.82, n: 5}
+    bad2_pct[3-4.5m]: {max: 18.6327741807122, mean: 16.55, std: 0.6937, worst: 17.64, n: 5}
+    bad3_pct: {max: 4.179810652524053, mean: 3.623, std: 0.1854, worst: 3.75, n: 5}
+    confidence_auc: {min: 0.5798961114235452, mean: 0.6762, std: 0.03209, worst: 0.6256, n: 5}
+    d1_pct: {max: 4.179810652524053, mean: 3.623, std: 0.1854, worst: 3.75, n: 5}
+    density_pct: {min: 96.72145903551784, mean: 96.78, std: 0.01982, worst: 96.76, n: 5}
+    density_pct[0.3-1m]: {min: 95.6253667911653, mean: 96.47, std: 0.2823, worst: 96.18, n: 5}
+    density_pct[1-2m]: {min: 95.72221457737234, mean: 97.24, std: 0.5043, worst: 96.43, n: 5}
+    density_pct[2-3m]: {min: 95.17574501738775, mean: 95.66, std: 0.1599, worst: 95.47, n: 5}
+    density_pct[3-4.5m]: {min: 82.05233465840502, mean: 84.2, std: 0.716, worst: 83.37, n: 5}
+    depth_abs_bias_pct: {max: 0.03686315450989288, mean: 0.009636, std: 0.009076, worst: 0.02266, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.03875078477963546, mean: 0.0102, std: 0.009515, worst: 0.02548,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.026408550022573682, mean: 0.009789, std: 0.00554, worst: 0.01734,
+    depth_abs_bias_pct[1-2m]: {max: 0.021213002451198962, mean: 0.008026, std: 0.004396, worst: 0.01194,
       n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 10.976711162429906, mean: 2.953, std: 2.675, worst: 7.268, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.409332902822552, mean: 0.6007, std: 0.2696, worst: 0.909, n: 5}
-    depth_absrel: {max: 0.02751989091122028, mean: 0.0116, std: 0.005306, worst: 0.02103, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.007507428716806018, mean: 0.004739, std: 0.0009229, worst: 0.005538,
+    depth_abs_bias_pct[2-3m]: {max: 10.837313000479648, mean: 3.58, std: 2.419, worst: 5.965, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 1.0146767972822173, mean: 0.4108, std: 0.2013, worst: 0.6947, n: 5}
+    depth_absrel: {max: 0.016723146329066164, mean: 0.01113, std: 0.001864, worst: 0.01298, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.007585977869851724, mean: 0.004908, std: 0.0008926, worst: 0.005646,
       n: 5}
-    depth_absrel[1-2m]: {max: 0.004257440282638128, mean: 0.002552, std: 0.0005686, worst: 0.003154, n: 5}
-    depth_absrel[2-3m]: {max: 0.11548644788691073, mean: 0.06154, std: 0.01798, worst: 0.08772, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.11031386090099297, mean: 0.05826, std: 0.01735, worst: 0.08835, n: 5}
-    depth_delta1.25_pct: {min: 78.0088647824558, mean: 81.23, std: 1.073, worst: 79.65, n: 5}
-    depth_rmse_m: {max: 0.7958394560812951, mean: 0.2499, std: 0.182, worst: 0.5649, n: 5}
-    epe_px: {max: 0.7484516320719715, mean: 0.2803, std: 0.1561, worst: 0.5593, n: 5}
-    epe_px[0.3-1m]: {max: 0.3704160666998409, mean: 0.2298, std: 0.04687, worst: 0.2713, n: 5}
-    epe_px[1-2m]: {max: 0.10369919194539753, mean: 0.06357, std: 0.01338, worst: 0.077, n: 5}
-    epe_px[2-3m]: {max: 1.8730395389898138, mean: 0.8639, std: 0.3364, worst: 1.43, n: 5}
-    epe_px[3-4.5m]: {max: 1.8413360914042312, mean: 0.6918, std: 0.3832, worst: 1.366, n: 5}
-    occ_iou: {min: 0.010430718866265842, mean: 0.2282, std: 0.07258, worst: 0.1538, n: 5}
-    occ_precision: {min: -0.007708789626384993, mean: 0.4248, std: 0.1442, worst: 0.2877, n: 5}
-    occ_recall: {min: 0.7786512520200823, mean: 0.8616, std: 0.02766, worst: 0.8125, n: 5}
+    depth_absrel[1-2m]: {max: 0.004318293441095896, mean: 0.002754, std: 0.0005213, worst: 0.003362, n: 5}
+    depth_absrel[2-3m]: {max: 0.09790644756652334, mean: 0.05379, std: 0.0147, worst: 0.07173, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.0669296706238702, mean: 0.0445, std: 0.007475, worst: 0.05282, n: 5}
+    depth_delta1.25_pct: {min: 95.61705065084493, mean: 96.19, std: 0.19, worst: 95.95, n: 5}
+    depth_rmse_m: {max: 0.3198179149921442, mean: 0.1706, std: 0.04975, worst: 0.2507, n: 5}
+    epe_px: {max: 0.3375292953439084, mean: 0.2166, std: 0.04029, worst: 0.2602, n: 5}
+    epe_px[0.3-1m]: {max: 0.3745942030811192, mean: 0.2387, std: 0.04528, worst: 0.2776, n: 5}
+    epe_px[1-2m]: {max: 0.0962992192495435, mean: 0.06537, std: 0.01031, worst: 0.07659, n: 5}
+    epe_px[2-3m]: {max: 1.1417038089723845, mean: 0.6476, std: 0.1647, worst: 0.8266, n: 5}
+    epe_px[3-4.5m]: {max: 0.6207892421555017, mean: 0.4059, std: 0.07163, worst: 0.4783, n: 5}
+    occ_iou: {min: 0.040524780553859746, mean: 0.2114, std: 0.05696, worst: 0.1508, n: 5}
+    occ_precision: {min: 0.092825735424172, mean: 0.3985, std: 0.1019, worst: 0.2946, n: 5}
+    occ_recall: {min: 0.9065672250606138, mean: 0.9879, std: 0.0271, worst: 0.9394, n: 5}
+  box-2m-v0/v0/episode-calibrated:
+    calib_baseline_err_rel: {max: 0.00044953094595478224, mean: 0.0001368, std: 0.0001042, worst: 0.0002498,
+      n: 5}
+    calib_distortion_err_px: {max: 0.30655163403849495, mean: 0.09589, std: 0.07022, worst: 0.189, n: 5}
+    calib_epipolar_err_px: {max: 0.00867788749444527, mean: 0.004531, std: 0.001382, worst: 0.006611,
+      n: 5}
+    calib_focal_err_rel: {max: 0.0015878858368568905, mean: 0.0004821, std: 0.0003686, worst: 0.001091,
+      n: 5}
+    calib_principal_point_err_px: {max: 1.0510260609368727, mean: 0.4334, std: 0.2059, worst: 0.6428,
+      n: 5}
+    collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    distance_to_goal_m: {max: 0.24556858334524778, mean: 0.2352, std: 0.00346, worst: 0.2397, n: 5}
+    failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    min_clearance_m: {min: 0.11571262419720188, mean: 0.139, std: 0.007754, worst: 0.1303, n: 5}
+    occ_iou_mean: {min: 0.4231216596811789, mean: 0.4537, std: 0.01021, worst: 0.4404, n: 5}
+    occ_precision_final: {min: 0.9165528305048896, mean: 0.9736, std: 0.01902, worst: 0.9468, n: 5}
+    occ_precision_mean: {min: 0.8791475995313353, mean: 0.9317, std: 0.01752, worst: 0.9059, n: 5}
+    occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
+    occ_recall_mean: {min: 0.9821763975239511, mean: 0.9882, std: 0.002014, worst: 0.9858, n: 5}
+    path_length_m: {max: 3.8176787578546216, mean: 3.615, std: 0.0674, worst: 3.7, n: 5}
+    recoveries: {max: 1.541640786499874, mean: 0.2, std: 0.4472, worst: 1.0, n: 5}
+    reward_total: {min: 10.590646929618677, mean: 11.67, std: 0.3601, worst: 11.03, n: 5}
+    safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    spl: {min: 0.8324135109020259, mean: 0.8814, std: 0.01633, worst: 0.8611, n: 5}
+    spl_vs_oracle: {min: 0.9064840607050726, mean: 0.9598, std: 0.01778, worst: 0.9377, n: 5}
+    stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
+    time_to_goal_s: {max: 23.493232072265492, mean: 12.74, std: 3.584, worst: 19.1, n: 5}
+    timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
   box-2m-v0/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     astar_length_m: {max: 3.5642135623730944, mean: 3.564, std: 0.0, worst: 3.564, n: 5}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     smoothed_length_m: {max: 3.4048562501747566, mean: 3.405, std: 4.965e-16, worst: 3.405, n: 5}
   box-2m-v0/v0/stereo:
-    bad0.5_pct: {max: 31.288217717027358, mean: 30.11, std: 0.3944, worst: 30.52, n: 5}
-    bad1_pct: {max: 27.843119398119914, mean: 26.68, std: 0.3882, worst: 27.17, n: 5}
-    bad2_pct: {max: 22.347211518756257, mean: 21.83, std: 0.1725, worst: 22.04, n: 5}
-    bad2_pct[0.3-1m]: {max: 24.633685625046812, mean: 23.11, std: 0.5086, worst: 23.7, n: 5}
-    bad2_pct[1-2m]: {max: 15.226488887367458, mean: 15.23, std: 0.0, worst: 15.23, n: 5}
-    bad2_pct[2-3m]: {max: 12.61433030767068, mean: 12.35, std: 0.08713, worst: 12.48, n: 5}
-    bad2_pct[3-4.5m]: {max: 41.548687470547016, mean: 40.73, std: 0.2729, worst: 41.17, n: 5}
-    bad3_pct: {max: 20.67640637864809, mean: 20.47, std: 0.07016, worst: 20.56, n: 5}
-    confidence_auc: {min: 0.38996585259575367, mean: 0.4603, std: 0.02345, worst: 0.4309, n: 5}
-    d1_pct: {max: 20.67640637864809, mean: 20.47, std: 0.07016, worst: 20.56, n: 5}
-    density_pct: {min: 79.68616999009252, mean: 79.69, std: 0.0, worst: 79.69, n: 5}
-    density_pct[0.3-1m]: {min: 80.0, mean: 80.0, std: 0.0, worst: 80.0, n: 5}
-    density_pct[1-2m]: {min: 84.77351111263255, mean: 84.77, std: 0.0, worst: 84.77, n: 5}
-    density_pct[2-3m]: {min: 87.92210399518169, mean: 87.92, std: 0.0, worst: 87.92, n: 5}
-    density_pct[3-4.5m]: {min: 59.53981144403995, mean: 59.54, std: 0.0, worst: 59.54, n: 5}
-    depth_abs_bias_pct: {max: 0.06631171710058553, mean: 0.04312, std: 0.007731, worst: 0.05507, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04547698257184531, mean: 0.03017, std: 0.005103, worst: 0.03497,
+    bad0.5_pct: {max: 17.075396227757146, mean: 15.72, std: 0.4531, worst: 16.12, n: 5}
+    bad1_pct: {max: 12.74416887173766, mean: 11.47, std: 0.4244, worst: 11.9, n: 5}
+    bad2_pct: {max: 5.972623438670576, mean: 5.538, std: 0.1448, worst: 5.758, n: 5}
+    bad2_pct[0.3-1m]: {max: 12.30219672037033, mean: 10.66, std: 0.5464, worst: 11.34, n: 5}
+    bad2_pct[1-2m]: {max: 3.0172103036568596, mean: 2.994, std: 0.007582, worst: 3.007, n: 5}
+    bad2_pct[2-3m]: {max: 2.162572527251035, mean: 1.69, std: 0.1577, worst: 1.919, n: 5}
+    bad2_pct[3-4.5m]: {max: 14.403776606320973, mean: 12.95, std: 0.4844, worst: 13.67, n: 5}
+    bad3_pct: {max: 4.0921527256125225, mean: 3.916, std: 0.05879, worst: 4.007, n: 5}
+    confidence_auc: {min: 0.40074443577523905, mean: 0.4587, std: 0.01931, worst: 0.434, n: 5}
+    d1_pct: {max: 4.0921527256125225, mean: 3.916, std: 0.05879, worst: 4.007, n: 5}
+    density_pct: {min: 96.22846353841797, mean: 96.25, std: 0.00851, worst: 96.25, n: 5}
+    density_pct[0.3-1m]: {min: 92.85557041550605, mean: 92.86, std: 0.002217, worst: 92.86, n: 5}
+    density_pct[1-2m]: {min: 96.98278969634313, mean: 97.01, std: 0.007582, worst: 96.99, n: 5}
+    density_pct[2-3m]: {min: 98.67142733562186, mean: 98.73, std: 0.01938, worst: 98.7, n: 5}
+    density_pct[3-4.5m]: {min: 86.75618016488814, mean: 87.39, std: 0.2113, worst: 87.16, n: 5}
+    depth_abs_bias_pct: {max: 0.06230507307902079, mean: 0.03775, std: 0.008186, worst: 0.04911, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.050406667419474624, mean: 0.03111, std: 0.006431, worst: 0.0382,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.05708642704772875, mean: 0.04377, std: 0.004437, worst: 0.04868,
+    depth_abs_bias_pct[1-2m]: {max: 0.054783006645434756, mean: 0.03852, std: 0.00542, worst: 0.04579,
       n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 0.18507938689671952, mean: 0.1545, std: 0.0102, worst: 0.1675, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.9464839748375987, mean: 0.5608, std: 0.1286, worst: 0.7129, n: 5}
-    depth_absrel: {max: 0.015571482093653818, mean: 0.01414, std: 0.0004775, worst: 0.01455, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.009219789551923504, mean: 0.007766, std: 0.0004845, worst: 0.008393,
+    depth_abs_bias_pct[2-3m]: {max: 0.20769057802199478, mean: 0.1709, std: 0.01225, worst: 0.1866, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.7124026357591045, mean: 0.5133, std: 0.06635, worst: 0.6104, n: 5}
+    depth_absrel: {max: 0.016188927299368043, mean: 0.01485, std: 0.0004456, worst: 0.0154, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.008767191755440324, mean: 0.007595, std: 0.0003908, worst: 0.008054,
       n: 5}
-    depth_absrel[1-2m]: {max: 0.0037649220730315747, mean: 0.003545, std: 7.347e-05, worst: 0.003642,
-      n: 5}
-    depth_absrel[2-3m]: {max: 0.023342634899073955, mean: 0.01879, std: 0.001519, worst: 0.02108, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.05765891428725886, mean: 0.04494, std: 0.004241, worst: 0.05058, n: 5}
-    depth_delta1.25_pct: {min: 78.74461603881979, mean: 78.96, std: 0.07057, worst: 78.87, n: 5}
-    depth_rmse_m: {max: 0.19361170587188062, mean: 0.1754, std: 0.006078, worst: 0.1828, n: 5}
-    epe_px: {max: 0.2594610124079513, mean: 0.2326, std: 0.008954, worst: 0.244, n: 5}
-    epe_px[0.3-1m]: {max: 0.4666086081314575, mean: 0.391, std: 0.02519, worst: 0.4229, n: 5}
-    epe_px[1-2m]: {max: 0.07633648396255431, mean: 0.07193, std: 0.001467, worst: 0.07391, n: 5}
-    epe_px[2-3m]: {max: 0.291048102047729, mean: 0.2377, std: 0.01778, worst: 0.2635, n: 5}
-    epe_px[3-4.5m]: {max: 0.5343761854517074, mean: 0.4093, std: 0.0417, worst: 0.4643, n: 5}
-    occ_iou: {min: 0.06353053386198285, mean: 0.1884, std: 0.04162, worst: 0.1553, n: 5}
-    occ_precision: {min: 0.060588503790132864, mean: 0.3416, std: 0.09369, worst: 0.2697, n: 5}
-    occ_recall: {min: 0.8666666666666665, mean: 0.8667, std: 1.241e-16, worst: 0.8667, n: 5}
+    depth_absrel[1-2m]: {max: 0.0042533343171867865, mean: 0.003734, std: 0.000173, worst: 0.004035, n: 5}
+    depth_absrel[2-3m]: {max: 0.029014528027769847, mean: 0.02264, std: 0.002126, worst: 0.0252, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.05216729471054515, mean: 0.04199, std: 0.003394, worst: 0.04584, n: 5}
+    depth_delta1.25_pct: {min: 95.0728286947734, mean: 95.33, std: 0.08735, worst: 95.23, n: 5}
+    depth_rmse_m: {max: 0.19477576556210907, mean: 0.1789, std: 0.005293, worst: 0.1867, n: 5}
+    epe_px: {max: 0.25496951585702576, mean: 0.2335, std: 0.007165, worst: 0.2422, n: 5}
+    epe_px[0.3-1m]: {max: 0.4440331755392631, mean: 0.3824, std: 0.02054, worst: 0.4064, n: 5}
+    epe_px[1-2m]: {max: 0.08469745555227465, mean: 0.07626, std: 0.002814, worst: 0.08113, n: 5}
+    epe_px[2-3m]: {max: 0.3606461237854772, mean: 0.2838, std: 0.0256, worst: 0.3113, n: 5}
+    epe_px[3-4.5m]: {max: 0.483333072484017, mean: 0.3816, std: 0.0339, worst: 0.4203, n: 5}
+    occ_iou: {min: 0.08933069542020633, mean: 0.1983, std: 0.03633, worst: 0.1583, n: 5}
+    occ_precision: {min: 0.1445296781999958, mean: 0.3715, std: 0.07565, worst: 0.2844, n: 5}
+    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0:
-    bad0.5_pct: {max: 31.113189758237688, mean: 29.65, std: 0.4862, worst: 30.24, n: 5}
-    bad1_pct: {max: 27.844893791958572, mean: 26.32, std: 0.5088, worst: 27.04, n: 5}
-    bad2_pct: {max: 22.207818778014374, mean: 21.66, std: 0.1824, worst: 21.9, n: 5}
-    bad2_pct[0.3-1m]: {max: 24.53932807092015, mean: 23.05, std: 0.4979, worst: 23.55, n: 5}
-    bad2_pct[1-2m]: {max: 20.0, mean: 20.0, std: 0.0, worst: 20.0, n: 5}
-    bad2_pct[2-3m]: {max: 7.886512517886651, mean: 7.721, std: 0.05529, worst: 7.793, n: 5}
-    bad2_pct[3-4.5m]: {max: 41.47704342249153, mean: 40.58, std: 0.3003, worst: 41.11, n: 5}
-    bad3_pct: {max: 20.618903718199324, mean: 20.42, std: 0.06501, worst: 20.5, n: 5}
-    confidence_auc: {min: 0.36141760146707347, mean: 0.4333, std: 0.02396, worst: 0.4136, n: 5}
-    d1_pct: {max: 20.618903718199324, mean: 20.42, std: 0.06501, worst: 20.5, n: 5}
-    density_pct: {min: 79.68102994536333, mean: 79.68, std: 0.0, worst: 79.68, n: 5}
-    density_pct[0.3-1m]: {min: 80.0, mean: 80.0, std: 0.0, worst: 80.0, n: 5}
-    density_pct[1-2m]: {min: 80.0, mean: 80.0, std: 0.0, worst: 80.0, n: 5}
-    density_pct[2-3m]: {min: 92.3448957304072, mean: 92.34, std: 0.0, worst: 92.34, n: 5}
-    density_pct[3-4.5m]: {min: 59.5580007459903, mean: 59.56, std: 0.0, worst: 59.56, n: 5}
-    depth_abs_bias_pct: {max: 0.06147855579275717, mean: 0.0416, std: 0.006626, worst: 0.05198, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.05192460246584292, mean: 0.02944, std: 0.007494, worst: 0.03725,
+    bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
+    bad1_pct: {max: 12.490421951085075, mean: 11.01, std: 0.4927, worst: 11.61, n: 5}
+    bad2_pct: {max: 5.8127406980141645, mean: 5.322, std: 0.1634, worst: 5.578, n: 5}
+    bad2_pct[0.3-1m]: {max: 12.235082006094189, mean: 10.59, std: 0.5473, worst: 11.22, n: 5}
+    bad2_pct[1-2m]: {max: 3.9661581301858693, mean: 3.93, std: 0.01208, worst: 3.951, n: 5}
+    bad2_pct[2-3m]: {max: 1.160293807913143, mean: 0.9153, std: 0.08167, worst: 1.053, n: 5}
+    bad2_pct[3-4.5m]: {max: 14.151035013751201, mean: 12.83, std: 0.4394, worst: 13.55, n: 5}
+    bad3_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
+    confidence_auc: {min: 0.37713496937021257, mean: 0.4321, std: 0.01831, worst: 0.4175, n: 5}
+    d1_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
+    density_pct: {min: 96.22767214078127, mean: 96.26, std: 0.009851, worst: 96.25, n: 5}
+    density_pct[0.3-1m]: {min: 92.84831979304998, mean: 92.87, std: 0.008068, worst: 92.86, n: 5}
+    density_pct[1-2m]: {min: 96.03384186981411, mean: 96.07, std: 0.01208, worst: 96.05, n: 5}
+    density_pct[2-3m]: {min: 99.1519973917116, mean: 99.2, std: 0.01554, worst: 99.18, n: 5}
+    density_pct[3-4.5m]: {min: 86.76370785126852, mean: 87.32, std: 0.1867, worst: 87.14, n: 5}
+    depth_abs_bias_pct: {max: 0.058139875373057086, mean: 0.03501, std: 0.007711, worst: 0.04498, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.055828187741021364, mean: 0.03155, std: 0.008094, worst: 0.04174,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.01219992811687505, mean: 0.004707, std: 0.002498, worst: 0.008734,
+    depth_abs_bias_pct[1-2m]: {max: 0.015080696311674475, mean: 0.004558, std: 0.003507, worst: 0.00747,
       n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 0.1552813108206497, mean: 0.1338, std: 0.007166, worst: 0.1446, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.8664327717938289, mean: 0.253, std: 0.2045, worst: 0.5745, n: 5}
-    depth_absrel: {max: 0.01523818794226778, mean: 0.01336, std: 0.0006247, worst: 0.01416, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.00914255172063526, mean: 0.007703, std: 0.0004797, worst: 0.008312,
+    depth_abs_bias_pct[2-3m]: {max: 0.16400051350000705, mean: 0.1419, std: 0.007362, worst: 0.1514, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.6615821831591481, mean: 0.31, std: 0.1172, worst: 0.4327, n: 5}
+    depth_absrel: {max: 0.015575348034199517, mean: 0.01407, std: 0.0005009, worst: 0.01465, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.008740046087825859, mean: 0.00754, std: 0.0004001, worst: 0.007999,
       n: 5}
-    depth_absrel[1-2m]: {max: 0.003333497462175856, mean: 0.003111, std: 7.407e-05, worst: 0.003223, n: 5}
-    depth_absrel[2-3m]: {max: 0.013997664081510607, mean: 0.01108, std: 0.0009729, worst: 0.01237, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.06081306874394047, mean: 0.04155, std: 0.006421, worst: 0.05212, n: 5}
-    depth_delta1.25_pct: {min: 78.78939313570297, mean: 79.05, std: 0.08826, worst: 78.98, n: 5}
-    depth_rmse_m: {max: 0.19017656497008167, mean: 0.1669, std: 0.007762, worst: 0.1734, n: 5}
-    epe_px: {max: 0.2543825655962563, mean: 0.2217, std: 0.01088, worst: 0.2369, n: 5}
-    epe_px[0.3-1m]: {max: 0.46130097573822404, mean: 0.3871, std: 0.02473, worst: 0.4176, n: 5}
-    epe_px[1-2m]: {max: 0.07346705073374077, mean: 0.06889, std: 0.001527, worst: 0.07098, n: 5}
-    epe_px[2-3m]: {max: 0.18063143700290415, mean: 0.1481, std: 0.01084, worst: 0.1628, n: 5}
-    epe_px[3-4.5m]: {max: 0.5573192303115324, mean: 0.3752, std: 0.06071, worst: 0.4755, n: 5}
-    occ_iou: {min: 0.07372892311649824, mean: 0.1074, std: 0.01124, worst: 0.09581, n: 5}
-    occ_precision: {min: 0.13988336473453616, mean: 0.2076, std: 0.02257, worst: 0.183, n: 5}
-    occ_recall: {min: 0.8666666666666665, mean: 0.8667, std: 1.241e-16, worst: 0.8667, n: 5}
+    depth_absrel[1-2m]: {max: 0.0036028644996451697, mean: 0.003293, std: 0.0001032, worst: 0.003476,
+      n: 5}
+    depth_absrel[2-3m]: {max: 0.016752258884084638, mean: 0.01371, std: 0.001012, worst: 0.01486, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.05233651252889842, mean: 0.03902, std: 0.004437, worst: 0.0456, n: 5}
+    depth_delta1.25_pct: {min: 95.15095440806166, mean: 95.47, std: 0.1056, worst: 95.38, n: 5}
+    depth_rmse_m: {max: 0.1889198959571063, mean: 0.1705, std: 0.006151, worst: 0.1771, n: 5}
+    epe_px: {max: 0.24782998154118138, mean: 0.2227, std: 0.008388, worst: 0.2341, n: 5}
+    epe_px[0.3-1m]: {max: 0.44129135768423966, mean: 0.3789, std: 0.02081, worst: 0.4025, n: 5}
+    epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
+    epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
+    epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
+    occ_iou: {min: 0.06523029278033884, mean: 0.1061, std: 0.01362, worst: 0.09268, n: 5}
+    occ_precision: {min: 0.1326262075778821, mean: 0.2142, std: 0.02718, worst: 0.1856, n: 5}
+    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0.02:
-    bad0.5_pct: {max: 31.113189758237688, mean: 29.65, std: 0.4862, worst: 30.24, n: 5}
-    bad1_pct: {max: 27.844893791958572, mean: 26.32, std: 0.5088, worst: 27.04, n: 5}
-    bad2_pct: {max: 22.207818778014374, mean: 21.66, std: 0.1824, worst: 21.9, n: 5}
-    bad2_pct[0.3-1m]: {max: 24.53932807092015, mean: 23.05, std: 0.4979, worst: 23.55, n: 5}
-    bad2_pct[1-2m]: {max: 20.0, mean: 20.0, std: 0.0, worst: 20.0, n: 5}
-    bad2_pct[2-3m]: {max: 7.886512517886651, mean: 7.721, std: 0.05529, worst: 7.793, n: 5}
-    bad2_pct[3-4.5m]: {max: 41.47704342249153, mean: 40.58, std: 0.3003, worst: 41.11, n: 5}
-    bad3_pct: {max: 20.618903718199324, mean: 20.42, std: 0.06501, worst: 20.5, n: 5}
-    confidence_auc: {min: 0.36141760146707347, mean: 0.4333, std: 0.02396, worst: 0.4136, n: 5}
-    d1_pct: {max: 20.618903718199324, mean: 20.42, std: 0.06501, worst: 20.5, n: 5}
-    density_pct: {min: 79.68102994536333, mean: 79.68, std: 0.0, worst: 79.68, n: 5}
-    density_pct[0.3-1m]: {min: 80.0, mean: 80.0, std: 0.0, worst: 80.0, n: 5}
-    density_pct[1-2m]: {min: 80.0, mean: 80.0, std: 0.0, worst: 80.0, n: 5}
-    density_pct[2-3m]: {min: 92.3448957304072, mean: 92.34, std: 0.0, worst: 92.34, n: 5}
-    density_pct[3-4.5m]: {min: 59.5580007459903, mean: 59.56, std: 0.0, worst: 59.56, n: 5}
-    depth_abs_bias_pct: {max: 2.0627069023885922, mean: 2.042, std: 0.006758, worst: 2.053, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 2.052964209327929, mean: 2.03, std: 0.007645, worst: 2.038, n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 2.012477998169207, mean: 1.997, std: 0.005079, worst: 2.005, n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 2.1583867343915486, mean: 2.136, std: 0.00731, worst: 2.147, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 2.403343637312084, mean: 1.748, std: 0.2183, worst: 2.016, n: 5}
-    depth_absrel: {max: 0.029325473285300094, mean: 0.02736, std: 0.0006554, worst: 0.02819, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.02411713172494792, mean: 0.02345, std: 0.0002233, worst: 0.0237, n: 5}
-    depth_absrel[1-2m]: {max: 0.020915236725526597, mean: 0.02058, std: 0.0001113, worst: 0.02067, n: 5}
-    depth_absrel[2-3m]: {max: 0.03195273356779612, mean: 0.02834, std: 0.001203, worst: 0.03003, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.06430409044025825, mean: 0.04633, std: 0.00599, worst: 0.05646, n: 5}
-    depth_delta1.25_pct: {min: 78.89375542757199, mean: 79.13, std: 0.07974, worst: 79.07, n: 5}
-    depth_rmse_m: {max: 0.1903135137296226, mean: 0.1676, std: 0.007564, worst: 0.174, n: 5}
-    epe_px: {max: 0.2543825655962563, mean: 0.2217, std: 0.01088, worst: 0.2369, n: 5}
-    epe_px[0.3-1m]: {max: 0.46130097573822404, mean: 0.3871, std: 0.02473, worst: 0.4176, n: 5}
-    epe_px[1-2m]: {max: 0.07346705073374077, mean: 0.06889, std: 0.001527, worst: 0.07098, n: 5}
-    epe_px[2-3m]: {max: 0.18063143700290415, mean: 0.1481, std: 0.01084, worst: 0.1628, n: 5}
-    epe_px[3-4.5m]: {max: 0.5573192303115324, mean: 0.3752, std: 0.06071, worst: 0.4755, n: 5}
-    occ_iou: {min: 0.07925065272799248, mean: 0.1139, std: 0.01156, worst: 0.1006, n: 5}
-    occ_precision: {min: 0.13390816180624765, mean: 0.2156, std: 0.02722, worst: 0.1862, n: 5}
-    occ_recall: {min: 0.8666666666666665, mean: 0.8667, std: 1.241e-16, worst: 0.8667, n: 5}
+    bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
+    bad1_pct: {max: 12.490421951085075, mean: 11.01, std: 0.4927, worst: 11.61, n: 5}
+    bad2_pct: {max: 5.8127406980141645, mean: 5.322, std: 0.1634, worst: 5.578, n: 5}
+    bad2_pct[0.3-1m]: {max: 12.235082006094189, mean: 10.59, std: 0.5473, worst: 11.22, n: 5}
+    bad2_pct[1-2m]: {max: 3.9661581301858693, mean: 3.93, std: 0.01208, worst: 3.951, n: 5}
+    bad2_pct[2-3m]: {max: 1.160293807913143, mean: 0.9153, std: 0.08167, worst: 1.053, n: 5}
+    bad2_pct[3-4.5m]: {max: 14.151035013751201, mean: 12.83, std: 0.4394, worst: 13.55, n: 5}
+    bad3_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
+    confidence_auc: {min: 0.37713496937021257, mean: 0.4321, std: 0.01831, worst: 0.4175, n: 5}
+    d1_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
+    density_pct: {min: 96.22767214078127, mean: 96.26, std: 0.009851, worst: 96.25, n: 5}
+    density_pct[0.3-1m]: {min: 92.84831979304998, mean: 92.87, std: 0.008068, worst: 92.86, n: 5}
+    density_pct[1-2m]: {min: 96.03384186981411, mean: 96.07, std: 0.01208, worst: 96.05, n: 5}
+    density_pct[2-3m]: {min: 99.1519973917116, mean: 99.2, std: 0.01554, worst: 99.18, n: 5}
+    density_pct[3-4.5m]: {min: 86.76370785126852, mean: 87.32, std: 0.1867, worst: 87.14, n: 5}
+    depth_abs_bias_pct: {max: 2.0593065356989477, mean: 2.036, std: 0.007866, worst: 2.046, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 2.0569534174050634, mean: 2.032, std: 0.008258, worst: 2.043, n: 5}
+    depth_abs_bias_pct[1-2m]: {max: 2.009129033214991, mean: 1.996, std: 0.004394, worst: 2.001, n: 5}
+    depth_abs_bias_pct[2-3m]: {max: 2.167282205225988, mean: 2.145, std: 0.00751, worst: 2.154, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 2.0424291046791128, mean: 1.684, std: 0.1195, worst: 1.874, n: 5}
+    depth_absrel: {max: 0.02956980223175982, mean: 0.02785, std: 0.0005718, worst: 0.02847, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.024034980719339134, mean: 0.0235, std: 0.0001779, worst: 0.02369, n: 5}
+    depth_absrel[1-2m]: {max: 0.021316415585106576, mean: 0.0207, std: 0.0002061, worst: 0.02103, n: 5}
+    depth_absrel[2-3m]: {max: 0.03462146780377412, mean: 0.03098, std: 0.001215, worst: 0.03251, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.055264495379566944, mean: 0.04383, std: 0.003812, worst: 0.05002, n: 5}
+    depth_delta1.25_pct: {min: 95.31785764936444, mean: 95.58, std: 0.0879, worst: 95.5, n: 5}
+    depth_rmse_m: {max: 0.18976369888827652, mean: 0.1714, std: 0.006127, worst: 0.1775, n: 5}
+    epe_px: {max: 0.24782998154118138, mean: 0.2227, std: 0.008388, worst: 0.2341, n: 5}
+    epe_px[0.3-1m]: {max: 0.44129135768423966, mean: 0.3789, std: 0.02081, worst: 0.4025, n: 5}
+    epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
+    epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
+    epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
+    occ_iou: {min: 0.07376382869292233, mean: 0.1146, std: 0.01361, worst: 0.1005, n: 5}
+    occ_precision: {min: 0.13680162256540648, mean: 0.2145, std: 0.02589, worst: 0.191, n: 5}
+    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0.05:
-    bad0.5_pct: {max: 31.113189758237688, mean: 29.65, std: 0.4862, worst: 30.24, n: 5}
-    bad1_pct: {max: 27.844893791958572, mean: 26.32, std: 0.5088, worst: 27.04, n: 5}
-    bad2_pct: {max: 22.207818778014374, mean: 21.66, std: 0.1824, worst: 21.9, n: 5}
-    bad2_pct[0.3-1m]: {max: 24.53932807092015, mean: 23.05, std: 0.4979, worst: 23.55, n: 5}
-    bad2_pct[1-2m]: {max: 20.0, mean: 20.0, std: 0.0, worst: 20.0, n: 5}
-    bad2_pct[2-3m]: {max: 7.886512517886651, mean: 7.721, std: 0.05529, worst: 7.793, n: 5}
-    bad2_pct[3-4.5m]: {max: 41.47704342249153, mean: 40.58, std: 0.3003, worst: 41.11, n: 5}
-    bad3_pct: {max: 20.618903718199324, mean: 20.42, std: 0.06501, worst: 20.5, n: 5}
-    confidence_auc: {min: 0.36141760146707347, mean: 0.4333, std: 0.02396, worst: 0.4136, n: 5}
-    d1_pct: {max: 20.618903718199324, mean: 20.42, std: 0.06501, worst: 20.5, n: 5}
-    density_pct: {min: 79.68102994536333, mean: 79.68, std: 0.0, worst: 79.68, n: 5}
-    density_pct[0.3-1m]: {min: 80.0, mean: 80.0, std: 0.0, worst: 80.0, n: 5}
-    density_pct[1-2m]: {min: 80.0, mean: 80.0, std: 0.0, worst: 80.0, n: 5}
-    density_pct[2-3m]: {min: 92.3448957304072, mean: 92.34, std: 0.0, worst: 92.34, n: 5}
-    density_pct[3-4.5m]: {min: 59.5580007459903, mean: 59.56, std: 0.0, worst: 59.56, n: 5}
-    depth_abs_bias_pct: {max: 5.064553051891819, mean: 5.044, std: 0.006958, worst: 5.055, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 5.054524647575999, mean: 5.031, std: 0.00787, worst: 5.039, n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 5.012844997991686, mean: 4.997, std: 0.005229, worst: 5.005, n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 5.163044549051762, mean: 5.14, std: 0.007525, worst: 5.152, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 5.415209683040372, mean: 4.741, std: 0.2247, worst: 5.017, n: 5}
-    depth_absrel: {max: 0.05610486481944445, mean: 0.05429, std: 0.0006059, worst: 0.05507, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.05322929171941581, mean: 0.05281, std: 0.0001382, worst: 0.05295, n: 5}
-    depth_absrel[1-2m]: {max: 0.050893054222550436, mean: 0.05055, std: 0.0001136, worst: 0.05065, n: 5}
-    depth_absrel[2-3m]: {max: 0.06219441723799568, mean: 0.05813, std: 0.001355, worst: 0.05999, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.08207748382598015, mean: 0.06547, std: 0.005537, worst: 0.07388, n: 5}
-    depth_delta1.25_pct: {min: 78.99952851618677, mean: 79.25, std: 0.08209, worst: 79.18, n: 5}
-    depth_rmse_m: {max: 0.22538568481738355, mean: 0.2076, std: 0.005913, worst: 0.2135, n: 5}
-    epe_px: {max: 0.2543825655962563, mean: 0.2217, std: 0.01088, worst: 0.2369, n: 5}
-    epe_px[0.3-1m]: {max: 0.46130097573822404, mean: 0.3871, std: 0.02473, worst: 0.4176, n: 5}
-    epe_px[1-2m]: {max: 0.07346705073374077, mean: 0.06889, std: 0.001527, worst: 0.07098, n: 5}
-    epe_px[2-3m]: {max: 0.18063143700290415, mean: 0.1481, std: 0.01084, worst: 0.1628, n: 5}
-    epe_px[3-4.5m]: {max: 0.5573192303115324, mean: 0.3752, std: 0.06071, worst: 0.4755, n: 5}
-    occ_iou: {min: 0.03416569433471114, mean: 0.04729, std: 0.004375, worst: 0.04138, n: 5}
-    occ_precision: {min: 0.06146901923216387, mean: 0.1185, std: 0.019, worst: 0.09091, n: 5}
-    occ_recall: {min: 0.6, mean: 0.6, std: 0.0, worst: 0.6, n: 5}
+    bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
+    bad1_pct: {max: 12.490421951085075, mean: 11.01, std: 0.4927, worst: 11.61, n: 5}
+    bad2_pct: {max: 5.8127406980141645, mean: 5.322, std: 0.1634, worst: 5.578, n: 5}
+    bad2_pct[0.3-1m]: {max: 12.235082006094189, mean: 10.59, std: 0.5473, worst: 11.22, n: 5}
+    bad2_pct[1-2m]: {max: 3.9661581301858693, mean: 3.93, std: 0.01208, worst: 3.951, n: 5}
+    bad2_pct[2-3m]: {max: 1.160293807913143, mean: 0.9153, std: 0.08167, worst: 1.053, n: 5}
+    bad2_pct[3-4.5m]: {max: 14.151035013751201, mean: 12.83, std: 0.4394, worst: 13.55, n: 5}
+    bad3_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
+    confidence_auc: {min: 0.37713496937021257, mean: 0.4321, std: 0.01831, worst: 0.4175, n: 5}
+    d1_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
+    density_pct: {min: 96.22767214078127, mean: 96.26, std: 0.009851, worst: 96.25, n: 5}
+    density_pct[0.3-1m]: {min: 92.84831979304998, mean: 92.87, std: 0.008068, worst: 92.86, n: 5}
+    density_pct[1-2m]: {min: 96.03384186981411, mean: 96.07, std: 0.01208, worst: 96.05, n: 5}
+    density_pct[2-3m]: {min: 99.1519973917116, mean: 99.2, std: 0.01554, worst: 99.18, n: 5}
+    density_pct[3-4.5m]: {min: 86.76370785126852, mean: 87.32, std: 0.1867, worst: 87.14, n: 5}
+    depth_abs_bias_pct: {max: 5.061041744337389, mean: 5.037, std: 0.008095, worst: 5.047, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 5.058630726073896, mean: 5.033, std: 0.008502, worst: 5.044, n: 5}
+    depth_abs_bias_pct[1-2m]: {max: 5.009398080926363, mean: 4.996, std: 0.004523, worst: 5.001, n: 5}
+    depth_abs_bias_pct[2-3m]: {max: 5.172215610345695, mean: 5.149, std: 0.007735, worst: 5.159, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 5.043676756340409, mean: 4.675, std: 0.1231, worst: 4.871, n: 5}
+    depth_absrel: {max: 0.056259347759736074, mean: 0.05464, std: 0.0005414, worst: 0.0552, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.053221863120324814, mean: 0.05295, std: 9.21e-05, worst: 0.05305, n: 5}
+    depth_absrel[1-2m]: {max: 0.05132860266227512, mean: 0.05068, std: 0.0002167, worst: 0.05103, n: 5}
+    depth_absrel[2-3m]: {max: 0.06487525880459648, mean: 0.06086, std: 0.001337, worst: 0.06257, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.0716326721719634, mean: 0.06326, std: 0.002791, worst: 0.06812, n: 5}
+    depth_delta1.25_pct: {min: 95.45254773634365, mean: 95.72, std: 0.0902, worst: 95.66, n: 5}
+    depth_rmse_m: {max: 0.22819199545125718, mean: 0.2134, std: 0.004931, worst: 0.2177, n: 5}
+    epe_px: {max: 0.24782998154118138, mean: 0.2227, std: 0.008388, worst: 0.2341, n: 5}
+    epe_px[0.3-1m]: {max: 0.44129135768423966, mean: 0.3789, std: 0.02081, worst: 0.4025, n: 5}
+    epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
+    epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
+    epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
+    occ_iou: {min: 0.021616766724451036, mean: 0.04599, std: 0.008124, worst: 0.0355, n: 5}
+    occ_precision: {min: 0.05121192501887567, mean: 0.1029, std: 0.01723, worst: 0.07586, n: 5}
+    occ_recall: {min: 0.5125025880166793, mean: 0.6467, std: 0.04472, worst: 0.6, n: 5}
   calib-session-v0/v0/calibration:
     baseline_err_rel: {max: 0.0005693779509555999, mean: 0.0001452, std: 0.0001414, worst: 0.0003502,
       n: 5}
@@ -303,40 +337,40 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 5}
   textureless-wall-v0/v0/stereo:
-    bad0.5_pct: {max: 22.77286262400834, mean: 21.86, std: 0.3041, worst: 22.3, n: 5}
-    bad1_pct: {max: 20.976009025849166, mean: 20.11, std: 0.2874, worst: 20.57, n: 5}
-    bad2_pct: {max: 17.752548253048758, mean: 17.36, std: 0.1322, worst: 17.55, n: 5}
-    bad2_pct[0.3-1m]: {max: 24.633685625046812, mean: 23.11, std: 0.5086, worst: 23.7, n: 5}
-    bad2_pct[1-2m]: {max: 7.655209205894261, mean: 7.654, std: 0.0003764, worst: 7.655, n: 5}
-    bad2_pct[2-3m]: {max: 58.504603498935985, mean: 56.32, std: 0.7266, worst: 57.34, n: 5}
-    bad2_pct[3-4.5m]: {max: 63.44424013293829, mean: 62.07, std: 0.4574, worst: 62.82, n: 5}
-    bad3_pct: {max: 16.788176039587704, mean: 16.62, std: 0.05594, worst: 16.68, n: 5}
-    confidence_auc: {min: 0.527252002152708, mean: 0.5805, std: 0.01776, worst: 0.5527, n: 5}
-    d1_pct: {max: 16.788176039587704, mean: 16.62, std: 0.05594, worst: 16.68, n: 5}
-    density_pct: {min: 83.47482156661813, mean: 83.47, std: 0.0, worst: 83.47, n: 5}
-    density_pct[0.3-1m]: {min: 80.0, mean: 80.0, std: 0.0, worst: 80.0, n: 5}
-    density_pct[1-2m]: {min: 92.3460884496894, mean: 92.35, std: 0.0, worst: 92.35, n: 5}
-    density_pct[2-3m]: {min: 44.58071278825996, mean: 44.58, std: 0.0, worst: 44.58, n: 5}
-    density_pct[3-4.5m]: {min: 38.366764330253176, mean: 38.37, std: 0.0, worst: 38.37, n: 5}
-    depth_abs_bias_pct: {max: 1.0845261252245542, mean: 0.6275, std: 0.1523, worst: 0.7945, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04547698257184531, mean: 0.03017, std: 0.005103, worst: 0.03497,
+    bad0.5_pct: {max: 10.976236267974857, mean: 9.962, std: 0.3381, worst: 10.45, n: 5}
+    bad1_pct: {max: 8.399075856773045, mean: 7.487, std: 0.3041, worst: 7.953, n: 5}
+    bad2_pct: {max: 4.381451514755215, mean: 3.976, std: 0.1352, worst: 4.2, n: 5}
+    bad2_pct[0.3-1m]: {max: 12.30219672037033, mean: 10.66, std: 0.5464, worst: 11.34, n: 5}
+    bad2_pct[1-2m]: {max: 0.9910070591989811, mean: 0.9829, std: 0.002713, worst: 0.9868, n: 5}
+    bad2_pct[2-3m]: {max: 11.839408780713567, mean: 8.369, std: 1.157, worst: 10.07, n: 5}
+    bad2_pct[3-4.5m]: {max: 23.34181963186835, mean: 20.9, std: 0.8144, worst: 22.14, n: 5}
+    bad3_pct: {max: 3.1856383815867715, mean: 3.045, std: 0.0469, worst: 3.082, n: 5}
+    confidence_auc: {min: 0.5793157113492927, mean: 0.6216, std: 0.01409, worst: 0.6058, n: 5}
+    d1_pct: {max: 3.1856383815867715, mean: 3.045, std: 0.0469, worst: 3.082, n: 5}
+    density_pct: {min: 97.08482067049746, mean: 97.1, std: 0.006191, worst: 97.1, n: 5}
+    density_pct[0.3-1m]: {min: 92.85557041550605, mean: 92.86, std: 0.002217, worst: 92.86, n: 5}
+    density_pct[1-2m]: {min: 99.00908331631103, mean: 99.02, std: 0.002739, worst: 99.01, n: 5}
+    density_pct[2-3m]: {min: 93.04457114210325, mean: 93.35, std: 0.1025, worst: 93.19, n: 5}
+    density_pct[3-4.5m]: {min: 78.68213629425985, mean: 79.7, std: 0.3401, worst: 79.33, n: 5}
+    depth_abs_bias_pct: {max: 0.5125097015487629, mean: 0.5107, std: 0.0005955, worst: 0.5116, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.050406667419474624, mean: 0.03111, std: 0.006431, worst: 0.0382,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 1.1124124877405657, mean: 0.6509, std: 0.1538, worst: 0.8194, n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 13.296500233999883, mean: 5.872, std: 2.475, worst: 8.735, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.8171424970039214, mean: 0.687, std: 0.3767, worst: 1.293, n: 5}
-    depth_absrel: {max: 0.011325795801015049, mean: 0.008975, std: 0.0007836, worst: 0.009881, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.009219789551923504, mean: 0.007766, std: 0.0004845, worst: 0.008393,
+    depth_abs_bias_pct[1-2m]: {max: 0.5386776664259432, mean: 0.5373, std: 0.000464, worst: 0.5381, n: 5}
+    depth_abs_bias_pct[2-3m]: {max: 11.854073633351593, mean: 4.754, std: 2.367, worst: 6.86, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.9580647882065414, mean: 0.5821, std: 0.1253, worst: 0.7785, n: 5}
+    depth_absrel: {max: 0.01136659096340984, mean: 0.0102, std: 0.0003882, worst: 0.01068, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.008767191755440324, mean: 0.007595, std: 0.0003908, worst: 0.008054,
       n: 5}
-    depth_absrel[1-2m]: {max: 0.010648053476083923, mean: 0.007182, std: 0.001155, worst: 0.008563, n: 5}
-    depth_absrel[2-3m]: {max: 0.10308832347110883, mean: 0.06281, std: 0.01343, worst: 0.08218, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.06784655117871208, mean: 0.04238, std: 0.008488, worst: 0.05589, n: 5}
-    depth_delta1.25_pct: {min: 83.26571638016799, mean: 83.37, std: 0.03313, worst: 83.33, n: 5}
-    depth_rmse_m: {max: 0.08748058795939706, mean: 0.06988, std: 0.005866, worst: 0.07604, n: 5}
-    epe_px: {max: 0.26391604220462084, mean: 0.2196, std: 0.01476, worst: 0.2371, n: 5}
-    epe_px[0.3-1m]: {max: 0.4666086081314575, mean: 0.391, std: 0.02519, worst: 0.4229, n: 5}
-    epe_px[1-2m]: {max: 0.23626860910579955, mean: 0.1592, std: 0.0257, worst: 0.1899, n: 5}
-    epe_px[2-3m]: {max: 1.243604054435921, mean: 0.7801, std: 0.1545, worst: 0.9906, n: 5}
-    epe_px[3-4.5m]: {max: 0.6392460323957256, mean: 0.3833, std: 0.08531, worst: 0.5218, n: 5}
-    occ_iou: {min: 0.02308919687559228, mean: 0.0314, std: 0.002772, worst: 0.02655, n: 5}
-    occ_precision: {min: 0.3609946284786677, mean: 0.7285, std: 0.1225, worst: 0.5161, n: 5}
-    occ_recall: {min: 0.5185185185185185, mean: 0.5185, std: 0.0, worst: 0.5185, n: 5}
+    depth_absrel[1-2m]: {max: 0.006501941235523314, mean: 0.006365, std: 4.563e-05, worst: 0.006441, n: 5}
+    depth_absrel[2-3m]: {max: 0.08919603850663653, mean: 0.05752, std: 0.01056, worst: 0.06765, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.0550187023543286, mean: 0.03916, std: 0.005288, worst: 0.04627, n: 5}
+    depth_delta1.25_pct: {min: 96.60978836445459, mean: 96.82, std: 0.06912, worst: 96.75, n: 5}
+    depth_rmse_m: {max: 0.17650552256966223, mean: 0.1209, std: 0.01852, worst: 0.1385, n: 5}
+    epe_px: {max: 0.23369334271325065, mean: 0.2165, std: 0.005734, worst: 0.2254, n: 5}
+    epe_px[0.3-1m]: {max: 0.4440331755392631, mean: 0.3824, std: 0.02054, worst: 0.4064, n: 5}
+    epe_px[1-2m]: {max: 0.14332248600676012, mean: 0.1409, std: 0.000823, worst: 0.1421, n: 5}
+    epe_px[2-3m]: {max: 1.0911020924296158, mean: 0.712, std: 0.1264, worst: 0.8454, n: 5}
+    epe_px[3-4.5m]: {max: 0.5161379425696697, mean: 0.3552, std: 0.05365, worst: 0.4283, n: 5}
+    occ_iou: {min: 0.038178854182155705, mean: 0.05907, std: 0.006963, worst: 0.04762, n: 5}
+    occ_precision: {min: 0.2379485720988237, mean: 0.5927, std: 0.1183, worst: 0.41, n: 5}
+    occ_recall: {min: 0.6296296296296297, mean: 0.6296, std: 0.0, worst: 0.6296, n: 5}
