@@ -75,6 +75,10 @@ class CalibTarget:
                 (self.rows + 1 + 2 * self.border_squares) * self.square)
 
 
+#: How far under the floor the chessboard waits between sessions, m.
+BOARD_PARKED_DEPTH_M = 10.0
+
+
 def calib_target_points(target: CalibTarget) -> np.ndarray:
     """(rows*cols, 3) float64 inner-corner positions in the ``calib_target`` body frame, m.
 
@@ -334,7 +338,10 @@ class _Builder:
         mat.textures[mj.mjtTextureRole.mjTEXROLE_RGB] = "chessboard"
         mat.specular = 0.0
         w, h = t.size
-        body = self.ms.worldbody.add_body(name="calib_target", mocap=True, pos=[1.0, 0.0, 0.5])
+        # parked under the floor, out of every view, until a session poses it (a driving
+        # episode of a scenario that has a session must not see a board floating ahead)
+        body = self.ms.worldbody.add_body(name="calib_target", mocap=True,
+                                          pos=[0.0, 0.0, -BOARD_PARKED_DEPTH_M])
         self.mesh_geom(body, "calib_board", board_mesh(w, h, BOARD_THICKNESS_M), "chessboard",
                        contype=0, conaffinity=0)
 

@@ -32,7 +32,9 @@ def test_every_registered_scenario_loads_compiles_steps_and_renders(scenario_id)
         assert frame.left.shape == (72, 96, 3) and frame.left.dtype == np.uint8
         assert np.isfinite(frame.truth.depth).mean() > 0.3
         assert np.nanmin(frame.truth.depth) > spec.rig.near
-    assert scenario_id in {"calib-session-v0"} or spec.calibration_session is None
+    if spec.calibration_session is not None:  # the board waits under the floor, unseen
+        board = rig.model.body("calib_target").id
+        assert rig.data.xpos[board][2] < 0
 
 
 def _bracket_ok(lo: float, hi: float, first: int, last: int) -> bool:
