@@ -132,38 +132,38 @@ jobs:
     occ_precision: {min: 0.092825735424172, mean: 0.3985, std: 0.1019, worst: 0.2946, n: 5}
     occ_recall: {min: 0.9065672250606138, mean: 0.9879, std: 0.0271, worst: 0.9394, n: 5}
   box-2m-v0/v0/episode-calibrated:
-    calib_baseline_err_rel: {max: 0.00044953094595478224, mean: 0.0001368, std: 0.0001042, worst: 0.0002498,
+    calib_baseline_err_rel: {max: 0.0004493067743640726, mean: 0.0001369, std: 0.0001041, worst: 0.0002497,
       n: 5}
-    calib_distortion_err_px: {max: 0.30655163403849495, mean: 0.09589, std: 0.07022, worst: 0.189, n: 5}
-    calib_epipolar_err_px: {max: 0.00867788749444527, mean: 0.004531, std: 0.001382, worst: 0.006611,
+    calib_distortion_err_px: {max: 0.3058523976786153, mean: 0.09579, std: 0.07002, worst: 0.1884, n: 5}
+    calib_epipolar_err_px: {max: 0.008702641834528426, mean: 0.004538, std: 0.001388, worst: 0.006619,
       n: 5}
-    calib_focal_err_rel: {max: 0.0015878858368568905, mean: 0.0004821, std: 0.0003686, worst: 0.001091,
+    calib_focal_err_rel: {max: 0.001584932114870312, mean: 0.0004807, std: 0.0003681, worst: 0.00109,
       n: 5}
-    calib_principal_point_err_px: {max: 1.0510260609368727, mean: 0.4334, std: 0.2059, worst: 0.6428,
+    calib_principal_point_err_px: {max: 1.0467440855490706, mean: 0.4327, std: 0.2047, worst: 0.6404,
       n: 5}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    distance_to_goal_m: {max: 0.24556858334524778, mean: 0.2352, std: 0.00346, worst: 0.2397, n: 5}
+    distance_to_goal_m: {max: 0.27696350714933893, mean: 0.2342, std: 0.01426, worst: 0.2496, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    min_clearance_m: {min: 0.11571262419720188, mean: 0.139, std: 0.007754, worst: 0.1303, n: 5}
-    occ_iou_mean: {min: 0.4231216596811789, mean: 0.4537, std: 0.01021, worst: 0.4404, n: 5}
-    occ_precision_final: {min: 0.9165528305048896, mean: 0.9736, std: 0.01902, worst: 0.9468, n: 5}
-    occ_precision_mean: {min: 0.8791475995313353, mean: 0.9317, std: 0.01752, worst: 0.9059, n: 5}
+    min_clearance_m: {min: 0.13542899302473196, mean: 0.1777, std: 0.01408, worst: 0.161, n: 5}
+    occ_iou_mean: {min: 0.44660383864676756, mean: 0.4722, std: 0.008544, worst: 0.4587, n: 5}
+    occ_precision_final: {min: 0.9337447446806766, mean: 0.978, std: 0.01476, worst: 0.9566, n: 5}
+    occ_precision_mean: {min: 0.9339126843682294, mean: 0.9632, std: 0.009751, worst: 0.9518, n: 5}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    occ_recall_mean: {min: 0.9821763975239511, mean: 0.9882, std: 0.002014, worst: 0.9858, n: 5}
-    path_length_m: {max: 3.8176787578546216, mean: 3.615, std: 0.0674, worst: 3.7, n: 5}
-    recoveries: {max: 1.541640786499874, mean: 0.2, std: 0.4472, worst: 1.0, n: 5}
-    reward_total: {min: 10.590646929618677, mean: 11.67, std: 0.3601, worst: 11.03, n: 5}
+    occ_recall_mean: {min: 0.9786373324604359, mean: 0.9886, std: 0.003337, worst: 0.9858, n: 5}
+    path_length_m: {max: 3.9118527116461443, mean: 3.605, std: 0.1024, worst: 3.725, n: 5}
+    recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
+    reward_total: {min: 11.71208509049037, mean: 11.89, std: 0.05791, worst: 11.85, n: 5}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    spl: {min: 0.8324135109020259, mean: 0.8814, std: 0.01633, worst: 0.8611, n: 5}
-    spl_vs_oracle: {min: 0.9064840607050726, mean: 0.9598, std: 0.01778, worst: 0.9377, n: 5}
+    spl: {min: 0.8085859429618939, mean: 0.8844, std: 0.02527, worst: 0.8553, n: 5}
+    spl_vs_oracle: {min: 0.8805362471962659, mean: 0.9631, std: 0.02752, worst: 0.9314, n: 5}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    time_to_goal_s: {max: 23.493232072265492, mean: 12.74, std: 3.584, worst: 19.1, n: 5}
+    time_to_goal_s: {max: 11.958307770719742, mean: 10.6, std: 0.4528, worst: 10.9, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
   box-2m-v0/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
