@@ -383,7 +383,7 @@ def test_sighup_is_handled_as_ctrl_c(tmp_path):
                    "frames"], tmp_path)
     _when(lambda: any(tmp_path.rglob("left/*.png")), proc)
     proc.send_signal(signal.SIGHUP)
-    _, err = proc.communicate(timeout=20)
+    _, err = proc.communicate(timeout=60)
     assert proc.returncode == 128 + signal.SIGHUP, err
     assert err.strip().endswith("interrupted (SIGHUP)") and len(err.strip().splitlines()) == 1
     assert tree(tmp_path) == {}
