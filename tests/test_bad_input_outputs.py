@@ -283,11 +283,19 @@ def test_update_baseline_on_a_full_disk_prints_the_run_then_fails_and_writes_nei
 
 
 # -- signals -------------------------------------------------------------------------------------
+def _default_signals() -> None:
+    """In the child: SIGINT, SIGTERM and SIGHUP at their defaults, as a shell starts commands
+    (a test run under nohup ignores SIGHUP, and a command rightly keeps an ignored signal
+    ignored)."""
+    for signum in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(signum, signal.SIG_DFL)
+
+
 def _start(argv: list[str], cwd: Path, env: dict[str, str] = ENV,
            start_new_session: bool = False) -> subprocess.Popen:
     return subprocess.Popen([sys.executable, "-m", "stereo.console", *argv], cwd=cwd, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=start_new_session)
+                            start_new_session=start_new_session, preexec_fn=_default_signals)
 
 
 def _when(predicate, proc: subprocess.Popen, timeout: float = 60.0) -> None:
