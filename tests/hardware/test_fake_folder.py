@@ -8,7 +8,6 @@ import json
 
 import numpy as np
 import pytest
-import yaml
 
 from hardware.camera_config import LiveConfig
 from hardware.fakes import chessboard_image
@@ -23,14 +22,6 @@ SIZE = (96, 72)
 FPS = 20
 LEVEL = 12
 CAMERA = {"size": list(SIZE), "fps": FPS, "shutter_us": 5000, "settle_frames": 2}
-
-
-@pytest.fixture
-def config(tmp_path):
-    path = tmp_path / "pi.yaml"
-    path.write_text(yaml.safe_dump({"left": {"camera": 0, **CAMERA},
-                                    "right": {"camera": 1, **CAMERA}, "chessboard": [5, 4]}))
-    return str(path)
 
 
 def grey(level: int, size=SIZE) -> np.ndarray:

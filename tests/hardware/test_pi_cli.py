@@ -4,20 +4,11 @@ import json
 import re
 
 import pytest
-import yaml
 
 from hardware.recording import read_index
 from stereo.console import main
 
 CAMERA = {"size": [96, 72], "fps": 60, "shutter_us": 5000, "settle_frames": 2}
-
-
-@pytest.fixture
-def config(tmp_path):
-    path = tmp_path / "pi.yaml"
-    path.write_text(yaml.safe_dump({"left": {"camera": 0, **CAMERA},
-                                    "right": {"camera": 1, **CAMERA}, "chessboard": [5, 4]}))
-    return str(path)
 
 
 def test_stream_then_pair(tmp_path, config, capsys):
