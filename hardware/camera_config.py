@@ -139,8 +139,9 @@ class LiveConfig(AgentConfig):
         the commands sent), ``wheel_odometry`` (``pose.wheels``: the encoders' ``left_pins``,
         ``right_pins`` and ``wheel_radius``; the wheel base is ``motors.wheel_base``) or
         ``visual_odometry``; ``pi live --poses`` overrides it.
-    The navigator's ``inflation.inscribed_radius`` is the robot's radius, as written (the
-    simulator sets it from the AGV's footprint).
+    The navigator's ``inflation.inscribed_radius`` (half the robot's width) and
+    ``circumscribed_radius`` (the disc it sweeps turning in place) are the robot's, as written
+    (the simulator sets them from the AGV's footprint).
     """
 
     camera: CameraMount = CameraMount()

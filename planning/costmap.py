@@ -1,6 +1,9 @@
 """Inflation by the robot's radius and the nav2-style cost map.
 
-Distances are Euclidean between cell centres (``scipy.ndimage.distance_transform_edt``), in m.
+Distances are Euclidean from cell centres to the nearest obstacle (``scipy.ndimage.
+distance_transform_edt`` between cell centres), in m; where the map knows where inside its cells
+the obstacles' surfaces lie (:attr:`planning.occupancy.LogOddsMap.surface_xy`), near cells measure
+to those points instead (:func:`obstacle_distance`).
 Costs follow nav2's inflation layer (uint8): ``LETHAL`` on obstacle cells, ``INSCRIBED`` within
 the robot's inscribed radius of one (the robot's centre there means a collision), then
 ``(INSCRIBED - 1)·exp(-cost_scaling_factor·(d - inscribed_radius))`` out to
@@ -11,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 from scipy import ndimage
+from scipy.spatial import cKDTree
 
 from planning.grid import GridSpec
 from planning.settings import InflationConfig
@@ -22,13 +26,32 @@ NO_INFORMATION = 255
 _EPS = 1e-9  # m: a distance equal to a radius up to rounding counts as within it
 
 
-def obstacle_distance(occupied: np.ndarray, grid: GridSpec) -> np.ndarray:
-    """(R, C) float64: distance from each cell centre to the nearest occupied cell centre, m
-    (0 on obstacles, inf everywhere when there is none)."""
+def obstacle_distance(occupied: np.ndarray, grid: GridSpec, *,
+                      surface_xy: np.ndarray | None = None,
+                      max_distance: float = np.inf) -> np.ndarray:
+    """(R, C) float64: distance from each cell centre to the nearest obstacle, m (inf
+    everywhere when there is none).
+
+    Without ``surface_xy``: to the nearest occupied cell's centre (0 on obstacles). With it,
+    (R, C, 2) world x, y (m) of each occupied cell's surface (NaN: its centre), cells whose centre
+    lies within ``max_distance`` (m) of one of those points measure to the nearest point; farther
+    cells keep the centre distance."""
     occupied = np.asarray(occupied, bool)
     if not occupied.any():
         return np.full(occupied.shape, np.inf)
-    return ndimage.distance_transform_edt(~occupied) * grid.resolution
+    d = ndimage.distance_transform_edt(~occupied) * grid.resolution
+    if surface_xy is None:
+        return d
+    rc = np.argwhere(occupied)
+    points = surface_xy[occupied]
+    missing = np.isnan(points).any(axis=1)
+    points[missing] = grid.cell_to_world(rc[missing])
+    # a point lies in its cell, within half a diagonal of the centre the transform measured to
+    near = d <= max_distance + grid.resolution * np.sqrt(0.5)
+    centres = grid.cell_to_world(np.argwhere(near))
+    exact, _ = cKDTree(points).query(centres, distance_upper_bound=max_distance + _EPS)
+    d[near] = np.where(np.isfinite(exact), exact, d[near])
+    return d
 
 
 def inflate(occupied: np.ndarray, grid: GridSpec, radius: float) -> np.ndarray:

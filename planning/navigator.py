@@ -114,6 +114,7 @@ class Navigator:
         self._near_unknown: np.ndarray | None = None
         self._near_flank: np.ndarray | None = None
         self._cost: np.ndarray | None = None
+        self._distance: np.ndarray | None = None
         warm_up()
 
     # -- mapping -------------------------------------------------------------------------------
@@ -167,13 +168,16 @@ class Navigator:
             return
         occ = self.map.occupancy()
         cfg = self.config
-        d = obstacle_distance(occ.occupied, self.grid)
+        d = obstacle_distance(occ.occupied, self.grid, surface_xy=self.map.surface_xy,
+                              max_distance=max(cfg.inflation.inflation_radius,
+                                               cfg.unknown_margin))
         radius = cfg.inflation.inscribed_radius + 1e-9
         blocked = d <= radius
         if not cfg.allow_unknown:
             blocked |= occ.unknown
         flank = occ.unknown & (d <= cfg.unknown_margin + 1e-9)
         self._blocked, self._flank, self._unknown = blocked, flank, occ.unknown
+        self._distance = d
         self._near_unknown = obstacle_distance(occ.unknown, self.grid) <= radius
         self._near_flank = (obstacle_distance(flank, self.grid) <= radius if flank.any()
                             else np.zeros_like(flank))
@@ -185,7 +189,18 @@ class Navigator:
                 cost += cfg.unknown_cost * occ.unknown
             if cfg.flank_cost > 0 and flank.any():
                 cost += cfg.flank_cost * self._near_flank
+            if cfg.inflation.turn_cost > 0:
+                cost += cfg.inflation.turn_cost * (d <= cfg.inflation.turning_radius + 1e-9)
         self._cost = cost
+
+    def occupied_within(self, xy: np.ndarray, radius: float) -> bool:
+        """Whether the map holds an obstacle within ``radius`` m of the world point ``xy``
+        (measured from the centre of its cell; True off the map)."""
+        self._refresh()
+        rc = self.grid.world_to_cell(np.asarray(xy, float)[:2])
+        if not self.grid.contains(rc):
+            return True
+        return bool(self._distance[rc[0], rc[1]] <= radius + 1e-9)
 
     def mark_occupied(self, xy_world: np.ndarray) -> None:
         """Mark the cells holding the (K, 2) world points (m) occupied, as one hit would

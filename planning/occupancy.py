@@ -27,6 +27,11 @@ camera's pose in the world, T_world_cam (= T_world_robot @ T_robot_cam, see
    become an obstacle while a near one counts in full. (Keeping the cells within ΔZ in front
    of a hit from being seen free was measured too: it lowered precision and did not raise
    recall.)
+6. keeps where, inside each hit cell, its obstacle points lie: ``surface_xy``, the running mean
+   (weighted by each frame's evidence, over at most ``surface_memory`` frames) of the points' world
+   x, y. A cell is 5 cm wide; a wall face that falls just inside a cell would otherwise count as
+   lying at the cell's centre, up to 3.5 cm nearer than it is, which closes a door with a few cm
+   of play (:func:`planning.costmap.obstacle_distance` measures clearance to these points).
 
 A cell is occupied above ``occupied_threshold``, free below ``free_threshold``, unknown between
 (log-odds 0 = never seen).
@@ -62,9 +67,10 @@ class UpdateStats:
 
 @numba.njit(cache=True)
 def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi, floor_h,
-          robot_h, min_points, l_hit, l_miss, l_min, l_max,
-          error_per_m):  # pragma: no cover - compiled
-    """Steps 1-5 of the module docstring, in place on ``log_odds``. Returns (kept, hits, misses).
+          robot_h, min_points, l_hit, l_miss, l_min, l_max, error_per_m, surface_xy,
+          surface_weight, surface_memory):  # pragma: no cover - compiled
+    """Steps 1-6 of the module docstring, in place on ``log_odds``, ``surface_xy`` and
+    ``surface_weight``. Returns (kept, hits, misses).
 
     error_per_m: Δd / (f·B), 1/m: a point at depth z is uncertain by ΔZ = z²·error_per_m along
     its ray (:func:`stereo.geometry.depth_error`; 0: exact points).
@@ -73,6 +79,7 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
     n = points.shape[0]
     cell = np.empty(n, np.int64)  # flat cell index of each point, -1 = dropped
     obstacle = np.zeros(n, np.bool_)
+    world_xy = np.empty((n, 2), np.float64)
     r_lo, r_hi, c_lo, c_hi = rows, -1, cols, -1
     kept = 0
     for i in range(n):
@@ -92,6 +99,7 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
             continue
         kept += 1
         cell[i] = r * cols + c
+        world_xy[i, 0], world_xy[i, 1] = wx, wy
         obstacle[i] = h >= floor_h
         r_lo, r_hi, c_lo, c_hi = min(r_lo, r), max(r_hi, r), min(c_lo, c), max(c_hi, c)
     if kept == 0:
@@ -105,6 +113,7 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
     hits = np.zeros((wr, wc), np.int32)
     floor = np.zeros((wr, wc), np.bool_)
     depth_sum = np.zeros((wr, wc), np.float64)  # of the cell's obstacle points, for its ΔZ
+    xy_sum = np.zeros((wr, wc, 2), np.float64)  # of the same points' world x, y
     for i in range(n):
         if cell[i] >= 0:
             r = cell[i] // cols - r_lo
@@ -112,6 +121,8 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
             if obstacle[i]:
                 hits[r, c] += 1
                 depth_sum[r, c] += points[i, 2]
+                xy_sum[r, c, 0] += world_xy[i, 0]
+                xy_sum[r, c, 1] += world_xy[i, 1]
             else:
                 floor[r, c] = True
     missed = np.zeros((wr, wc), np.bool_)
@@ -153,7 +164,14 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
         for ec in range(wc):
             gr, gc = er + r_lo, ec + c_lo
             if hits[er, ec] >= min_points:
-                log_odds[gr, gc] = min(l_max, log_odds[gr, gc] + l_hit * weight[er, ec])
+                w = weight[er, ec]
+                log_odds[gr, gc] = min(l_max, log_odds[gr, gc] + l_hit * w)
+                old = surface_weight[gr, gc]
+                for k in range(2):
+                    mean = xy_sum[er, ec, k] / hits[er, ec]
+                    surface_xy[gr, gc, k] = (mean if old == 0.0 else
+                                             (surface_xy[gr, gc, k] * old + mean * w) / (old + w))
+                surface_weight[gr, gc] = min(surface_memory, old + w)
                 n_hit += 1
             elif missed[er, ec]:
                 log_odds[gr, gc] = max(l_min, log_odds[gr, gc] + l_miss)
@@ -189,13 +207,18 @@ class LogOddsMap:
     """A world occupancy grid fused from point clouds.
 
     grid: the map's geometry; log_odds: (rows, cols) float64, 0 = unknown (see the module
-    docstring for the update rule and the thresholds).
+    docstring for the update rule and the thresholds); surface_xy: (rows, cols, 2) float64,
+    world x, y (m) of the obstacle points each cell was hit by (step 6), NaN where no point has
+    fallen (a cell set by hand, e.g. from a true map, is taken to be hit at its centre);
+    surface_weight: (rows, cols) the evidence behind it (0: none).
     """
 
     def __init__(self, grid: GridSpec, config: OccupancyConfig | None = None) -> None:
         self.grid = grid
         self.config = config or OccupancyConfig()
         self.log_odds = np.zeros(grid.shape, np.float64)
+        self.surface_xy = np.full((*grid.shape, 2), np.nan)
+        self.surface_weight = np.zeros(grid.shape, np.float64)
 
     def update(self, points_cam: np.ndarray, T_world_cam: np.ndarray) -> UpdateStats:
         """Fuse one point cloud.
@@ -222,7 +245,8 @@ class LogOddsMap:
             np.array(self.grid.origin, np.float64), float(self.grid.resolution),
             cfg.min_depth, cfg.max_depth, cfg.floor_height, cfg.robot_height, cfg.min_points,
             cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
-            depth_error_per_m(cfg))
+            depth_error_per_m(cfg), self.surface_xy, self.surface_weight,
+            float(cfg.surface_memory))
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:

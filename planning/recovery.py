@@ -58,9 +58,9 @@ class _Active:
 class Recoveries:
     """The trigger watch and the behaviour sequence for one run (see the module docstring).
 
-    navigator: the stack's (``clear`` edits its map, ``back_up`` reads it); radius: the robot's,
-    m; view: (half angle, rad, nearest range, m) of what the cameras see, the wedge ``clear``
-    forgets.
+    navigator: the stack's (``clear`` edits its map, ``back_up`` and ``spin`` read it); radius:
+    the robot's turning radius (the disc it sweeps turning in place), m; view: (half angle,
+    rad, nearest range, m) of what the cameras see, the wedge ``clear`` forgets.
     """
 
     def __init__(self, config: RecoveryConfig, navigator: Navigator, radius: float,
@@ -119,6 +119,9 @@ class Recoveries:
             if name == "back_up" and not self._clear_behind(pose):
                 logger.info("recovery back_up skipped: the map shows an obstacle behind")
                 continue
+            if name == "spin" and not self._room_to_turn(pose):
+                logger.info("recovery spin skipped: an obstacle within the turning radius")
+                continue
             attempt = RecoveryAttempt(name, trigger, float(t), i // len(cfg.behaviours))
             self.attempts.append(attempt)
             self._active = _Active(attempt, pose)
@@ -160,6 +163,12 @@ class Recoveries:
         if name == "back_up":
             return -cfg.back_up_speed, 0.0
         return 0.0, 0.0
+
+    def _room_to_turn(self, pose: np.ndarray) -> bool:
+        """Whether the map shows no obstacle within the turning radius of the robot (a robot
+        longer than it is wide sweeps that disc turning in place)."""
+        nav = self.navigator
+        return not nav.occupied_within(np.asarray(pose, float)[:2], self.radius)
 
     def _clear_behind(self, pose: np.ndarray) -> bool:
         """Whether the footprint swept backing up lies on floor seen free: the cameras look

@@ -7,16 +7,18 @@ distance (:func:`stopping_distance`: reaction plus braking at the drive's ``max_
 margin) and stops the robot when
 
 - at least ``min_points`` points of the cloud between the floor and the robot's height lie
-  within the robot's radius (plus margin) of that arc ("obstacle ahead"), or
+  within the robot's inscribed radius (half the width it sweeps driving; plus margin) of that
+  arc ("obstacle ahead"), or
 - of the floor points sampled under the robot's footprint along the arc out to
   ``look_distance`` that the rectified left camera sees, more than ``max_invalid`` have no valid
   disparity ("no valid depth ahead": a textureless wall, glare or darkness in the way).
 
-Turning in place and reversing are not checked (the cameras look forward; a circular robot
-cannot hit anything by turning). The stack (:mod:`planning.stack`) counts the stops, marks the
-floor it could not see as obstacle in the map (so the planner goes round what hides it: a
-textureless wall gives no points, only this) and starts a recovery (:mod:`planning.recovery`)
-after a stop.
+Turning in place and reversing are not checked: the cameras look forward (the planner keeps
+paths where the robot can turn, :class:`planning.settings.InflationConfig`, and recovery only
+spins or backs up where the map shows room). The stack (:mod:`planning.stack`) counts the
+stops, marks the floor it could not see as obstacle in the map (so the planner goes round what
+hides it: a textureless wall gives no points, only this) and starts a recovery
+(:mod:`planning.recovery`) after a stop.
 """
 
 from __future__ import annotations
@@ -115,9 +117,9 @@ def check(v: float, omega: float, *, points_robot: np.ndarray, disparity: np.nda
 
     points_robot: (N, 3) the frame's cloud in the robot frame, m; disparity: (H, W) float32 px,
     NaN = invalid, of the rectified left image whose projection is P_rect ((3, 4)), the camera
-    sitting at T_robot_rect ((4, 4)) in the robot frame; radius: the robot's, m; band: (floor,
-    robot) heights, m, of obstacle points; min_depth: nearest depth the matcher measures, m;
-    columns: (first, stop) image columns where it can measure at all
+    sitting at T_robot_rect ((4, 4)) in the robot frame; radius: the robot's inscribed radius, m;
+    band: (floor, robot) heights, m, of obstacle points; min_depth: nearest depth the matcher
+    measures, m; columns: (first, stop) image columns where it can measure at all
     (:meth:`stereo.matcher_config.MatcherConfig.matchable_range`); dt: s per frame.
     """
     if not config.enabled or v <= 1e-3:

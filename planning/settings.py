@@ -27,7 +27,9 @@ class OccupancyConfig(Config):
     rectified rig, which the stack sets from its calibration; None: points are exact). A hit's
     evidence is shared over the cells ±ΔZ spans (:mod:`planning.occupancy`, step 5). The
     default Δd is the matcher's measured spread on rendered planes 0.5-4 m (robust standard
-    deviation 0.04-0.14 px after the sub-pixel refinement).
+    deviation 0.04-0.14 px after the sub-pixel refinement). ``surface_memory``: how many frames'
+    worth of evidence (full-weight hits) the position of a cell's obstacle points averages over
+    (step 6).
     """
 
     min_depth: float = Field(DEFAULT_Z_RANGE[0], ge=0)
@@ -45,6 +47,7 @@ class OccupancyConfig(Config):
     free_threshold: float = -0.5
     disparity_error_px: float = Field(0.1, ge=0)
     focal_baseline: float | None = Field(None, gt=0)
+    surface_memory: float = Field(10.0, gt=0)
 
     @model_validator(mode="after")
     def _check(self) -> OccupancyConfig:
@@ -62,20 +65,38 @@ class OccupancyConfig(Config):
 
 
 class InflationConfig(Config):
-    """inscribed_radius: the robot's radius, m; inflation_radius: where the decaying cost ends,
-    m; cost_scaling_factor: 1/m; cost_weight: A* cost (in cells) of entering a cell of cost
-    INSCRIBED - 1, scaled linearly below it."""
+    """The robot's size as the planner sees it, after nav2's inscribed and circumscribed radii
+    (m, about the axle midpoint the robot turns on):
+
+    inscribed_radius: half the width of the band the robot sweeps driving straight (its centre
+    nearer an obstacle than this is a collision); circumscribed_radius: the radius of the disc
+    it sweeps turning in place (None: the inscribed radius, a round robot). Between the two the
+    robot fits only heading along its path: A* pays ``turn_cost`` cells more per cell entered
+    there, so a path passes such a place only where there is no roomier way (a door barely
+    wider than the robot), and the robot drives straight through it.
+    inflation_radius: where the decaying cost ends, m; cost_scaling_factor: 1/m; cost_weight:
+    A* cost (in cells) of entering a cell of cost INSCRIBED - 1, scaled linearly below it."""
 
     inscribed_radius: float = Field(0.18, gt=0)
+    circumscribed_radius: float | None = Field(None, gt=0)
+    turn_cost: float = Field(20.0, ge=0)
     inflation_radius: float = Field(0.5, gt=0)
     cost_scaling_factor: float = Field(10.0, ge=0)
     cost_weight: float = Field(3.0, ge=0)
 
+    @property
+    def turning_radius(self) -> float:
+        """The circumscribed radius, or the inscribed one for a round robot, m."""
+        return self.circumscribed_radius or self.inscribed_radius
+
     @model_validator(mode="after")
     def _check(self) -> InflationConfig:
-        if self.inflation_radius < self.inscribed_radius:
-            raise ValueError(f"inflation_radius {self.inflation_radius} is below "
+        if self.turning_radius < self.inscribed_radius:
+            raise ValueError(f"circumscribed_radius {self.circumscribed_radius} is below "
                              f"inscribed_radius {self.inscribed_radius}")
+        if self.inflation_radius < self.turning_radius:
+            raise ValueError(f"inflation_radius {self.inflation_radius} is below the robot's "
+                             f"radius {self.turning_radius}")
         return self
 
 
@@ -265,16 +286,20 @@ class AgentConfig(Config):
 
     def resolve(self, *, matcher: MatcherConfig | None = None,
                 navigator: NavigatorConfig | None = None, follower: FollowerConfig | None = None,
-                robot_radius: float | None = None) -> AgentConfig:
+                robot_radius: float | None = None,
+                robot_half_width: float | None = None) -> AgentConfig:
         """The settings a run uses: each given section replaces this config's (an explicit
         override: a suite check's, a command line's); None keeps this config's. With
-        ``robot_radius`` (m; the simulator knows the robot's geometry) the obstacles are inflated
-        by it: ``inscribed_radius`` = the radius, ``inflation_radius`` at least the radius plus
-        :data:`INFLATION_MARGIN`. Returns a plain :class:`AgentConfig`."""
+        ``robot_radius`` (m; the simulator knows the robot's geometry: the disc about the axle
+        that holds it) and ``robot_half_width`` (m; None: the radius) the obstacles are inflated
+        by them: ``circumscribed_radius`` = the radius, ``inscribed_radius`` = the half width,
+        ``inflation_radius`` at least the radius plus :data:`INFLATION_MARGIN`. Returns a plain
+        :class:`AgentConfig`."""
         nav = navigator or self.navigator
         if robot_radius is not None:
             inflation = InflationConfig.model_validate({
-                **nav.inflation.model_dump(), "inscribed_radius": robot_radius,
+                **nav.inflation.model_dump(), "circumscribed_radius": robot_radius,
+                "inscribed_radius": robot_half_width or robot_radius,
                 "inflation_radius": max(nav.inflation.inflation_radius,
                                         robot_radius + INFLATION_MARGIN)})
             nav = nav.model_copy(update={"inflation": inflation})

@@ -239,7 +239,7 @@ class NavigationStack:
             fx = float(pipeline.calibration.P1[0, 0])
             view = (math.atan2(w / 2, fx), navigator.config.occupancy.min_depth)
         self.recoveries = Recoveries(recovery, navigator,
-                                     navigator.config.inflation.inscribed_radius, view)
+                                     navigator.config.inflation.turning_radius, view)
         self.safety_stops = 0
         self._looked: set[tuple[int, int]] = set()
         self._t: float | None = None

@@ -69,12 +69,17 @@ from planning.drive import DriveLimits
 from planning.grid import OccupancyMap
 from sim.envs.overhead import draw_overhead
 from sim.envs.reward import reward_terms
-from sim.scenario.footprints import footprint_distance, footprints, rasterize, robot_radius
+from sim.scenario.footprints import (
+    footprint_clearance,
+    footprints,
+    rasterize,
+    robot_footprints,
+    robot_radius,
+)
 from sim.scenario.loading import load_scenario, sample_variant
 from sim.scenario.schema import RewardConfig, ScenarioSpec
 from sim.world.encoders import SimEncoders
 from sim.world.mj import load_mujoco
-from sim.world.truth_map import clearance_along, obstacle_distance
 from stereo.errors import ConfigError
 from stereo.frame import StereoFrame
 from stereo.stereo_calibration import StereoCalibration
@@ -235,7 +240,7 @@ class StereoNavEnv(gym.Env):
         self._is_agv = np.zeros(model.ngeom, bool)
         self._is_agv[list(self._rig.scene.agv_geoms)] = True
         truth_map = self._truth_map(spec)
-        self._obstacle_distance = obstacle_distance(truth_map.occupied, truth_map.grid)
+        self._static_footprints = footprints(spec)
         ep = spec.episode
         self.task = Task(
             scenario=spec, goal_xy=np.array([spec.goal.x, spec.goal.y]),
@@ -378,18 +383,16 @@ class StereoNavEnv(gym.Env):
         return float(np.hypot(*(pose[:2] - self.task.goal_xy)))
 
     def _clearance(self, pose: np.ndarray) -> float:
-        grid = self.task.truth_map.grid
-        return float(clearance_along(pose[None, :2], self._obstacle_distance, grid,
-                                     self.task.robot_radius)[0])
+        """The gap between the robot's chassis and wheels and the nearest wall or static
+        obstacle now, m (0: touching)."""
+        return footprint_clearance(robot_footprints(self.task.scenario.agv, pose),
+                                   self._static_footprints)
 
     def _clearance_moving(self, pose: np.ndarray) -> float:
-        """The robot disc's distance to the nearest moving obstacle now, m (+inf: none)."""
+        """The same gap to the nearest moving obstacle now, m (+inf: none)."""
         spec = self.task.scenario
-        fps = footprints(spec, t=self._rig.time, static=False)
-        if not fps:
-            return math.inf
-        d = min(float(footprint_distance(fp, pose[:2])) for fp in fps)
-        return d - self.task.robot_radius
+        return footprint_clearance(robot_footprints(spec.agv, pose),
+                                   footprints(spec, t=self._rig.time, static=False))
 
     def _contact(self) -> Collision | None:
         """The first AGV-to-world contact of the current physics state, or None."""

@@ -42,7 +42,7 @@ from planning.odometry import make_pose_source
 from planning.settings import AgentConfig, NavigatorConfig
 from planning.stack import DeadReckoning, NavigationStack, PoseSource, StackStep, build_stack
 from sim.envs.env import Task, velocity_action
-from sim.scenario.footprints import footprints, rasterize
+from sim.scenario.footprints import footprints, rasterize, robot_half_width
 from sim.scenario.registry import SCENARIOS_DIR
 from sim.scenario.schema import SESSION
 from sim.scenario.suite_schema import AGENTS
@@ -67,11 +67,12 @@ def agent_config(task: Task, *, matcher: MatcherConfig | None = None,
                  navigator: NavigatorConfig | None = None,
                  follower: FollowerConfig | None = None) -> AgentConfig:
     """The settings an agent runs the task with: the scenario's ``agent:`` section, each given
-    section an explicit override, obstacles inflated by the task's robot radius
-    (:meth:`planning.settings.AgentConfig.resolve`). ``stereonav episode``, a suite's episode
-    check and :func:`make_agent` all come through here."""
+    section an explicit override, obstacles inflated by the task's robot radius and the AGV's
+    half width (:meth:`planning.settings.AgentConfig.resolve`). ``stereonav episode``, a suite's
+    episode check and :func:`make_agent` all come through here."""
     return task.scenario.agent.resolve(matcher=matcher, navigator=navigator, follower=follower,
-                                       robot_radius=task.robot_radius)
+                                       robot_radius=task.robot_radius,
+                                       robot_half_width=robot_half_width(task.scenario.agv))
 
 
 def resolve_calibration(calibration: StereoCalibration | str | os.PathLike[str] | None,

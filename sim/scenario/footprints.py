@@ -12,7 +12,9 @@ the robot's camera mount); a table top above it is not an obstacle, its legs are
 - :func:`obstacle_xy`: where a moving obstacle's scripted path (:class:`~sim.scenario.schema.
   ObstaclePath`) has it at time t; :func:`footprint_distance`: the distance from points to a
   footprint.
-- :func:`robot_radius`: the disc about the robot's origin that holds the AGV.
+- :func:`robot_radius`: the disc about the robot's origin that holds the AGV;
+  :func:`robot_half_width`: half the band it sweeps driving straight; :func:`robot_footprints`
+  and :func:`footprint_clearance`: the AGV's own boxes at a pose and their gap to the others.
 
 The true maps of :mod:`sim.world.truth_map`, the scene's mocap bodies (:mod:`sim.world.scene`),
 the oracle and the room generator (:mod:`sim.scenario.generator`) all take their geometry from
@@ -41,6 +43,47 @@ def robot_radius(agv: AgvSpec) -> float:
     chassis = math.hypot(abs(agv.chassis_x) + length / 2, width / 2)
     wheels = math.hypot(agv.wheel_radius, agv.wheel_base / 2 + agv.wheel_width / 2)
     return max(chassis, wheels)
+
+
+def robot_half_width(agv: AgvSpec) -> float:
+    """Half the width (m) of the band the robot sweeps driving straight: the chassis' or the
+    wheels' outer faces, whichever reach farther from its centre line."""
+    return max(agv.footprint[1] / 2, agv.wheel_base / 2 + agv.wheel_width / 2)
+
+
+def robot_footprints(agv: AgvSpec, pose: np.ndarray) -> list[Footprint]:
+    """The AGV's chassis and wheels as box footprints (world frame, m) with the robot at
+    ``pose`` (x, y, yaw of its axle midpoint)."""
+    x, y, yaw = (float(v) for v in pose)
+    c, s = math.cos(yaw), math.sin(yaw)
+    parts = [(agv.chassis_x, 0.0, agv.footprint[0] / 2, agv.footprint[1] / 2)]
+    parts += [(0.0, side * agv.wheel_base / 2, agv.wheel_radius, agv.wheel_width / 2)
+              for side in (1.0, -1.0)]
+    return [("box", x + c * px - s * py, y + s * px + c * py, yaw, a, b) for px, py, a, b in parts]
+
+
+def footprint_clearance(robot: list[Footprint], others: list[Footprint],
+                        step: float = 0.005) -> float:
+    """The gap (m) between the robot's box footprints and the others (0 where they touch or
+    overlap; +inf without others): the least distance from points every ``step`` m along the
+    robot's outlines, so within about ``step``/2 of the exact gap."""
+    if not others:
+        return math.inf
+    outline = []
+    for _, cx, cy, yaw, a, b in robot:
+        n_a, n_b = max(2, math.ceil(2 * a / step) + 1), max(2, math.ceil(2 * b / step) + 1)
+        u, v = np.linspace(-a, a, n_a), np.linspace(-b, b, n_b)
+        local = np.vstack([np.column_stack([u, np.full(n_a, b)]),
+                           np.column_stack([u, np.full(n_a, -b)]),
+                           np.column_stack([np.full(n_b, a), v]),
+                           np.column_stack([np.full(n_b, -a), v])])
+        c, s = math.cos(yaw), math.sin(yaw)
+        outline.append(local @ np.array([[c, s], [-s, c]]) + (cx, cy))
+    pts = np.vstack(outline)
+    centres = np.array([fp[1:3] for fp in others], np.float64)
+    if any((footprint_distance(r, centres) == 0).any() for r in robot):
+        return 0.0  # an obstacle's centre under the robot: its outline may lie wholly inside
+    return float(min(footprint_distance(fp, pts).min() for fp in others))
 
 
 def obstacle_xy(ob: BoxObstacle | CylinderObstacle, t: float | np.ndarray) -> np.ndarray:

@@ -440,8 +440,9 @@ class AgentSpec(AgentConfig):
     matcher: the stereo agent's matcher (:class:`stereo.matcher_config.MatcherConfig`); default
         :data:`planning.settings.AGENT_MATCHER` (SGBM 3-way without WLS, ``min_texture: 0.1``).
     navigator: mapping, inflation and replanning (:class:`planning.settings.NavigatorConfig`);
-        the oracle uses it too. ``inflation.inscribed_radius`` is always the AGV's radius (its
-        footprint's) and ``inflation_radius`` at least that plus 0.3 m.
+        the oracle uses it too. ``inflation.inscribed_radius`` is always the AGV's half width,
+        ``circumscribed_radius`` its radius (the disc about the axle that holds it) and
+        ``inflation_radius`` at least that plus 0.3 m.
     follower: pure pursuit (:class:`planning.follow.FollowerConfig`); the oracle's too.
     """
 

@@ -182,3 +182,51 @@ def test_flank_ahead_points_at_the_unseen_side_the_path_will_pass():
     assert 1.0 < target[0] < 1.5 and 0.25 < target[1] < 0.7
     assert nav.flank_ahead(np.zeros(3), np.array([[0.0, -0.5], [1.3, -0.5]])) is None
     assert nav.flank_ahead(np.zeros(3), np.array([[0.0, 0.15], [0.5, 0.15]])) is None  # short
+
+
+def door_map(gap, roomy=True, turn_cost=20.0):
+    """A known wall across the room at x = 2.0..2.1 m with a door ``gap`` m wide at y = 0 and,
+    when ``roomy``, a second door 1.0 m wide at y = 2.0 m; for a robot 0.28 m wide that sweeps
+    a disc 0.46 m across turning in place."""
+    nav = Navigator(GRID, NavigatorConfig(inflation={
+        "inscribed_radius": 0.14, "circumscribed_radius": 0.23, "inflation_radius": 0.53,
+        "turn_cost": turn_cost}))
+    xy = GRID.cell_to_world(np.stack(np.indices(GRID.shape), axis=-1))
+    wall = (xy[..., 0] > 2.0) & (xy[..., 0] < 2.1) & (np.abs(xy[..., 1]) > gap / 2)
+    if roomy:
+        wall &= np.abs(xy[..., 1] - 2.0) > 0.5
+    nav.map.log_odds[:] = np.where(wall, 2.0, -1.0)
+    nav.invalidate()
+    return nav
+
+
+def dense(path_xy, step=0.01):
+    """The polyline resampled every ``step`` m."""
+    seg = np.hypot(*np.diff(path_xy, axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    t = np.arange(0.0, s[-1], step)
+    return np.column_stack([np.interp(t, s, path_xy[:, 0]), np.interp(t, s, path_xy[:, 1])])
+
+
+GOAL_BEYOND = np.array([3.5, 0.0])
+
+
+def test_a_door_narrower_than_the_turning_disc_is_passed_driving_straight_through_it():
+    nav = door_map(0.4, roomy=False)  # narrower than the disc (0.46 m), wider than the robot
+    p = nav.plan(np.zeros(3), GOAL_BEYOND)
+    assert p.ok
+    xy = dense(p.path_xy)
+    near = np.abs(xy[:, 0] - 2.05) < 0.25  # where the jambs are within the turning radius
+    assert near.any() and np.abs(xy[near, 1]).max() < 0.03  # centred in the door
+    heading = np.arctan2(*np.diff(xy, axis=0)[:, ::-1].T)
+    assert np.abs(heading[near[:-1] & near[1:]]).max() < np.deg2rad(5)  # heading through it
+    round_robot = Navigator(GRID, NavigatorConfig(inflation={"inscribed_radius": 0.23}))
+    round_robot.map.log_odds[:] = nav.map.log_odds
+    round_robot.invalidate()
+    assert not round_robot.plan(np.zeros(3), GOAL_BEYOND).ok  # a robot as wide as the disc
+
+
+def test_a_roomy_door_is_preferred_to_one_the_robot_cannot_turn_in():
+    p = door_map(0.4).plan(np.zeros(3), GOAL_BEYOND)
+    assert p.ok and p.path_xy[:, 1].max() > 1.5  # round by the 1 m door, 2 m from the line
+    assert door_map(0.4, turn_cost=0.0).plan(np.zeros(3), GOAL_BEYOND).path_xy[:, 1].max() < 0.3

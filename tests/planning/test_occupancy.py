@@ -166,3 +166,22 @@ def test_the_stack_gives_its_map_the_rig_f_times_b():
     occ = stack.navigator.map.config
     assert occ.focal_baseline == pytest.approx(calib.focal * calib.rectified_baseline)
     assert depth_error_per_m(occ) == pytest.approx(0.1 / occ.focal_baseline)
+
+
+def test_a_hit_cell_keeps_where_its_surface_lies_not_its_centre():
+    """A wall face 4 mm inside a 5 cm cell: the cell's centre is 2.1 cm off the face; the map
+    keeps the face's position, and the clearance measured to it is the true one."""
+    from planning.costmap import obstacle_distance
+    face = 2.004  # the cell [2.00, 2.05) in x
+    wall = np.array([[face, face + 0.3, -1.0, 1.0, 0.0, 0.5]])
+    m = LogOddsMap(GRID, OccupancyConfig())
+    for _ in range(3):
+        observe(m, (0.0, 0.0, 0.0), wall)
+    rows = np.arange(*GRID.world_to_cell(np.array([[2.02, -0.3], [2.02, 0.3]]))[:, 0])
+    col = GRID.world_to_cell(np.array([2.02, 0.0]))[1]
+    assert m.occupied[rows, col].all()
+    np.testing.assert_allclose(m.surface_xy[rows, col, 0], face, atol=0.004)
+    robot = GRID.world_to_cell(np.array([1.81, 0.0]))  # its cell's centre: x = 1.825
+    d = obstacle_distance(m.occupied, GRID, surface_xy=m.surface_xy, max_distance=0.5)
+    assert d[robot[0], robot[1]] == pytest.approx(face - 1.825, abs=0.005)
+    assert obstacle_distance(m.occupied, GRID)[robot[0], robot[1]] == pytest.approx(0.2)

@@ -50,3 +50,25 @@ def test_nav2_cost_profile():
     p = planning_cost(c, weight=2.0)
     assert np.isinf(p[0, :4]).all() and p[0, 39] == 0.0
     assert p[0, 4] == pytest.approx(2.0 * c[0, 4] / 252)
+
+
+@given(st.integers(0, 2**32 - 1), st.floats(0.05, 0.5))
+def test_distance_to_surface_points_matches_brute_force_within_max_distance(seed, max_d):
+    rng = np.random.default_rng(seed)
+    occ = rng.random((15, 12)) < 0.08
+    occ[7, 6] = True
+    grid = GridSpec(0.05, (0.0, 0.0), occ.shape)
+    cells = np.argwhere(occ)
+    surface = np.full((*occ.shape, 2), np.nan)
+    corner = np.array([grid.origin[0] + cells[:, 1] * 0.05, grid.origin[1] + cells[:, 0] * 0.05])
+    points = corner.T + rng.random((len(cells), 2)) * 0.05  # anywhere inside its cell
+    keep = rng.random(len(cells)) < 0.7  # the others: no point seen, the centre stands in
+    surface[cells[keep, 0], cells[keep, 1]] = points[keep]
+    points[~keep] = grid.cell_to_world(cells[~keep])
+    centres = grid.cell_to_world(np.stack(np.indices(occ.shape), axis=-1)).reshape(-1, 2)
+    brute = np.hypot(*(centres[:, None, :] - points[None, :, :]).transpose(2, 0, 1)).min(1)
+    brute = brute.reshape(occ.shape)
+    d = obstacle_distance(occ, grid, surface_xy=surface, max_distance=max_d)
+    near = brute <= max_d
+    np.testing.assert_allclose(d[near], brute[near], atol=1e-12)
+    assert (d[~near] > max_d - 0.05 * np.sqrt(0.5) - 1e-9).all()  # beyond: never nearer

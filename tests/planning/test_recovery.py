@@ -132,3 +132,13 @@ def test_back_up_is_skipped_into_unknown_space():
     nav.invalidate()
     rec = Recoveries(RecoveryConfig(behaviours=("back_up", "wait"), rounds=1), nav, radius=0.18)
     assert rec.begin("no progress", np.zeros(3), 0.0) and rec.active == "wait"
+
+
+def test_spin_is_skipped_with_an_obstacle_within_the_turning_radius():
+    occupied = np.zeros(GRID.shape, bool)
+    occupied[:, 44] = True  # a wall 0.2..0.25 m ahead of the robot at the origin facing +x
+    nav = navigator(occupied)
+    rec = Recoveries(RecoveryConfig(behaviours=("spin", "wait"), rounds=1), nav, radius=0.23)
+    assert rec.begin("no path", np.zeros(3), 0.0) and rec.active == "wait"
+    roomy = Recoveries(RecoveryConfig(behaviours=("spin", "wait"), rounds=1), nav, radius=0.18)
+    assert roomy.begin("no path", np.zeros(3), 0.0) and roomy.active == "spin"

@@ -16,7 +16,8 @@ from sim.episodes.metrics import (
     spl,
     summarize_latency,
 )
-from sim.world.truth_map import clearance_along, obstacle_distance
+from sim.scenario.footprints import footprint_clearance, robot_footprints, robot_radius
+from sim.scenario.schema import AgvSpec
 
 # REP-103 world (x fwd, y left, z up) -> OpenCV camera (x right, y down, z fwd).
 R_WORLD_CAM = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
@@ -50,19 +51,25 @@ def test_path_length_at_least_the_chord(points):
     assert path_length(xy) >= chord - 1e-9
 
 
-def test_clearance_to_a_single_obstacle_cell():
-    grid = GridSpec(0.1, (0.0, 0.0), (50, 50))
-    occ = np.zeros(grid.shape, bool)
-    occ[25, 25] = True  # x, y in [2.5, 2.6)
-    dist = obstacle_distance(occ, grid)
-    assert dist[25, 25] == 0.0
-    # 1 m to the left of the cell's left edge: centre of cell (25, 15) is at x = 1.55.
-    assert dist[25, 15] == pytest.approx(2.55 - 1.55 - 0.05, abs=1e-9)
-    c = clearance_along(np.array([[1.55, 2.55], [2.55, 2.55]]), dist, grid, robot_radius=0.2)
-    assert c[0] == pytest.approx(0.95 - 0.2, abs=1e-9)
-    assert c[1] == pytest.approx(-0.2)
-    free = obstacle_distance(np.zeros(grid.shape, bool), grid)
-    assert np.isinf(clearance_along(np.array([[1.0, 1.0]]), free, grid, 0.2)).all()
+def test_clearance_is_the_gap_between_the_robots_boxes_and_the_obstacle():
+    agv = AgvSpec()  # chassis 0.30 x 0.22 m centred 5 cm behind the axle; wheels 0.26 m apart
+    front = agv.chassis_x + agv.footprint[0] / 2
+    wall = ("box", 1.0 + 0.05, 0.0, 0.0, 0.05, 1.0)  # its face at x = 1.0
+    at = np.array([0.5, 0.0, 0.0])
+    gap = footprint_clearance(robot_footprints(agv, at), [wall])
+    assert gap == pytest.approx(1.0 - 0.5 - front, abs=1e-9)
+    side = agv.wheel_base / 2 + agv.wheel_width / 2  # the wheels stick out past the chassis
+    turned = footprint_clearance(robot_footprints(agv, np.array([0.5, 0.0, np.pi / 2])), [wall])
+    assert turned == pytest.approx(1.0 - 0.5 - side, abs=1e-9)
+    post = ("cylinder", 0.5 + front + 0.1, 0.0, 0.02)  # a thin leg 8 cm ahead
+    assert footprint_clearance(robot_footprints(agv, at), [post]) == pytest.approx(0.08, abs=3e-3)
+    assert footprint_clearance(robot_footprints(agv, np.array([1.2, 0.0, 0.0])), [wall]) == 0.0
+    assert footprint_clearance(robot_footprints(agv, at), []) == np.inf
+    # in a 0.5 m door the robot's disc (0.228 m) has 2.2 cm each side, its boxes 10.75 cm
+    jambs = [("box", 3.0, 0.525, 0.0, 0.05, 0.275), ("box", 3.0, -0.525, 0.0, 0.05, 0.275)]
+    door = footprint_clearance(robot_footprints(agv, np.array([3.0, 0.0, 0.0])), jambs)
+    assert door == pytest.approx(0.25 - side, abs=1e-9)
+    assert door > 4 * (0.25 - robot_radius(agv))
 
 
 def test_fov_mask_is_the_view_wedge():

@@ -74,7 +74,10 @@ def test_every_entry_point_resolves_the_scenarios_agent(jobs):
         assert make_agent("oracle", task, **agent_overrides(
             jobs["episode-oracle"].check, spec.agent, job.base_dir)).config == cli
         assert cli.matcher == spec.agent.matcher == AGENT_MATCHER
-        assert cli.navigator.inflation.inscribed_radius == task.robot_radius
+        agv = spec.agv  # the band it sweeps driving straight, the disc it sweeps turning
+        assert cli.navigator.inflation.inscribed_radius == max(
+            agv.footprint[1] / 2, agv.wheel_base / 2 + agv.wheel_width / 2) < task.robot_radius
+        assert cli.navigator.inflation.circumscribed_radius == task.robot_radius
         # the Pi's live config: the same model, the same defaults
         assert AgentSpec().resolve() == AgentConfig()
         # ... but its poses by default from the commands sent (a robot has no truth)
