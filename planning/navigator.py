@@ -44,9 +44,10 @@ logger = logging.getLogger(__name__)
 class Plan:
     """The navigator's answer to one :meth:`Navigator.plan` call.
 
-    status: ``"ok"`` (a path), ``"no_path"`` (goal unreachable on the current map) or
-        ``"goal_blocked"`` (the goal cell is an obstacle or inflated); the robot should stop
-        on either of the last two (``path_xy`` is then empty).
+    status: ``"ok"`` (a path), ``"provisional"`` (a path through far obstacle cells, to look
+        at them from nearer: ``look_closer_range``), ``"no_path"`` (goal unreachable on the
+        current map) or ``"goal_blocked"`` (the goal cell is an obstacle or inflated); the robot
+        should stop on either of the last two (``path_xy`` is then empty).
     path_xy: (N, 2) float64 smoothed waypoints, world x, y, m, from the planning start cell's
         centre to the goal cell's centre.
     cells: (M, 2) int64 the grid path (row, col) it was smoothed from.
@@ -65,7 +66,8 @@ class Plan:
 
     @property
     def ok(self) -> bool:
-        return self.status == "ok"
+        """A path to follow (``"ok"`` or ``"provisional"``)."""
+        return self.status in ("ok", "provisional")
 
 
 def warm_up() -> None:
@@ -247,9 +249,13 @@ class Navigator:
     def speed_limit(self, pose: np.ndarray, path_xy: np.ndarray) -> float:
         """Fraction of the top speed the robot may keep on ``path_xy`` from ``pose``: 1, or
         ``unknown_speed`` while its footprint swept along the next ``look_ahead`` m touches
-        unknown cells."""
+        unknown cells or the path is provisional."""
         cfg = self.config
-        if cfg.unknown_speed >= 1.0 or cfg.look_ahead <= 0 or len(path_xy) == 0:
+        if cfg.unknown_speed >= 1.0 or len(path_xy) == 0:
+            return 1.0
+        if self._plan is not None and self._plan.status == "provisional":
+            return cfg.unknown_speed
+        if cfg.look_ahead <= 0:
             return 1.0
         cells = self._ahead(pose, path_xy)
         return cfg.unknown_speed if bool(self.near_unknown[cells[:, 0], cells[:, 1]].any()) \
@@ -290,37 +296,63 @@ class Navigator:
                 x0, x1, y0, y1 = (float(v) for v in self.grid.extent)
                 raise PlanningError(f"{name} at ({x:.3f}, {y:.3f}) m is outside the map "
                                     f"(x {x0:g}..{x1:g}, y {y0:g}..{y1:g} m)")
-        if blocked[goal]:
-            self._plan = None
-            return _empty("goal_blocked", "", False, 0.0)
         reason = self._why_replan(xy, goal)
         if not reason:
             kept = self._plan
             return Plan(kept.status, kept.path_xy, kept.cells, kept.length, False, "", 0.0)
         t0 = time.perf_counter()
-        path = astar(blocked, robot, goal, cost=self._cost, snap=True)
+        path = None if blocked[goal] else astar(blocked, robot, goal, cost=self._cost, snap=True)
+        status = "ok"
+        if path is None:
+            status = "provisional"
+            path = self._look_closer(xy, robot, goal)
         elapsed = time.perf_counter() - t0
         self.replans += 1
         self._goal_cell = goal
         if path is None:
             self._plan = None
+            if blocked[goal]:
+                return _empty("goal_blocked", reason, True, elapsed)
             logger.info("replan (%s): no path from %s to %s", reason, robot, goal)
             return _empty("no_path", reason, True, elapsed)
         smooth = shortcut(path.cells, self._shortcut_blocked(path.cells))
         path_xy = self.grid.cell_to_world(smooth)
         length = float(np.hypot(*np.diff(path_xy, axis=0).T).sum())
-        self._plan = Plan("ok", path_xy, path.cells, length, True, reason, elapsed)
-        logger.debug("replan (%s): %.2f m, %d expanded, %.1f ms", reason, length,
+        self._plan = Plan(status, path_xy, path.cells, length, True, reason, elapsed)
+        logger.debug("replan (%s): %s, %.2f m, %d expanded, %.1f ms", reason, status, length,
                      path.expanded, elapsed * 1e3)
         return self._plan
 
+    def _look_closer(self, xy: np.ndarray, robot: tuple[int, int], goal: tuple[int, int]):
+        """The provisional A* path (``look_closer_range``): through blocked cells beyond the
+        range at ``look_closer_cost`` each, or None (disabled, or no way even so)."""
+        cfg = self.config
+        if cfg.look_closer_range <= 0:
+            return None
+        waived = self._far(xy) & (self._distance <= cfg.inflation.inscribed_radius + 1e-9)
+        if not cfg.allow_unknown:
+            waived &= ~self._unknown  # unknown space stays out of bounds
+        blocked = self._blocked & ~waived
+        if blocked[goal]:
+            return None  # a goal within the range (or unknown, not allowed) stays blocked
+        base = np.zeros(self.grid.shape) if self._cost is None else self._cost
+        return astar(blocked, robot, goal, cost=np.where(waived, cfg.look_closer_cost, base),
+                     snap=True)
+
+    def _far(self, xy: np.ndarray) -> np.ndarray:
+        """(rows, cols) bool: cells whose centre lies beyond ``look_closer_range`` of ``xy``."""
+        centres = self.grid.cell_to_world(np.stack(np.indices(self.grid.shape), axis=-1))
+        return np.hypot(*(centres - xy).transpose(2, 0, 1)) > self.config.look_closer_range
+
     def _shortcut_blocked(self, cells: np.ndarray) -> np.ndarray:
         """Where a shortcut of the A* path ``cells`` may not pass: blocked cells, and unknown
-        cells or cells costlier than ``max_shortcut_cost`` that the path itself avoided (so
-        smoothing keeps A*'s preference for seen floor and its clearance from obstacles)."""
+        cells or cells costlier than ``max_shortcut_cost``, that the path itself avoided (so
+        smoothing keeps A*'s preference for seen floor and its clearance from obstacles, and a
+        provisional path crosses far obstacles only where A* did)."""
         if self._cost is None:
-            return self._blocked
-        out = self._blocked | (self._cost > self.config.max_shortcut_cost) | self._unknown
+            out = self._blocked.copy()
+        else:
+            out = self._blocked | (self._cost > self.config.max_shortcut_cost) | self._unknown
         out[cells[:, 0], cells[:, 1]] = False
         return out
 
@@ -330,6 +362,8 @@ class Navigator:
             return "no path yet"
         if goal != self._goal_cell:
             return "goal changed"
+        if plan.status == "provisional":
+            return "provisional"  # each frame: a way may have opened, or the range moved on
         deviation, seg = _distance_to_polyline(xy, plan.path_xy)
         if deviation > self.config.max_deviation:
             return "deviated"

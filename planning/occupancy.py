@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numba
 import numpy as np
@@ -49,6 +50,9 @@ from planning.grid import GridSpec, OccupancyMap
 from planning.settings import OccupancyConfig
 from planning.transforms import transform_points
 from stereo.geometry import depth_error
+
+if TYPE_CHECKING:
+    from stereo.stereo_calibration import StereoCalibration
 
 logger = logging.getLogger(__name__)
 
@@ -193,6 +197,13 @@ def fit_floor_plane(points_world: np.ndarray, band: float, inlier: float,
         plane = np.linalg.lstsq(A, p[:, 2], rcond=None)[0]
         p = p[np.abs(A @ plane - p[:, 2]) < inlier]
     return float(plane[0]), float(plane[1]), float(plane[2])
+
+
+def for_rig(config: OccupancyConfig, calibration: StereoCalibration) -> OccupancyConfig:
+    """The map settings a stack believing ``calibration`` fuses with: ``config`` with the
+    depth-error model's f·B (``focal_baseline``) from the rectified rig."""
+    return config.model_copy(
+        update={"focal_baseline": calibration.focal * calibration.rectified_baseline})
 
 
 def depth_error_per_m(config: OccupancyConfig) -> float:

@@ -163,6 +163,13 @@ class NavigatorConfig(Config):
     ones and unknown ones only where A* went (so the smoothed path keeps its clearance and stays
     on seen floor);
     max_deviation: replan when the robot is farther than this from its path, m;
+    look_closer_range, look_closer_cost: when the map holds no path (or the goal reads
+    blocked), plan through the obstacle cells farther than ``look_closer_range`` m from the
+    robot at ``look_closer_cost`` cells each (a ``"provisional"`` plan, driven at
+    ``unknown_speed``): stereo's depth error grows with the square of the distance, so a far
+    obstacle that closes the way (a door's floor seen at a grazing angle, noise in low light) is
+    looked at from nearer, where it is seen free or confirmed; nearer than the range obstacles
+    block as always (0: never);
     clear_footprint: mark the cells under the robot (within the inscribed radius) free on every
     pose update; recovery, safety: see :class:`RecoveryConfig`, :class:`SafetyConfig`."""
 
@@ -177,6 +184,8 @@ class NavigatorConfig(Config):
     use_cost: bool = True
     max_shortcut_cost: float = Field(1.0, ge=0)
     max_deviation: float = Field(0.3, gt=0)
+    look_closer_range: float = Field(1.0, ge=0)
+    look_closer_cost: float = Field(50.0, ge=0)
     clear_footprint: bool = True
     recovery: RecoveryConfig = RecoveryConfig()
     safety: SafetyConfig = SafetyConfig()

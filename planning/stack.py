@@ -35,6 +35,7 @@ from planning.follow import Command, FollowerConfig, PurePursuit
 from planning.grid import GridSpec, OccupancyMap
 from planning.mount import CameraMount
 from planning.navigator import Navigator, Plan
+from planning.occupancy import for_rig
 from planning.recovery import Recoveries
 from planning.safety import GO, SafetyVerdict
 from planning.safety import check as safety_check
@@ -162,7 +163,8 @@ class StackStep:
     safety: the safety layer's verdict on the follower's command (:mod:`planning.safety`).
     recovery: the recovery behaviour that commanded the drive this step ("" for none; the
         command's status is then ``"recovery: <behaviour>"``); recoveries: attempts so far per
-        behaviour; safety_stops: steps the safety layer stopped the robot so far; gave_up: why
+        behaviour; safety_stops: steps the safety layer stopped the robot so far;
+        provisional_steps: steps so far on a provisional plan (``look_closer_range``); gave_up: why
         the robot stopped for good ("" while it is still trying).
     timings: seconds per stage (:data:`STAGES`, those that ran) and "total" (the whole step).
     """
@@ -184,6 +186,7 @@ class StackStep:
     recovery: str
     recoveries: dict[str, int]
     safety_stops: int
+    provisional_steps: int
     gave_up: str
     timings: dict[str, float]
 
@@ -241,6 +244,7 @@ class NavigationStack:
         self.recoveries = Recoveries(recovery, navigator,
                                      navigator.config.inflation.turning_radius, view)
         self.safety_stops = 0
+        self.provisional_steps = 0
         self._looked: set[tuple[int, int]] = set()
         self._t: float | None = None
         self._steps = 0
@@ -286,6 +290,7 @@ class NavigationStack:
             timings["occupancy"] = time.perf_counter() - t1
         t2 = time.perf_counter()
         plan = nav.plan(pose, self.goal_xy)
+        self.provisional_steps += plan.status == "provisional"
         t3 = time.perf_counter()
         command, scale, safety, recovery = self._drive(pose, plan, dt, t, stereo, points_robot)
         t4 = time.perf_counter()
@@ -300,7 +305,9 @@ class NavigationStack:
                          T_world_cam=T_world_cam, nearest_obstacle=nearest, heading=heading,
                          replans=nav.replans, speed_scale=scale, safety=safety,
                          recovery=recovery, recoveries=rec.counts(),
-                         safety_stops=self.safety_stops, gave_up=rec.gave_up, timings=timings)
+                         safety_stops=self.safety_stops,
+                         provisional_steps=self.provisional_steps, gave_up=rec.gave_up,
+                         timings=timings)
 
     def _look(self, pose: np.ndarray, plan: Plan, dt: float) -> Command | None:
         """Turn the cameras toward the unseen flank the path will pass (once per flank) while
@@ -394,12 +401,14 @@ def build_stack(grid: GridSpec, goal_xy: np.ndarray | tuple[float, float], *,
     With perception: calibration (what the stack believes), matcher (default MatcherConfig())
     and mount (where the left camera sits); the point cloud keeps the depths the map fuses
     (``navigator.occupancy`` min_depth..max_depth). Without (the oracle): known_occupied,
-    (rows, cols) bool on ``grid``, becomes the fixed map (log-odds at their bounds).
+    (rows, cols) bool on ``grid``, becomes the fixed map (log-odds at their bounds), never
+    approached to look closer.
     """
     if calibration is not None:  # the map's depth-error model needs the rig's f·B
-        occ = navigator.occupancy.model_copy(
-            update={"focal_baseline": calibration.focal * calibration.rectified_baseline})
-        navigator = navigator.model_copy(update={"occupancy": occ})
+        navigator = navigator.model_copy(
+            update={"occupancy": for_rig(navigator.occupancy, calibration)})
+    else:  # a known map is exact: nothing to look at closer
+        navigator = navigator.model_copy(update={"look_closer_range": 0.0})
     nav = Navigator(grid, navigator)
     pursuit = PurePursuit(limits, follower)
     if calibration is None:

@@ -13,15 +13,18 @@ undefined, e.g. the time to goal of a failed episode):
   disc that ends within the goal tolerance, by a visibility graph independent of the planner
   under test: :mod:`sim.scenario.geodesic`), ``spl`` (success weighted by path length),
   ``min_clearance_m``
-  (robot disc to the nearest static obstacle), ``min_clearance_moving_m`` (to the nearest moving
-  one; only in scenarios that have them), ``replans``;
+  (the gap between the AGV's chassis and wheels and the nearest static obstacle),
+  ``min_clearance_moving_m`` (to the nearest moving one; only in scenarios that have them),
+  ``replans``;
 - pose (agents with a stack): the drift of the pose the stack used from the true pose
   (:func:`planning.odometry.trajectory_errors`): ``pose_ate_m`` (absolute trajectory error,
   RMSE), ``pose_rpe_trans_pct`` and ``pose_rpe_rot_deg_per_m`` (relative pose error per metre
   of true path, KITTI-style); ~0 with the ``truth`` source; the recording logs each step's
   ``pose_error_m``;
-- safety: ``safety_stops`` (steps the safety layer stopped the robot), ``recoveries`` and
-  ``recovery_<behaviour>`` (attempts, :mod:`planning.recovery`);
+- safety: ``safety_stops`` (steps the safety layer stopped the robot), ``provisional_steps``
+  (steps driven on a provisional plan, to look closer at far obstacles that closed the way:
+  ``navigator.look_closer_range``), ``recoveries`` and ``recovery_<behaviour>`` (attempts,
+  :mod:`planning.recovery`);
 - latency: ``latency_<stage>_ms`` and ``latency_<stage>_p95_ms`` for render, physics, rectify,
   match, reproject, pose (a pose source's own work), occupancy, plan, follow, and
   ``latency_total_ms`` (sum of the means);
@@ -496,6 +499,7 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
         "min_clearance_m": float(info["min_clearance"]),
         "replans": float(trace.replans) if trace is not None else nan,
         "safety_stops": float(trace.safety_stops) if trace is not None else nan,
+        "provisional_steps": float(trace.provisional_steps) if trace is not None else nan,
     }
     if trace is not None:
         metrics["recoveries"] = float(sum(trace.recoveries.values()))

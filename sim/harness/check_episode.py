@@ -47,7 +47,7 @@ DIRECTIONS = {
     "min_clearance_moving_m": HIGHER,
     "timeout_rate": LOWER, "stopped_rate": LOWER,
     **{f"{key}_rate": LOWER for key in FAILURE_METRICS.values()},
-    "spl": HIGHER, "safety_stops": LOWER, "recoveries": LOWER,
+    "spl": HIGHER, "safety_stops": LOWER, "provisional_steps": LOWER, "recoveries": LOWER,
     "time_to_goal_s": LOWER, "distance_to_goal_m": LOWER, "min_clearance_m": HIGHER,
     "path_length_m": LOWER, "reward_total": HIGHER,
     "epe_px_mean": LOWER, "bad2_pct_mean": LOWER, "density_pct_mean": HIGHER,

@@ -8,7 +8,9 @@ errors): disparity EPE, bad-x, D1, density; depth AbsRel, RMSE, δ<1.25 and the 
 depth error (``depth_bias_pct`` signed, informational; ``depth_abs_bias_pct`` its size); most
 also per true-depth bin (``name[lo-hi m]``); and, with a confidence map, the AUC of confidence
 as a predictor of pixels within 2 px (0.5 = no better than chance). The frames' point clouds,
-fused into a log-odds grid (:mod:`planning.occupancy`) at the true camera poses, are scored
+fused into a log-odds grid (:mod:`planning.occupancy`) at the true camera poses with the
+scenario's agent's map settings and the believed rig's depth-error model, as the stack fuses
+them, are scored
 against the scenario's true obstacle map within the cameras' field of view (IoU, precision,
 recall: :func:`sim.episodes.metrics.occupancy_scores`).
 """
@@ -98,12 +100,12 @@ def stereo_metrics(disparity: np.ndarray, depth: np.ndarray, confidence: np.ndar
 class _OccupancyScore:
     """The frames' clouds fused into a map and the cells the cameras saw, against the truth."""
 
-    def __init__(self, spec, resolution: float):
-        from planning.occupancy import LogOddsMap
+    def __init__(self, spec, resolution: float, calibration):
+        from planning.occupancy import LogOddsMap, for_rig
         from sim.world.truth_map import truth_occupancy
 
         self.truth, grid = truth_occupancy(spec, resolution)
-        self.map = LogOddsMap(grid)
+        self.map = LogOddsMap(grid, for_rig(spec.agent.navigator.occupancy, calibration))
         self.seen = np.zeros(grid.shape, bool)
 
     def add(self, points_cam: np.ndarray, T_world_cam: np.ndarray, K: np.ndarray,
@@ -134,7 +136,7 @@ def run(job: Job) -> CheckResult:
     frames, truth_calib, calib, t_render = render_frames(job, n, check.drive)
     pipeline = StereoPipeline(calib, matcher_config(check, job.base_dir))
     timings = {"render": t_render, "occupancy": 0.0}
-    occupancy = _OccupancyScore(job_scenario(job), check.occupancy_resolution)
+    occupancy = _OccupancyScore(job_scenario(job), check.occupancy_resolution, calib)
     est_d, est_z, conf, gt_d, gt_z = [], [], [], [], []
     first = None
     for frame in frames:

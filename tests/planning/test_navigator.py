@@ -72,13 +72,13 @@ def test_replans_when_the_robot_strays():
 
 
 def test_goal_in_an_obstacle_unreachable_and_off_map():
-    nav = nav_with(WALL)
+    nav = nav_with(WALL, look_closer_range=0.0)
     assert nav.plan(np.zeros(3), np.array([1.65, 0.0])).status == "goal_blocked"
-    nav = Navigator(GRID, NavigatorConfig(allow_unknown=False))
+    nav = Navigator(GRID, NavigatorConfig(allow_unknown=False, look_closer_range=0.0))
     look(nav, (0.0, 0.0, 0.0), np.zeros((0, 6)))
     p = nav.plan(np.zeros(3), np.array([0.6, 1.9]))  # outside the view: unknown, not allowed
     assert p.status == "goal_blocked" and len(p.path_xy) == 0
-    nav.map.log_odds[:] = -1.0  # all free but a wall across the whole map
+    nav.map.log_odds[:] = -1.0  # all free but a wall across the whole map at x = 2.0..2.1 m
     nav.map.log_odds[:, 60:62] = 2.0
     nav.invalidate()
     p = nav.plan(np.zeros(3), np.array([3.0, 0.0]))
@@ -220,7 +220,8 @@ def test_a_door_narrower_than_the_turning_disc_is_passed_driving_straight_throug
     assert near.any() and np.abs(xy[near, 1]).max() < 0.03  # centred in the door
     heading = np.arctan2(*np.diff(xy, axis=0)[:, ::-1].T)
     assert np.abs(heading[near[:-1] & near[1:]]).max() < np.deg2rad(5)  # heading through it
-    round_robot = Navigator(GRID, NavigatorConfig(inflation={"inscribed_radius": 0.23}))
+    round_robot = Navigator(GRID, NavigatorConfig(inflation={"inscribed_radius": 0.23},
+                                                  look_closer_range=0.0))
     round_robot.map.log_odds[:] = nav.map.log_odds
     round_robot.invalidate()
     assert not round_robot.plan(np.zeros(3), GOAL_BEYOND).ok  # a robot as wide as the disc
@@ -230,3 +231,37 @@ def test_a_roomy_door_is_preferred_to_one_the_robot_cannot_turn_in():
     p = door_map(0.4).plan(np.zeros(3), GOAL_BEYOND)
     assert p.ok and p.path_xy[:, 1].max() > 1.5  # round by the 1 m door, 2 m from the line
     assert door_map(0.4, turn_cost=0.0).plan(np.zeros(3), GOAL_BEYOND).path_xy[:, 1].max() < 0.3
+
+
+def test_a_far_obstacle_that_closes_the_way_is_approached_to_look_closer():
+    """No way on the map, but the cells closing it are 2 m off (where stereo's depth error is
+    4x what it is at 1 m): a provisional path through them, driven slowly, until they are
+    within ``look_closer_range``; then they block as always."""
+    nav = Navigator(GRID, NavigatorConfig())
+    nav.map.log_odds[:] = -1.0
+    nav.map.log_odds[:, 60:62] = 2.0  # a wall across the whole map at x = 2.0..2.1 m
+    nav.map.log_odds[70:90, 70:80] = 2.0  # and a box beyond it, off the line to the goal
+    nav.invalidate()
+    goal = np.array([3.0, 0.0])
+    p = nav.plan(np.zeros(3), goal)
+    assert p.status == "provisional" and p.ok and p.replanned
+    xy = dense(p.path_xy)
+    assert np.abs(xy[:, 1]).max() < 0.06  # straight through the one crossing: the cheapest
+    assert nav.speed_limit(np.zeros(3), p.path_xy) == nav.config.unknown_speed
+    assert nav.plan(np.array([0.5, 0.0, 0.0]), goal).status == "provisional"  # every frame
+    near = np.array([1.5, 0.0, 0.0])  # the wall in front is within range now: not crossed
+    p = nav.plan(near, goal)
+    crossing = dense(p.path_xy)
+    crossing = crossing[(crossing[:, 0] > 1.95) & (crossing[:, 0] < 2.15)]
+    assert p.status == "provisional" and len(crossing)
+    assert np.hypot(*(crossing - near[:2]).T).min() > nav.config.look_closer_range
+    nav.map.log_odds[:, 60:62] = -1.0  # seen free from nearer: a real path again
+    nav.invalidate()
+    assert nav.plan(near, goal).status == "ok"
+    # a goal inside a far obstacle is approached too, one within the range is blocked
+    boxed = Navigator(GRID, NavigatorConfig())
+    boxed.map.log_odds[:] = -1.0
+    boxed.map.log_odds[45:55, 75:85] = 2.0  # x 2.75..3.25, y -0.25..0.25
+    boxed.invalidate()
+    assert boxed.plan(np.zeros(3), goal).status == "provisional"
+    assert boxed.plan(np.array([2.3, 0.0, 0.0]), goal).status == "goal_blocked"
