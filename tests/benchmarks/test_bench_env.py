@@ -7,18 +7,22 @@
 - ``env.stereo_step.budget``: the whole step (agent + env, the safety layer and recoveries
   included) against the 100 ms budget (10 steps/s), target <= 1; ``env.stereo_step.cpu``: its
   CPU time (all threads) against the 2 cores x 100 ms the budget allows, the same figure without
-  the wall-clock noise of a shared machine.
+  the wall-clock noise of a shared machine. ``env.stereo_step_vo.*``: the same with the stack's
+  pose from its own stereo visual odometry (``agent.pose.source: visual_odometry``), the Pi's
+  loop: the whole stack at 10 frames/s.
 - ``env.step_320``: ``StereoNavEnv.step`` without an agent at 320x240 against the bare rig doing
   the same work (physics for one control period, then the stereo pair with truth) on the same
   OpenGL context: the env's own overhead (contacts, observations, reward), target <= 1.3.
 - ``env.step_320.budget``: the same step against the 30 steps/s floor (33.3 ms), target <= 1.
 """
 
+import dataclasses
 import statistics
 import time
 
 import cv2
 import numpy as np
+import pytest
 
 from sim.envs.env import StereoNavEnv
 from sim.episodes.agents import StereoAgent
@@ -28,10 +32,16 @@ STEREO_FLOOR_S = 1 / 10
 ENV_FLOOR_S = 1 / 30
 
 
-def test_stereo_agent_step_640x480(report, timings):
+@pytest.mark.parametrize("source", ["truth", "visual_odometry"])
+def test_stereo_agent_step_640x480(report, timings, source):
     env = StereoNavEnv("box-2m-v0", width=640, height=480, randomize=False)
     obs, _ = env.reset(seed=0)
-    agent = StereoAgent(env.task)
+    spec = env.task.scenario
+    agent_spec = spec.agent.model_copy(update={
+        "pose": spec.agent.pose.model_copy(update={"source": source})})
+    agent = StereoAgent(dataclasses.replace(
+        env.task, scenario=spec.model_copy(update={"agent": agent_spec})))
+    name = "env.stereo_step" if source == "truth" else "env.stereo_step_vo"
     cfg = agent.matcher_config
     assert cfg.num_disparities == 128
     bare = create_sgbm(cfg.model_copy(update={"mode": "3way"}))
@@ -56,17 +66,17 @@ def test_stereo_agent_step_640x480(report, timings):
     ref = samples.median("bare")
     print()
     measured = stages[-30:]
-    for stage in ("render", "physics", "rectify", "match", "reproject", "occupancy", "plan",
-                  "follow"):
-        report(f"env.stereo_step.{stage}", 1e3 * statistics.median(s[stage] for s in measured),
+    for stage in ("render", "physics", "rectify", "match", "reproject", "pose", "occupancy",
+                  "plan", "follow"):
+        report(f"{name}.{stage}", 1e3 * statistics.median(s[stage] for s in measured),
                "ms", 1e3 * ref)
     total = samples.median("step")
-    report("env.stereo_step.total", 1e3 * total, "ms", 1e3 * ref,
+    report(f"{name}.total", 1e3 * total, "ms", 1e3 * ref,
            ratio=samples.ratio("step", "bare"))
-    report("env.stereo_step.budget", 1e3 * total, "ms", 1e3 * STEREO_FLOOR_S, target=1.0)
-    report("env.stereo_step.cpu", 1e3 * statistics.median(cpu[-30:]), "ms",
+    report(f"{name}.budget", 1e3 * total, "ms", 1e3 * STEREO_FLOOR_S, target=1.0)
+    report(f"{name}.cpu", 1e3 * statistics.median(cpu[-30:]), "ms",
            2e3 * STEREO_FLOOR_S, target=1.0)
-    print(f"env.stereo_step: {1 / total:.2f} steps/s (floor 10)")
+    print(f"{name}: {1 / total:.2f} steps/s (floor 10)")
 
 
 def test_env_step_without_agent_320x240(report, timings):
