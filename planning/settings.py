@@ -165,8 +165,11 @@ class NavigatorConfig(Config):
 #: post-filter, 128 disparities, the fastest SGBM variant that keeps a step at 640x480 above 5
 #: steps/s on two CPU cores, with blocks that have no texture at all (``min_texture: 0.1`` grey
 #: levels/px) invalidated: semi-global smoothing would fill a textureless surface with its
-#: surroundings' disparities and put false obstacles behind it.
-AGENT_MATCHER = MatcherConfig(backend="sgbm", confidence=False, min_texture=0.1)
+#: surroundings' disparities and put false obstacles behind it. The threshold rises with the
+#: image's noise (``min_texture_per_noise: 0.2``): in a dim, amplified frame the black regions'
+#: clipped noise is no texture either (low-light-v0: matched pixels with no surface 9 % -> 0.5 %).
+AGENT_MATCHER = MatcherConfig(backend="sgbm", confidence=False, min_texture=0.1,
+                              min_texture_per_noise=0.2)
 
 #: How far beyond the robot's radius the decaying inflation cost reaches at least, m.
 INFLATION_MARGIN = 0.3

@@ -63,6 +63,16 @@ class MatcherConfig(Config):
       nothing to match, and semi-global smoothing would fill it with whatever disparity its
       neighbours suggest (a textureless panel seen as far away). 0 keeps every pixel. Like
       StereoBM's texture threshold, for every backend.
+    - ``min_texture_per_noise``: the threshold adapts to the image's noise: a block also needs
+      more texture than this multiple of the left view's noise standard deviation, estimated
+      on every pair (:func:`stereo.matching.noise_sigma`, Immerkaer's method), so the same
+      setting serves a bright frame and a dim, amplified one whose black regions (the unlit
+      space above the walls) hold nothing but clipped sensor noise: their "texture", 0.3 grey
+      levels/px where the noise reads 3.5, is above ``min_texture`` and SGBM matched it at
+      random disparities, many of them near (points in front of the robot). 0 disables it.
+      Pure unclipped noise has a texture of 0.56 times its sigma, the noisy floor of the
+      low-light scene 0.5-0.8 times: a ratio that rejects noise everywhere would reject that
+      floor too.
     - ``refine_subpixel``: replace the matcher's own sub-pixel step (a parabola through the
       costs at d-1, d, d+1: pixel-locked, about ±0.25 px on a fronto-parallel plane) by one
       symmetric Gauss-Newton step on the two images (:func:`stereo.matching.refine_subpixel`),
@@ -93,6 +103,7 @@ class MatcherConfig(Config):
     right_downscale: Literal[1, 2] = 1
     confidence: bool = True
     min_texture: float = pydantic.Field(default=0.0, ge=0)
+    min_texture_per_noise: float = pydantic.Field(default=0.0, ge=0)
     refine_subpixel: bool = True
     fill_left_band: bool = True
 

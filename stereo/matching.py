@@ -2,7 +2,8 @@
 
 The output is always float32 disparity in pixels with NaN where invalid; OpenCV's x16 fixed point
 never leaves this module. "Invalid" covers the matcher's own rejections (uniqueness, left-right
-check, speckles, blocks with less texture than ``min_texture``), any value outside the searched
+check, speckles, blocks with less texture than ``min_texture`` or than ``min_texture_per_noise``
+times the image's noise level), any value outside the searched
 range ``[min_disparity, min_disparity + num_disparities - 1]``, which the WLS filter produces at
 borders and occlusions, and matches that would lie left of the right image (u - d < 0). The
 left band of width ``max_disparity`` where OpenCV has no candidates is matched too
@@ -76,6 +77,9 @@ _REFINE_MAX_MOVE = 0.75
 #: Derivative along rows, 5 taps (exact to 4th order; central differences underestimate the
 #: slope of fine texture, and the Gauss-Newton step then overshoots).
 _DERIVATIVE = np.array([[1.0, -8.0, 0.0, 8.0, -1.0]], np.float32) / 12.0
+#: Immerkaer's kernel: twice the 3x3 Laplacian with diagonals minus the one without; its
+#: response to a planar signal is 0 and to white noise of variance s² has variance 36·s².
+_LAPLACIAN_DIFFERENCE = np.array([[1, -2, 1], [-2, 4, -2], [1, -2, 1]], np.float32)
 logger = logging.getLogger(__name__)
 
 
@@ -147,6 +151,39 @@ def texture(image: np.ndarray, block_size: int) -> np.ndarray:
     gx = np.abs(cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=1, scale=0.5,
                           borderType=cv2.BORDER_REPLICATE))
     return cv2.blur(gx, (block_size, block_size), borderType=cv2.BORDER_REPLICATE)
+
+
+def noise_sigma(image: np.ndarray) -> float:
+    """The image's noise standard deviation, grey levels, by Immerkaer's method ("Fast Noise
+    Variance Estimation", 1996): the mean absolute response to the 3x3 difference of two
+    Laplacians (which cancels any locally planar signal) times sqrt(pi/2)/6.
+
+    image: (H, W) uint8 grey, or (H, W, 3) uint8 (its channels averaged), at least 3x3.
+    Texture leaks into the estimate: rendered frames without sensor noise read 0.4-1.0 grey
+    levels here, the low-light scene's (analogue gain 4) 3.2-4.4.
+    """
+    img = image.astype(np.float32)
+    if img.ndim == 3:
+        img = img.mean(axis=2)
+    response = cv2.filter2D(img, cv2.CV_32F, _LAPLACIAN_DIFFERENCE)[1:-1, 1:-1]
+    return float(np.sqrt(np.pi / 2.0) / 6.0 * cv2.mean(np.abs(response))[0])
+
+
+def texture_threshold(image: np.ndarray, cfg: MatcherConfig) -> float:
+    """The texture (grey levels per px, :func:`texture`) below which a block of ``image`` (the
+    left view) is not matched: ``min_texture``, or ``min_texture_per_noise`` times the image's
+    :func:`noise_sigma` where that is larger. 0: every block is kept."""
+    if cfg.min_texture_per_noise <= 0:
+        return cfg.min_texture
+    return max(cfg.min_texture, cfg.min_texture_per_noise * noise_sigma(image))
+
+
+def invalidate_textureless(disparity: np.ndarray, left: np.ndarray, cfg: MatcherConfig) -> None:
+    """Set ``disparity`` (H, W) float32 px to NaN, in place, where the left view's block has less
+    :func:`texture` than :func:`texture_threshold`. left: (H, W) or (H, W, 3) uint8."""
+    threshold = texture_threshold(left, cfg)
+    if threshold > 0:
+        disparity[texture(left, cfg.block_size) < threshold] = np.nan
 
 
 def _grey32(image: np.ndarray) -> np.ndarray:
@@ -298,8 +335,8 @@ class Matcher:
             disparity = _in_range(refine_subpixel(disparity, left, right), cfg)
             t0, t1 = t1, time.perf_counter()
             timings["refine"] = t1 - t0
-        if cfg.min_texture > 0:
-            disparity[texture(left, cfg.block_size) < cfg.min_texture] = np.nan
+        if cfg.min_texture > 0 or cfg.min_texture_per_noise > 0:
+            invalidate_textureless(disparity, left, cfg)
             timings["texture"] = time.perf_counter() - t1
         self._warn_if_empty(disparity)
         return DisparityResult(disparity=disparity, confidence=confidence, timings=timings)

@@ -14,8 +14,9 @@ A plug-in matcher is any class that follows this protocol (:class:`MatcherPlugin
 
 The class is built once per matcher with the whole configuration (``num_disparities``,
 ``min_disparity``, ``block_size`` and the rest are there to be used or ignored). Its output is
-treated as the built-ins' is: values outside ``[min_disparity, max_disparity]`` become NaN and
-``min_texture`` applies; ``refine_subpixel`` does not (the plug-in's own values are kept). So a
+treated as the built-ins' is: values outside ``[min_disparity, max_disparity]`` become NaN,
+``min_texture`` and ``min_texture_per_noise`` apply, ``refine_subpixel`` does not (the
+plug-in's own values are kept). So a
 plug-in is scored, tuned, recorded and benchmarked wherever a configuration names a backend:
 ``stereonav disparity --backend mypkg.matchers:MyMatcher``, a suite's stereo check, ``tune``.
 
@@ -33,7 +34,7 @@ import numpy as np
 
 from stereo.errors import ConfigError
 from stereo.matcher_config import BACKENDS, MatcherConfig
-from stereo.matching import DisparityResult, Matcher, _in_range, texture
+from stereo.matching import DisparityResult, Matcher, _in_range, invalidate_textureless
 
 
 @runtime_checkable
@@ -92,8 +93,7 @@ class PluginMatcher:
         confidence = None if confidence is None else self._checked("confidence", confidence,
                                                                    (h, w))
         disparity = _in_range(disparity, cfg)
-        if cfg.min_texture > 0:
-            disparity[texture(left_rect, cfg.block_size) < cfg.min_texture] = np.nan
+        invalidate_textureless(disparity, left_rect, cfg)
         return DisparityResult(disparity=disparity, confidence=confidence,
                                timings={"plugin": t1 - t0, "check": time.perf_counter() - t1})
 

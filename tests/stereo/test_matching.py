@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from stereo.config import load_config
 from stereo.errors import ConfigError, ImageSizeError
 from stereo.matcher_config import MatcherConfig
-from stereo.matching import Matcher
+from stereo.matching import Matcher, noise_sigma, texture_threshold
 from stereo.metrics import disparity_metrics
 from stereo.testing import slanted_plane_pair
 
@@ -261,3 +261,53 @@ def test_an_almost_empty_result_logs_one_warning(plane, caplog):
     with caplog.at_level("WARNING", logger="stereo.matching"):
         Matcher(MatcherConfig(num_disparities=48)).compute(plane.left, plane.right)
     assert not caplog.records
+
+
+# -- the texture threshold follows the image's noise (a dim frame, amplified) --------------------
+@pytest.mark.parametrize("sigma", [2.0, 4.0, 8.0])
+def test_noise_sigma_recovers_the_noise_of_a_smooth_image(sigma):
+    v, u = np.mgrid[0:240, 0:320].astype(np.float32)
+    smooth = 60.0 + 0.3 * u + 0.2 * v + 20.0 * np.sin(u / 40.0) * np.cos(v / 30.0)
+    assert noise_sigma(np.rint(smooth).astype(np.uint8)) < 0.35  # rounding only (0.29)
+    noisy = smooth + sigma * np.random.default_rng(int(sigma)).standard_normal(smooth.shape)
+    assert noise_sigma(np.clip(np.rint(noisy), 0, 255).astype(np.uint8)) == pytest.approx(
+        sigma, rel=0.1)
+
+
+def _dim(img: np.ndarray, dark: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """``img`` exposed at 1/4 (``dark`` unlit: 0), with shot noise, brought up by gain 4, read
+    noise 1.5 grey levels, clipped to uint8: sim.world.lens's model of the low-light scene."""
+    x = img.astype(np.float32) * 0.25
+    x[dark] = 0.0
+    x += np.sqrt(x * 0.13) * rng.standard_normal(x.shape)
+    x = 4.0 * x + 1.5 * rng.standard_normal(x.shape)
+    return np.clip(np.rint(x), 0, 255).astype(np.uint8)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_min_texture_per_noise_drops_matches_of_clipped_noise_only(plane, seed):
+    dark = np.zeros(plane.disparity.shape, bool)
+    dark[:70] = True  # an unlit band across both views: nothing in it but clipped noise
+    rng = np.random.default_rng(seed)
+    left, right = _dim(plane.left, dark, rng), _dim(plane.right, dark, rng)
+    base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
+    fixed = Matcher(base).compute(left, right).disparity
+    adaptive = Matcher(base.model_copy(update={"min_texture_per_noise": 0.2})).compute(
+        left, right).disparity
+    inside, lit = np.zeros_like(dark), ~dark
+    inside[:60], lit[:80] = True, False  # away from the band's edge (its blocks span it)
+    # measured over seeds 0-4: 24-48 % of the unlit band matched at a fixed threshold, none
+    # with the noise-adaptive one; the lit plane's pixels unchanged, bit for bit
+    assert np.isfinite(fixed[inside]).mean() > 0.15
+    assert not np.isfinite(adaptive[inside]).any()
+    np.testing.assert_array_equal(adaptive[lit], fixed[lit])
+
+
+def test_min_texture_per_noise_keeps_a_clean_frame(plane):
+    base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
+    assert texture_threshold(plane.left, base.model_copy(update={"min_texture_per_noise": 0.2})
+                             ) == pytest.approx(0.2 * noise_sigma(plane.left))
+    fixed = Matcher(base).compute(plane.left, plane.right).disparity
+    adaptive = Matcher(base.model_copy(update={"min_texture_per_noise": 0.2})).compute(
+        plane.left, plane.right).disparity
+    np.testing.assert_array_equal(adaptive, fixed)
