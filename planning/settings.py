@@ -167,9 +167,13 @@ class NavigatorConfig(Config):
 #: levels/px) invalidated: semi-global smoothing would fill a textureless surface with its
 #: surroundings' disparities and put false obstacles behind it. The threshold rises with the
 #: image's noise (``min_texture_per_noise: 0.2``): in a dim, amplified frame the black regions'
-#: clipped noise is no texture either (low-light-v0: matched pixels with no surface 9 % -> 0.5 %).
+#: clipped noise is no texture either (low-light-v0: matched pixels with no surface 9 % -> 0.5 %),
+#: and a frame whose noise reads above 2 grey levels (``noisy_sigma``; rendered frames without
+#: sensor noise read 0.25-1.0, low-light-v0's 3.2-4.4) is matched with 9 px blocks and refined
+#: over 31 px (the defaults of ``noisy_block_size``, ``noisy_refine_window``): the precision of
+#: low-light-v0's map over 4 frames rose from 0.41-0.45 to 0.81-0.83.
 AGENT_MATCHER = MatcherConfig(backend="sgbm", confidence=False, min_texture=0.1,
-                              min_texture_per_noise=0.2)
+                              min_texture_per_noise=0.2, noisy_sigma=2.0)
 
 #: How far beyond the robot's radius the decaying inflation cost reaches at least, m.
 INFLATION_MARGIN = 0.3

@@ -36,6 +36,11 @@ SGBM_BACKENDS = tuple(b for b in BACKENDS if b != "bm")
 #: OpenCV's SGBM modes by name.
 SGBM_MODES = ("sgbm", "hh", "hh4", "3way")
 
+#: Side of the square window of :func:`stereo.matching.refine_subpixel`, px: with the matcher's
+#: 5 px blocks the step doubled the share of floor pixels off by more than 0.5 px (noise on
+#: faint texture).
+REFINE_WINDOW = 9
+
 DEFAULT_Z_RANGE = (0.3, 4.5)
 """Default depth range kept in point clouds, m: the range the DE-CV report's AGV worked in
 (here, apart from :mod:`stereo.geometry`, so that settings models can name it without OpenCV)."""
@@ -73,6 +78,14 @@ class MatcherConfig(Config):
       Pure unclipped noise has a texture of 0.56 times its sigma, the noisy floor of the
       low-light scene 0.5-0.8 times: a ratio that rejects noise everywhere would reject that
       floor too.
+    - ``noisy_sigma``: grey levels; a pair whose left view's noise (as above) is larger is
+      matched with larger blocks (``noisy_block_size``; P1 and P2 follow it) and refined over
+      a larger window (``noisy_refine_window``, :func:`stereo.matching.refine_subpixel`): a
+      noisy frame's disparities are averaged over more pixels, at the cost of detail at depth
+      edges. None (the default) never switches. Only the left-view matcher changes (the WLS
+      backend's right-view matcher keeps ``block_size``). :meth:`noisy_config` is the
+      configuration a noisy pair is matched with.
+    - ``refine_window``: side of the sub-pixel step's square window, px (odd).
     - ``refine_subpixel``: replace the matcher's own sub-pixel step (a parabola through the
       costs at d-1, d, d+1: pixel-locked, about ±0.25 px on a fronto-parallel plane) by one
       symmetric Gauss-Newton step on the two images (:func:`stereo.matching.refine_subpixel`),
@@ -104,6 +117,10 @@ class MatcherConfig(Config):
     confidence: bool = True
     min_texture: float = pydantic.Field(default=0.0, ge=0)
     min_texture_per_noise: float = pydantic.Field(default=0.0, ge=0)
+    noisy_sigma: float | None = pydantic.Field(default=None, gt=0)
+    noisy_block_size: int = 9
+    noisy_refine_window: int = 31
+    refine_window: int = REFINE_WINDOW
     refine_subpixel: bool = True
     fill_left_band: bool = True
 
@@ -112,6 +129,13 @@ class MatcherConfig(Config):
     def _multiple_of_16(cls, v: int) -> int:
         if v <= 0 or v % 16:
             raise ValueError("must be a positive multiple of 16")
+        return v
+
+    @field_validator("noisy_block_size", "noisy_refine_window", "refine_window")
+    @classmethod
+    def _odd(cls, v: int) -> int:
+        if v < 1 or v % 2 == 0:
+            raise ValueError("must be an odd number >= 1")
         return v
 
     @field_validator("block_size")
@@ -144,6 +168,15 @@ class MatcherConfig(Config):
         if v and info.data.get("backend") == "sgbm+wls" and not info.data.get("use_right_matcher"):
             raise ValueError("the confidence map needs use_right_matcher: true")
         return v
+
+    def noisy_config(self) -> MatcherConfig | None:
+        """The configuration a pair noisier than ``noisy_sigma`` is matched with (its block size
+        and refine window), or None when ``noisy_sigma`` is None."""
+        if self.noisy_sigma is None:
+            return None
+        return MatcherConfig.model_validate({
+            **self.model_dump(), "block_size": self.noisy_block_size,
+            "refine_window": self.noisy_refine_window, "noisy_sigma": None})
 
     def matchable_columns(self, width: int) -> int:
         """Columns of a rectified left image ``width`` px wide where the whole range can be
@@ -183,6 +216,10 @@ class MatcherConfig(Config):
             s = self.right_downscale
             w_small, h_small = small.min_image_size()
             w, h = max(w, (w_small - 1) * s + 1), max(h, (h_small - 1) * s + 1)
+        noisy = self.noisy_config()
+        if noisy is not None:
+            w_noisy, h_noisy = noisy.min_image_size()
+            w, h = max(w, w_noisy), max(h, h_noisy)
         return w, h
 
     def check_image_size(self, width: int, height: int) -> None:

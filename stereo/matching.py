@@ -52,7 +52,7 @@ import cv2
 import numpy as np
 
 from stereo.errors import ImageSizeError
-from stereo.matcher_config import SGBM_BACKENDS, MatcherConfig
+from stereo.matcher_config import REFINE_WINDOW, SGBM_BACKENDS, MatcherConfig
 
 _MODES = {
     "sgbm": cv2.STEREO_SGBM_MODE_SGBM,
@@ -67,9 +67,6 @@ ALMOST_EMPTY = 0.01
 #: content near Nyquist where linear interpolation shifts phase, and smoothing both views alike
 #: does not move the match.
 _REFINE_SIGMA = 1.0
-#: Side of the square window of :func:`refine_subpixel`, px: with the matcher's 5 px blocks
-#: the step doubled the share of floor pixels off by more than 0.5 px (noise on faint texture).
-_REFINE_WINDOW = 9
 #: px: a refined disparity farther than this from the matcher's is not taken (a window across
 #: a depth edge, whose mean belongs to neither side). With it, fewer pixels are off by more
 #: than 0.5 px than with OpenCV's own step (box-2m-v0 at 640x480: 1.3 % against 3.3 %).
@@ -169,19 +166,24 @@ def noise_sigma(image: np.ndarray) -> float:
     return float(np.sqrt(np.pi / 2.0) / 6.0 * cv2.mean(np.abs(response))[0])
 
 
-def texture_threshold(image: np.ndarray, cfg: MatcherConfig) -> float:
+def texture_threshold(image: np.ndarray, cfg: MatcherConfig, sigma: float | None = None
+                      ) -> float:
     """The texture (grey levels per px, :func:`texture`) below which a block of ``image`` (the
     left view) is not matched: ``min_texture``, or ``min_texture_per_noise`` times the image's
-    :func:`noise_sigma` where that is larger. 0: every block is kept."""
+    :func:`noise_sigma` (``sigma`` where the caller has it) where that is larger. 0: every
+    block is kept."""
     if cfg.min_texture_per_noise <= 0:
         return cfg.min_texture
-    return max(cfg.min_texture, cfg.min_texture_per_noise * noise_sigma(image))
+    sigma = noise_sigma(image) if sigma is None else sigma
+    return max(cfg.min_texture, cfg.min_texture_per_noise * sigma)
 
 
-def invalidate_textureless(disparity: np.ndarray, left: np.ndarray, cfg: MatcherConfig) -> None:
+def invalidate_textureless(disparity: np.ndarray, left: np.ndarray, cfg: MatcherConfig,
+                           sigma: float | None = None) -> None:
     """Set ``disparity`` (H, W) float32 px to NaN, in place, where the left view's block has less
-    :func:`texture` than :func:`texture_threshold`. left: (H, W) or (H, W, 3) uint8."""
-    threshold = texture_threshold(left, cfg)
+    :func:`texture` than :func:`texture_threshold`. left: (H, W) or (H, W, 3) uint8; sigma: its
+    :func:`noise_sigma`, if known."""
+    threshold = texture_threshold(left, cfg, sigma)
     if threshold > 0:
         disparity[texture(left, cfg.block_size) < threshold] = np.nan
 
@@ -192,9 +194,10 @@ def _grey32(image: np.ndarray) -> np.ndarray:
     return image.astype(np.float32)
 
 
-def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
+                    window: int = REFINE_WINDOW) -> np.ndarray:
     """One symmetric Gauss-Newton step of the SSD between the two views over a square window
-    (:data:`_REFINE_WINDOW`), from a matcher's disparity.
+    (``window`` px a side, odd), from a matcher's disparity.
 
     The step warps by the window's mean disparity ``m = m0 + e`` (``m0`` the nearest whole
     pixel; invalid pixels left out): the left view is sampled at ``x + e/2`` and the right at
@@ -215,7 +218,7 @@ def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray) 
     blur = {"ksize": (0, 0), "sigmaX": _REFINE_SIGMA, "borderType": cv2.BORDER_REPLICATE}
     weight = np.isfinite(disparity).astype(np.float32)
     d = cv2.patchNaNs(disparity.copy(), 0)
-    box = {"ksize": (_REFINE_WINDOW, _REFINE_WINDOW), "normalize": False,
+    box = {"ksize": (window, window), "normalize": False,
            "borderType": cv2.BORDER_CONSTANT}
     # the window's mean disparity (no valid pixel: 0, never a NaN, which would spread through
     # every running box sum after it)
@@ -268,6 +271,8 @@ class Matcher:
         self.config = cfg = config if config is not None else MatcherConfig()
         self._warned = False
         self._left = LEFT_MATCHERS[cfg.backend](cfg)
+        noisy = cfg.noisy_config()
+        self._noisy_left = None if noisy is None else LEFT_MATCHERS[cfg.backend](noisy)
         self._right = None
         self._wls = None
         if cfg.backend == "sgbm+wls" and cfg.use_right_matcher:
@@ -305,11 +310,17 @@ class Matcher:
         t0 = time.perf_counter()
         pad = max(cfg.max_disparity, 0) if cfg.fill_left_band else 0
         left, right = self._prepare(left_rect), self._prepare(right_rect)
+        matcher, sigma = self._left, None
+        if self._noisy_left is not None or cfg.min_texture_per_noise > 0:
+            sigma = noise_sigma(left)
+            timings["noise"] = time.perf_counter() - t0
+        if self._noisy_left is not None and sigma > cfg.noisy_sigma:
+            matcher, cfg = self._noisy_left, cfg.noisy_config()
         padded = _pad_left(left, pad), _pad_left(right, pad)
         guide = _pad_left(left_rect, pad)
         t1 = time.perf_counter()
         timings["prepare"] = t1 - t0
-        fixed = self._left.compute(*padded)
+        fixed = matcher.compute(*padded)
         t0, t1 = t1, time.perf_counter()
         timings["left"] = t1 - t0
         confidence = None
@@ -332,11 +343,12 @@ class Matcher:
         t0, t1 = t1, time.perf_counter()
         timings["convert"] = t1 - t0
         if cfg.refine_subpixel:
-            disparity = _in_range(refine_subpixel(disparity, left, right), cfg)
+            disparity = _in_range(refine_subpixel(disparity, left, right, cfg.refine_window),
+                                  cfg)
             t0, t1 = t1, time.perf_counter()
             timings["refine"] = t1 - t0
         if cfg.min_texture > 0 or cfg.min_texture_per_noise > 0:
-            invalidate_textureless(disparity, left, cfg)
+            invalidate_textureless(disparity, left, cfg, sigma)
             timings["texture"] = time.perf_counter() - t1
         self._warn_if_empty(disparity)
         return DisparityResult(disparity=disparity, confidence=confidence, timings=timings)

@@ -1,6 +1,7 @@
 """Stereo matching against exact ground truth (synthetic slanted planes) and its configuration."""
 
 import numpy as np
+import pydantic
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -311,3 +312,48 @@ def test_min_texture_per_noise_keeps_a_clean_frame(plane):
     adaptive = Matcher(base.model_copy(update={"min_texture_per_noise": 0.2})).compute(
         plane.left, plane.right).disparity
     np.testing.assert_array_equal(adaptive, fixed)
+
+
+def _robust_sd(error: np.ndarray) -> float:
+    e = error[np.isfinite(error)]
+    return float(1.4826 * np.median(np.abs(e - np.median(e))))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_a_noisy_pair_is_matched_with_larger_blocks_and_window(plane, seed):
+    rng = np.random.default_rng(seed)
+    unlit = np.zeros(plane.disparity.shape, bool)
+    left, right = _dim(plane.left, unlit, rng), _dim(plane.right, unlit, rng)
+    assert noise_sigma(left) > 4.0  # 4.5-4.6 measured
+    base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
+    visible = _visible(plane, 48)
+    fixed = Matcher(base).compute(left, right).disparity
+    noisy = Matcher(base.model_copy(update={"noisy_sigma": 2.0})).compute(left, right).disparity
+    # measured over seeds 0-5: robust sd of the error 0.13-0.14 px with 5 px blocks and a 9 px
+    # window, 0.043-0.054 px with 9 px blocks and a 31 px window
+    assert _robust_sd((fixed - plane.disparity)[visible]) > 0.11
+    assert _robust_sd((noisy - plane.disparity)[visible]) < 0.07
+    assert np.isfinite(noisy[visible]).mean() > 0.99
+
+
+def test_a_clean_pair_keeps_the_normal_blocks(plane):
+    assert noise_sigma(plane.left) < 1.0
+    base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
+    fixed = Matcher(base).compute(plane.left, plane.right).disparity
+    adaptive = Matcher(base.model_copy(update={"noisy_sigma": 2.0})).compute(
+        plane.left, plane.right).disparity
+    np.testing.assert_array_equal(adaptive, fixed)
+
+
+def test_noisy_config_and_the_image_size_it_needs():
+    cfg = MatcherConfig(noisy_sigma=2.0, noisy_block_size=11, noisy_refine_window=21)
+    noisy = cfg.noisy_config()
+    assert (noisy.block_size, noisy.refine_window, noisy.noisy_sigma) == (11, 21, None)
+    assert noisy.resolved_p1 == 8 * 11**2  # P1, P2 follow the block
+    assert MatcherConfig().noisy_config() is None
+    assert cfg.min_image_size() == (11 // 2 * 2 + 128, 12)
+    with pytest.raises(ImageSizeError):
+        cfg.check_image_size(134, 240)
+    MatcherConfig().check_image_size(134, 240)
+    with pytest.raises(pydantic.ValidationError, match="odd"):
+        MatcherConfig(noisy_block_size=8)
