@@ -170,8 +170,8 @@ class NavigatorConfig(Config):
 #: clipped noise is no texture either (low-light-v0: matched pixels with no surface 9 % -> 0.5 %),
 #: and a frame whose noise reads above 2 grey levels (``noisy_sigma``; rendered frames without
 #: sensor noise read 0.25-1.0, low-light-v0's 3.2-4.4) is matched with 9 px blocks and refined
-#: over 31 px (the defaults of ``noisy_block_size``, ``noisy_refine_window``): the precision of
-#: low-light-v0's map over 4 frames rose from 0.41-0.45 to 0.81-0.83.
+#: over 41 px (the defaults of ``noisy_block_size``, ``noisy_refine_window``): the precision of
+#: low-light-v0's map of 4 frames (5 variants) rose from 0.40-0.45 to 0.83-0.96.
 AGENT_MATCHER = MatcherConfig(backend="sgbm", confidence=False, min_texture=0.1,
                               min_texture_per_noise=0.2, noisy_sigma=2.0)
 

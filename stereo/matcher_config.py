@@ -119,7 +119,7 @@ class MatcherConfig(Config):
     min_texture_per_noise: float = pydantic.Field(default=0.0, ge=0)
     noisy_sigma: float | None = pydantic.Field(default=None, gt=0)
     noisy_block_size: int = 9
-    noisy_refine_window: int = 31
+    noisy_refine_window: int = 41
     refine_window: int = REFINE_WINDOW
     refine_subpixel: bool = True
     fill_left_band: bool = True

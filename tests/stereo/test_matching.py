@@ -330,7 +330,7 @@ def test_a_noisy_pair_is_matched_with_larger_blocks_and_window(plane, seed):
     fixed = Matcher(base).compute(left, right).disparity
     noisy = Matcher(base.model_copy(update={"noisy_sigma": 2.0})).compute(left, right).disparity
     # measured over seeds 0-5: robust sd of the error 0.13-0.14 px with 5 px blocks and a 9 px
-    # window, 0.043-0.054 px with 9 px blocks and a 31 px window
+    # window, 0.040-0.051 px with 9 px blocks and a 41 px window
     assert _robust_sd((fixed - plane.disparity)[visible]) > 0.11
     assert _robust_sd((noisy - plane.disparity)[visible]) < 0.07
     assert np.isfinite(noisy[visible]).mean() > 0.99
