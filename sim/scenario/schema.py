@@ -438,7 +438,8 @@ class AgentSpec(AgentConfig):
         ``calibration_session:`` is rendered and calibrated as ``stereonav calibrate`` does, and
         the stack drives with what it recovered. None: the true calibration.
     matcher: the stereo agent's matcher (:class:`stereo.matcher_config.MatcherConfig`); default
-        :data:`planning.settings.AGENT_MATCHER` (SGBM 3-way without WLS, ``min_texture: 0.1``).
+        :data:`planning.settings.AGENT_MATCHER` (SGBM 3-way without WLS, ``min_texture: 0.1``,
+        adapted to the image noise).
     navigator: mapping, inflation and replanning (:class:`planning.settings.NavigatorConfig`);
         the oracle uses it too. ``inflation.inscribed_radius`` is always the AGV's radius (its
         footprint's) and ``inflation_radius`` at least that plus 0.3 m.
