@@ -310,16 +310,17 @@ class Matcher:
         t0 = time.perf_counter()
         pad = max(cfg.max_disparity, 0) if cfg.fill_left_band else 0
         left, right = self._prepare(left_rect), self._prepare(right_rect)
-        matcher, sigma = self._left, None
-        if self._noisy_left is not None or cfg.min_texture_per_noise > 0:
-            sigma = noise_sigma(left)
-            timings["noise"] = time.perf_counter() - t0
-        if self._noisy_left is not None and sigma > cfg.noisy_sigma:
-            matcher, cfg = self._noisy_left, cfg.noisy_config()
         padded = _pad_left(left, pad), _pad_left(right, pad)
         guide = _pad_left(left_rect, pad)
         t1 = time.perf_counter()
         timings["prepare"] = t1 - t0
+        matcher, sigma = self._left, None
+        if self._noisy_left is not None or cfg.min_texture_per_noise > 0:
+            sigma = noise_sigma(left)
+            if self._noisy_left is not None and sigma > cfg.noisy_sigma:
+                matcher, cfg = self._noisy_left, cfg.noisy_config()
+            t0, t1 = t1, time.perf_counter()
+            timings["noise"] = t1 - t0
         fixed = matcher.compute(*padded)
         t0, t1 = t1, time.perf_counter()
         timings["left"] = t1 - t0

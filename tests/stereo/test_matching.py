@@ -339,10 +339,11 @@ def test_a_noisy_pair_is_matched_with_larger_blocks_and_window(plane, seed):
 def test_a_clean_pair_keeps_the_normal_blocks(plane):
     assert noise_sigma(plane.left) < 1.0
     base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
-    fixed = Matcher(base).compute(plane.left, plane.right).disparity
+    fixed = Matcher(base).compute(plane.left, plane.right)
     adaptive = Matcher(base.model_copy(update={"noisy_sigma": 2.0})).compute(
-        plane.left, plane.right).disparity
-    np.testing.assert_array_equal(adaptive, fixed)
+        plane.left, plane.right)
+    np.testing.assert_array_equal(adaptive.disparity, fixed.disparity)
+    assert "noise" in adaptive.timings and "noise" not in fixed.timings
 
 
 def test_noisy_config_and_the_image_size_it_needs():
