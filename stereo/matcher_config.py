@@ -82,9 +82,10 @@ class MatcherConfig(Config):
       matched with larger blocks (``noisy_block_size``; P1 and P2 follow it) and refined over
       a larger window (``noisy_refine_window``, :func:`stereo.matching.refine_subpixel`): a
       noisy frame's disparities are averaged over more pixels, at the cost of detail at depth
-      edges. None (the default) never switches. Only the left-view matcher changes (the WLS
-      backend's right-view matcher keeps ``block_size``). :meth:`noisy_config` is the
-      configuration a noisy pair is matched with.
+      edges. None (the default) never switches. Only the built-in backends' left-view matcher
+      changes (the WLS backend's right-view matcher keeps ``block_size``; a plug-in gets the
+      fields, to use or ignore). :meth:`noisy_config` is the configuration a noisy pair is
+      matched with.
     - ``refine_window``: side of the sub-pixel step's square window, px (odd).
     - ``refine_subpixel``: replace the matcher's own sub-pixel step (a parabola through the
       costs at d-1, d, d+1: pixel-locked, about ±0.25 px on a fronto-parallel plane) by one

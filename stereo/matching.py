@@ -3,9 +3,9 @@
 The output is always float32 disparity in pixels with NaN where invalid; OpenCV's x16 fixed point
 never leaves this module. "Invalid" covers the matcher's own rejections (uniqueness, left-right
 check, speckles, blocks with less texture than ``min_texture`` or than ``min_texture_per_noise``
-times the image's noise level), any value outside the searched
-range ``[min_disparity, min_disparity + num_disparities - 1]``, which the WLS filter produces at
-borders and occlusions, and matches that would lie left of the right image (u - d < 0). The
+times the image's noise level), any value outside the searched range ``[min_disparity,
+min_disparity + num_disparities - 1]``, which the WLS filter produces at borders and
+occlusions, and matches that would lie left of the right image (u - d < 0). The
 left band of width ``max_disparity`` where OpenCV has no candidates is matched too
 (``fill_left_band``, the default): both views are padded on the left with that many black
 columns, so a pixel at column u is searched over every disparity up to u (farther its match
@@ -37,6 +37,11 @@ disparity's fractional part, -0.17 px at .3 and +0.26 px at .55 for SGBM on a fr
 plane) plus about +1/32 px from the truncation (seen on slanted planes, where the locking averages
 out). With ``refine_subpixel`` (the default) :func:`refine_subpixel` replaces that step for every
 backend: the signed error on planes 0.5-4 m drops below 0.05 px (README, "Sub-pixel bias").
+
+Noise: with ``min_texture_per_noise`` or ``noisy_sigma`` each pair's noise is estimated on the
+left view (:func:`noise_sigma`); the texture threshold follows it, and a pair noisier than
+``noisy_sigma`` is matched with larger blocks and refined over a larger window
+(:meth:`MatcherConfig.noisy_config <stereo.matcher_config.MatcherConfig.noisy_config>`).
 
 Every OpenCV object is built once per :class:`Matcher`; ``compute`` only runs them.
 """
@@ -156,8 +161,8 @@ def noise_sigma(image: np.ndarray) -> float:
     Laplacians (which cancels any locally planar signal) times sqrt(pi/2)/6.
 
     image: (H, W) uint8 grey, or (H, W, 3) uint8 (its channels averaged), at least 3x3.
-    Texture leaks into the estimate: rendered frames without sensor noise read 0.4-1.0 grey
-    levels here, the low-light scene's (analogue gain 4) 3.2-4.4.
+    Texture leaks into the estimate: rendered frames without sensor noise read 0.25-1.0 grey
+    levels here, the low-light scene's (analogue gain 4) 3.2-4.5.
     """
     img = image.astype(np.float32)
     if img.ndim == 3:
@@ -271,8 +276,8 @@ class Matcher:
         self.config = cfg = config if config is not None else MatcherConfig()
         self._warned = False
         self._left = LEFT_MATCHERS[cfg.backend](cfg)
-        noisy = cfg.noisy_config()
-        self._noisy_left = None if noisy is None else LEFT_MATCHERS[cfg.backend](noisy)
+        self._noisy = cfg.noisy_config()  # what a pair noisier than noisy_sigma is matched with
+        self._noisy_left = None if self._noisy is None else LEFT_MATCHERS[cfg.backend](self._noisy)
         self._right = None
         self._wls = None
         if cfg.backend == "sgbm+wls" and cfg.use_right_matcher:
@@ -318,7 +323,7 @@ class Matcher:
         if self._noisy_left is not None or cfg.min_texture_per_noise > 0:
             sigma = noise_sigma(left)
             if self._noisy_left is not None and sigma > cfg.noisy_sigma:
-                matcher, cfg = self._noisy_left, cfg.noisy_config()
+                matcher, cfg = self._noisy_left, self._noisy
             t0, t1 = t1, time.perf_counter()
             timings["noise"] = t1 - t0
         fixed = matcher.compute(*padded)
