@@ -2,9 +2,10 @@
 
 The output is always float32 disparity in pixels with NaN where invalid; OpenCV's x16 fixed point
 never leaves this module. "Invalid" covers the matcher's own rejections (uniqueness, left-right
-check, speckles, blocks with less texture than ``min_texture``), any value outside the searched
-range ``[min_disparity, min_disparity + num_disparities - 1]``, which the WLS filter produces at
-borders and occlusions, and matches that would lie left of the right image (u - d < 0). The
+check, speckles, blocks with less texture than ``min_texture`` or than ``min_texture_per_noise``
+times the image's noise level), any value outside the searched range ``[min_disparity,
+min_disparity + num_disparities - 1]``, which the WLS filter produces at borders and
+occlusions, and matches that would lie left of the right image (u - d < 0). The
 left band of width ``max_disparity`` where OpenCV has no candidates is matched too
 (``fill_left_band``, the default): both views are padded on the left with that many black
 columns, so a pixel at column u is searched over every disparity up to u (farther its match
@@ -37,6 +38,11 @@ plane) plus about +1/32 px from the truncation (seen on slanted planes, where th
 out). With ``refine_subpixel`` (the default) :func:`refine_subpixel` replaces that step for every
 backend: the signed error on planes 0.5-4 m drops below 0.05 px (README, "Sub-pixel bias").
 
+Noise: with ``min_texture_per_noise`` or ``noisy_sigma`` each pair's noise is estimated on the
+left view (:func:`noise_sigma`); the texture threshold follows it, and a pair noisier than
+``noisy_sigma`` is matched with larger blocks and refined over a larger window
+(:meth:`MatcherConfig.noisy_config <stereo.matcher_config.MatcherConfig.noisy_config>`).
+
 Every OpenCV object is built once per :class:`Matcher`; ``compute`` only runs them.
 """
 
@@ -51,7 +57,7 @@ import cv2
 import numpy as np
 
 from stereo.errors import ImageSizeError
-from stereo.matcher_config import SGBM_BACKENDS, MatcherConfig
+from stereo.matcher_config import REFINE_WINDOW, SGBM_BACKENDS, MatcherConfig
 
 _MODES = {
     "sgbm": cv2.STEREO_SGBM_MODE_SGBM,
@@ -66,9 +72,6 @@ ALMOST_EMPTY = 0.01
 #: content near Nyquist where linear interpolation shifts phase, and smoothing both views alike
 #: does not move the match.
 _REFINE_SIGMA = 1.0
-#: Side of the square window of :func:`refine_subpixel`, px: with the matcher's 5 px blocks
-#: the step doubled the share of floor pixels off by more than 0.5 px (noise on faint texture).
-_REFINE_WINDOW = 9
 #: px: a refined disparity farther than this from the matcher's is not taken (a window across
 #: a depth edge, whose mean belongs to neither side). With it, fewer pixels are off by more
 #: than 0.5 px than with OpenCV's own step (box-2m-v0 at 640x480: 1.3 % against 3.3 %).
@@ -76,6 +79,9 @@ _REFINE_MAX_MOVE = 0.75
 #: Derivative along rows, 5 taps (exact to 4th order; central differences underestimate the
 #: slope of fine texture, and the Gauss-Newton step then overshoots).
 _DERIVATIVE = np.array([[1.0, -8.0, 0.0, 8.0, -1.0]], np.float32) / 12.0
+#: Immerkaer's kernel: twice the 3x3 Laplacian with diagonals minus the one without; its
+#: response to a planar signal is 0 and to white noise of variance s² has variance 36·s².
+_LAPLACIAN_DIFFERENCE = np.array([[1, -2, 1], [-2, 4, -2], [1, -2, 1]], np.float32)
 logger = logging.getLogger(__name__)
 
 
@@ -149,15 +155,54 @@ def texture(image: np.ndarray, block_size: int) -> np.ndarray:
     return cv2.blur(gx, (block_size, block_size), borderType=cv2.BORDER_REPLICATE)
 
 
+def noise_sigma(image: np.ndarray) -> float:
+    """The image's noise standard deviation, grey levels, by Immerkaer's method ("Fast Noise
+    Variance Estimation", 1996): the mean absolute response to the 3x3 difference of two
+    Laplacians (which cancels any locally planar signal) times sqrt(pi/2)/6.
+
+    image: (H, W) uint8 grey, or (H, W, 3) uint8 (its channels averaged), at least 3x3.
+    Texture leaks into the estimate: rendered frames without sensor noise read 0.25-1.0 grey
+    levels here, the low-light scene's (analogue gain 4) 3.2-4.5.
+    """
+    img = image.astype(np.float32)
+    if img.ndim == 3:
+        img = img.mean(axis=2)
+    response = cv2.filter2D(img, cv2.CV_32F, _LAPLACIAN_DIFFERENCE)[1:-1, 1:-1]
+    return float(np.sqrt(np.pi / 2.0) / 6.0 * cv2.mean(np.abs(response))[0])
+
+
+def texture_threshold(image: np.ndarray, cfg: MatcherConfig, sigma: float | None = None
+                      ) -> float:
+    """The texture (grey levels per px, :func:`texture`) below which a block of ``image`` (the
+    left view) is not matched: ``min_texture``, or ``min_texture_per_noise`` times the image's
+    :func:`noise_sigma` (``sigma`` where the caller has it) where that is larger. 0: every
+    block is kept."""
+    if cfg.min_texture_per_noise <= 0:
+        return cfg.min_texture
+    sigma = noise_sigma(image) if sigma is None else sigma
+    return max(cfg.min_texture, cfg.min_texture_per_noise * sigma)
+
+
+def invalidate_textureless(disparity: np.ndarray, left: np.ndarray, cfg: MatcherConfig,
+                           sigma: float | None = None) -> None:
+    """Set ``disparity`` (H, W) float32 px to NaN, in place, where the left view's block has less
+    :func:`texture` than :func:`texture_threshold`. left: (H, W) or (H, W, 3) uint8; sigma: its
+    :func:`noise_sigma`, if known."""
+    threshold = texture_threshold(left, cfg, sigma)
+    if threshold > 0:
+        disparity[texture(left, cfg.block_size) < threshold] = np.nan
+
+
 def _grey32(image: np.ndarray) -> np.ndarray:
     if image.ndim == 3:
         image = cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)
     return image.astype(np.float32)
 
 
-def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray,
+                    window: int = REFINE_WINDOW) -> np.ndarray:
     """One symmetric Gauss-Newton step of the SSD between the two views over a square window
-    (:data:`_REFINE_WINDOW`), from a matcher's disparity.
+    (``window`` px a side, odd), from a matcher's disparity.
 
     The step warps by the window's mean disparity ``m = m0 + e`` (``m0`` the nearest whole
     pixel; invalid pixels left out): the left view is sampled at ``x + e/2`` and the right at
@@ -178,7 +223,7 @@ def refine_subpixel(disparity: np.ndarray, left: np.ndarray, right: np.ndarray) 
     blur = {"ksize": (0, 0), "sigmaX": _REFINE_SIGMA, "borderType": cv2.BORDER_REPLICATE}
     weight = np.isfinite(disparity).astype(np.float32)
     d = cv2.patchNaNs(disparity.copy(), 0)
-    box = {"ksize": (_REFINE_WINDOW, _REFINE_WINDOW), "normalize": False,
+    box = {"ksize": (window, window), "normalize": False,
            "borderType": cv2.BORDER_CONSTANT}
     # the window's mean disparity (no valid pixel: 0, never a NaN, which would spread through
     # every running box sum after it)
@@ -231,6 +276,8 @@ class Matcher:
         self.config = cfg = config if config is not None else MatcherConfig()
         self._warned = False
         self._left = LEFT_MATCHERS[cfg.backend](cfg)
+        self._noisy = cfg.noisy_config()  # what a pair noisier than noisy_sigma is matched with
+        self._noisy_left = None if self._noisy is None else LEFT_MATCHERS[cfg.backend](self._noisy)
         self._right = None
         self._wls = None
         if cfg.backend == "sgbm+wls" and cfg.use_right_matcher:
@@ -272,7 +319,14 @@ class Matcher:
         guide = _pad_left(left_rect, pad)
         t1 = time.perf_counter()
         timings["prepare"] = t1 - t0
-        fixed = self._left.compute(*padded)
+        matcher, sigma = self._left, None
+        if self._noisy_left is not None or cfg.min_texture_per_noise > 0:
+            sigma = noise_sigma(left)
+            if self._noisy_left is not None and sigma > cfg.noisy_sigma:
+                matcher, cfg = self._noisy_left, self._noisy
+            t0, t1 = t1, time.perf_counter()
+            timings["noise"] = t1 - t0
+        fixed = matcher.compute(*padded)
         t0, t1 = t1, time.perf_counter()
         timings["left"] = t1 - t0
         confidence = None
@@ -295,11 +349,12 @@ class Matcher:
         t0, t1 = t1, time.perf_counter()
         timings["convert"] = t1 - t0
         if cfg.refine_subpixel:
-            disparity = _in_range(refine_subpixel(disparity, left, right), cfg)
+            disparity = _in_range(refine_subpixel(disparity, left, right, cfg.refine_window),
+                                  cfg)
             t0, t1 = t1, time.perf_counter()
             timings["refine"] = t1 - t0
-        if cfg.min_texture > 0:
-            disparity[texture(left, cfg.block_size) < cfg.min_texture] = np.nan
+        if cfg.min_texture > 0 or cfg.min_texture_per_noise > 0:
+            invalidate_textureless(disparity, left, cfg, sigma)
             timings["texture"] = time.perf_counter() - t1
         self._warn_if_empty(disparity)
         return DisparityResult(disparity=disparity, confidence=confidence, timings=timings)

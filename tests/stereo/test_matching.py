@@ -1,6 +1,7 @@
 """Stereo matching against exact ground truth (synthetic slanted planes) and its configuration."""
 
 import numpy as np
+import pydantic
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -8,7 +9,7 @@ from hypothesis import strategies as st
 from stereo.config import load_config
 from stereo.errors import ConfigError, ImageSizeError
 from stereo.matcher_config import MatcherConfig
-from stereo.matching import Matcher
+from stereo.matching import Matcher, noise_sigma, texture_threshold
 from stereo.metrics import disparity_metrics
 from stereo.testing import slanted_plane_pair
 
@@ -261,3 +262,99 @@ def test_an_almost_empty_result_logs_one_warning(plane, caplog):
     with caplog.at_level("WARNING", logger="stereo.matching"):
         Matcher(MatcherConfig(num_disparities=48)).compute(plane.left, plane.right)
     assert not caplog.records
+
+
+# -- the texture threshold follows the image's noise (a dim frame, amplified) --------------------
+@pytest.mark.parametrize("sigma", [2.0, 4.0, 8.0])
+def test_noise_sigma_recovers_the_noise_of_a_smooth_image(sigma):
+    v, u = np.mgrid[0:240, 0:320].astype(np.float32)
+    smooth = 60.0 + 0.3 * u + 0.2 * v + 20.0 * np.sin(u / 40.0) * np.cos(v / 30.0)
+    assert noise_sigma(np.rint(smooth).astype(np.uint8)) < 0.35  # rounding only (0.29)
+    noisy = smooth + sigma * np.random.default_rng(int(sigma)).standard_normal(smooth.shape)
+    assert noise_sigma(np.clip(np.rint(noisy), 0, 255).astype(np.uint8)) == pytest.approx(
+        sigma, rel=0.1)
+
+
+def _dim(img: np.ndarray, dark: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """``img`` exposed at 1/4 (``dark`` unlit: 0), with shot noise, brought up by gain 4, read
+    noise 1.5 grey levels, clipped to uint8: sim.world.lens's model of the low-light scene."""
+    x = img.astype(np.float32) * 0.25
+    x[dark] = 0.0
+    x += np.sqrt(x * 0.13) * rng.standard_normal(x.shape)
+    x = 4.0 * x + 1.5 * rng.standard_normal(x.shape)
+    return np.clip(np.rint(x), 0, 255).astype(np.uint8)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_min_texture_per_noise_drops_matches_of_clipped_noise_only(plane, seed):
+    dark = np.zeros(plane.disparity.shape, bool)
+    dark[:70] = True  # an unlit band across both views: nothing in it but clipped noise
+    rng = np.random.default_rng(seed)
+    left, right = _dim(plane.left, dark, rng), _dim(plane.right, dark, rng)
+    base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
+    fixed = Matcher(base).compute(left, right).disparity
+    adaptive = Matcher(base.model_copy(update={"min_texture_per_noise": 0.2})).compute(
+        left, right).disparity
+    inside, lit = np.zeros_like(dark), ~dark
+    inside[:60], lit[:80] = True, False  # away from the band's edge (its blocks span it)
+    # measured over seeds 0-4: 24-48 % of the unlit band matched at a fixed threshold, none
+    # with the noise-adaptive one; the lit plane's pixels unchanged, bit for bit
+    assert np.isfinite(fixed[inside]).mean() > 0.15
+    assert not np.isfinite(adaptive[inside]).any()
+    np.testing.assert_array_equal(adaptive[lit], fixed[lit])
+
+
+def test_min_texture_per_noise_keeps_a_clean_frame(plane):
+    base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
+    assert texture_threshold(plane.left, base.model_copy(update={"min_texture_per_noise": 0.2})
+                             ) == pytest.approx(0.2 * noise_sigma(plane.left))
+    fixed = Matcher(base).compute(plane.left, plane.right).disparity
+    adaptive = Matcher(base.model_copy(update={"min_texture_per_noise": 0.2})).compute(
+        plane.left, plane.right).disparity
+    np.testing.assert_array_equal(adaptive, fixed)
+
+
+def _robust_sd(error: np.ndarray) -> float:
+    e = error[np.isfinite(error)]
+    return float(1.4826 * np.median(np.abs(e - np.median(e))))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_a_noisy_pair_is_matched_with_larger_blocks_and_window(plane, seed):
+    rng = np.random.default_rng(seed)
+    unlit = np.zeros(plane.disparity.shape, bool)
+    left, right = _dim(plane.left, unlit, rng), _dim(plane.right, unlit, rng)
+    assert noise_sigma(left) > 4.0  # 4.5-4.6 measured
+    base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
+    visible = _visible(plane, 48)
+    fixed = Matcher(base).compute(left, right).disparity
+    noisy = Matcher(base.model_copy(update={"noisy_sigma": 2.0})).compute(left, right).disparity
+    # measured over seeds 0-5: robust sd of the error 0.13-0.14 px with 5 px blocks and a 9 px
+    # window, 0.040-0.051 px with 9 px blocks and a 41 px window
+    assert _robust_sd((fixed - plane.disparity)[visible]) > 0.11
+    assert _robust_sd((noisy - plane.disparity)[visible]) < 0.07
+    assert np.isfinite(noisy[visible]).mean() > 0.99
+
+
+def test_a_clean_pair_keeps_the_normal_blocks(plane):
+    assert noise_sigma(plane.left) < 1.0
+    base = MatcherConfig(backend="sgbm", num_disparities=48, confidence=False, min_texture=0.1)
+    fixed = Matcher(base).compute(plane.left, plane.right)
+    adaptive = Matcher(base.model_copy(update={"noisy_sigma": 2.0})).compute(
+        plane.left, plane.right)
+    np.testing.assert_array_equal(adaptive.disparity, fixed.disparity)
+    assert "noise" in adaptive.timings and "noise" not in fixed.timings
+
+
+def test_noisy_config_and_the_image_size_it_needs():
+    cfg = MatcherConfig(noisy_sigma=2.0, noisy_block_size=11, noisy_refine_window=21)
+    noisy = cfg.noisy_config()
+    assert (noisy.block_size, noisy.refine_window, noisy.noisy_sigma) == (11, 21, None)
+    assert noisy.resolved_p1 == 8 * 11**2  # P1, P2 follow the block
+    assert MatcherConfig().noisy_config() is None
+    assert cfg.min_image_size() == (11 // 2 * 2 + 128, 12)
+    with pytest.raises(ImageSizeError):
+        cfg.check_image_size(134, 240)
+    MatcherConfig().check_image_size(134, 240)
+    with pytest.raises(pydantic.ValidationError, match="odd"):
+        MatcherConfig(noisy_block_size=8)
