@@ -10,48 +10,50 @@ jobs:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    distance_to_goal_m: {max: 0.2037628748343128, mean: 0.2038, std: 3.103e-17, worst: 0.2038, n: 5}
+    distance_to_goal_m: {max: 0.22826335550526622, mean: 0.2283, std: 0.0, worst: 0.2283, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    min_clearance_m: {min: 0.12369820731731526, mean: 0.1237, std: 0.0, worst: 0.1237, n: 5}
-    path_length_m: {max: 2.612761438696621, mean: 2.613, std: 0.0, worst: 2.613, n: 5}
+    min_clearance_m: {min: 0.1286299943053119, mean: 0.1286, std: 0.0, worst: 0.1286, n: 5}
+    path_length_m: {max: 2.5086963310027954, mean: 2.509, std: 0.0, worst: 2.509, n: 5}
+    provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    reward_total: {min: 11.426237125165688, mean: 11.43, std: 0.0, worst: 11.43, n: 5}
+    reward_total: {min: 11.411736644494734, mean: 11.41, std: 0.0, worst: 11.41, n: 5}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    spl: {min: 0.8593970144140609, mean: 0.8594, std: 0.0, worst: 0.8594, n: 5}
+    spl: {min: 0.8950463043466541, mean: 0.895, std: 0.0, worst: 0.895, n: 5}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    time_to_goal_s: {max: 5.4999999999998375, mean: 5.5, std: 0.0, worst: 5.5, n: 5}
+    time_to_goal_s: {max: 5.3999999999998485, mean: 5.4, std: 0.0, worst: 5.4, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
   box-1m-v0/v0/episode-stereo:
-    bad2_pct_mean: {max: 5.028554334057119, mean: 4.957, std: 0.02394, worst: 4.98, n: 5}
+    bad2_pct_mean: {max: 6.2514756028745655, mean: 5.858, std: 0.1313, worst: 6.078, n: 5}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    density_pct_mean: {min: 95.47018246037493, mean: 95.55, std: 0.02553, worst: 95.52, n: 5}
-    distance_to_goal_m: {max: 0.2811170013330063, mean: 0.2339, std: 0.01572, worst: 0.243, n: 5}
-    epe_px_mean: {max: 0.18081676569394442, mean: 0.1775, std: 0.00112, worst: 0.1787, n: 5}
+    density_pct_mean: {min: 94.35888583785275, mean: 94.71, std: 0.1158, worst: 94.51, n: 5}
+    distance_to_goal_m: {max: 0.21657123352554095, mean: 0.2137, std: 0.0009415, worst: 0.2154, n: 5}
+    epe_px_mean: {max: 0.20883078903143354, mean: 0.1921, std: 0.005578, worst: 0.2009, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    min_clearance_m: {min: 0.06954827540995683, mean: 0.08056, std: 0.003671, worst: 0.07888, n: 5}
-    occ_iou_mean: {min: 0.445991864911264, mean: 0.4542, std: 0.00274, worst: 0.4508, n: 5}
-    occ_precision_final: {min: 0.9407930343343197, mean: 0.9651, std: 0.008086, worst: 0.9561, n: 5}
-    occ_precision_mean: {min: 0.9691332713044939, mean: 0.9754, std: 0.002083, worst: 0.9718, n: 5}
+    min_clearance_m: {min: 0.09958502924521175, mean: 0.1153, std: 0.005242, worst: 0.1059, n: 5}
+    occ_iou_mean: {min: 0.4439466378894939, mean: 0.4529, std: 0.002987, worst: 0.4499, n: 5}
+    occ_precision_final: {min: 0.9661338072057126, mean: 0.9736, std: 0.002478, worst: 0.9703, n: 5}
+    occ_precision_mean: {min: 0.9658078379630007, mean: 0.9805, std: 0.004884, worst: 0.9733, n: 5}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    occ_recall_mean: {min: 0.9716289193534963, mean: 0.9754, std: 0.001259, worst: 0.9739, n: 5}
-    path_length_m: {max: 2.727116348754068, mean: 2.662, std: 0.02179, worst: 2.701, n: 5}
+    occ_recall_mean: {min: 0.9571644847304783, mean: 0.9721, std: 0.00497, worst: 0.969, n: 5}
+    path_length_m: {max: 2.5787980622235014, mean: 2.459, std: 0.03998, worst: 2.477, n: 5}
+    provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    reward_total: {min: 10.95716854116986, mean: 10.97, std: 0.004295, worst: 10.97, n: 5}
+    reward_total: {min: 11.156346727149465, mean: 11.23, std: 0.0233, worst: 11.18, n: 5}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    spl: {min: 0.8231270433603096, mean: 0.8436, std: 0.006833, worst: 0.8315, n: 5}
-    spl_vs_oracle: {min: 0.9577960239034805, mean: 0.9817, std: 0.007951, worst: 0.9675, n: 5}
+    spl: {min: 0.8678381725876905, mean: 0.9134, std: 0.01518, worst: 0.9066, n: 5}
+    spl_vs_oracle: {min: 0.9696014255052151, mean: 1.02, std: 0.01696, worst: 1.013, n: 5}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    time_to_goal_s: {max: 10.162492235949287, mean: 9.76, std: 0.1342, worst: 10.0, n: 5}
+    time_to_goal_s: {max: 8.070820393249491, mean: 7.4, std: 0.2236, worst: 7.8, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
   box-1m-v0/v0/stereo:
     bad0.5_pct: {max: 13.418093049013358, mean: 12.18, std: 0.4112, worst: 12.64, n: 5}
@@ -89,8 +91,8 @@ jobs:
     epe_px[1-2m]: {max: 0.14332598942316244, mean: 0.1136, std: 0.009896, worst: 0.1313, n: 5}
     epe_px[2-3m]: {max: 0.955065319962788, mean: 0.6581, std: 0.09898, worst: 0.7857, n: 5}
     epe_px[3-4.5m]: {max: 0.508270390512211, mean: 0.3695, std: 0.04624, worst: 0.4235, n: 5}
-    occ_iou: {min: 0.1329526145641227, mean: 0.2386, std: 0.03521, worst: 0.1915, n: 5}
-    occ_precision: {min: 0.23273411428907145, mean: 0.4743, std: 0.08051, worst: 0.3659, n: 5}
+    occ_iou: {min: 0.20701645906743532, mean: 0.315, std: 0.03601, worst: 0.2571, n: 5}
+    occ_precision: {min: 0.35824759626217306, mean: 0.6677, std: 0.1032, worst: 0.5172, n: 5}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
   box-1m-v0/v1/stereo:
     bad0.5_pct: {max: 19.450134808701783, mean: 13.75, std: 1.9, worst: 15.44, n: 5}
@@ -128,8 +130,8 @@ jobs:
     epe_px[1-2m]: {max: 0.0962992192495435, mean: 0.06537, std: 0.01031, worst: 0.07659, n: 5}
     epe_px[2-3m]: {max: 1.1417038089723845, mean: 0.6476, std: 0.1647, worst: 0.8266, n: 5}
     epe_px[3-4.5m]: {max: 0.6207892421555017, mean: 0.4059, std: 0.07163, worst: 0.4783, n: 5}
-    occ_iou: {min: 0.040524780553859746, mean: 0.2114, std: 0.05696, worst: 0.1508, n: 5}
-    occ_precision: {min: 0.092825735424172, mean: 0.3985, std: 0.1019, worst: 0.2946, n: 5}
+    occ_iou: {min: 0.1147237642846411, mean: 0.2867, std: 0.05731, worst: 0.2222, n: 5}
+    occ_precision: {min: 0.23827958343279987, mean: 0.5733, std: 0.1117, worst: 0.4231, n: 5}
     occ_recall: {min: 0.9065672250606138, mean: 0.9879, std: 0.0271, worst: 0.9394, n: 5}
   box-2m-v0/v0/episode-calibrated:
     calib_baseline_err_rel: {max: 0.0004493067743640726, mean: 0.0001369, std: 0.0001041, worst: 0.0002497,
@@ -144,26 +146,27 @@ jobs:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    distance_to_goal_m: {max: 0.27696350714933893, mean: 0.2342, std: 0.01426, worst: 0.2496, n: 5}
+    distance_to_goal_m: {max: 0.2655709462660137, mean: 0.2294, std: 0.01206, worst: 0.2455, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    min_clearance_m: {min: 0.13542899302473196, mean: 0.1777, std: 0.01408, worst: 0.161, n: 5}
-    occ_iou_mean: {min: 0.44660383864676756, mean: 0.4722, std: 0.008544, worst: 0.4587, n: 5}
-    occ_precision_final: {min: 0.9337447446806766, mean: 0.978, std: 0.01476, worst: 0.9566, n: 5}
-    occ_precision_mean: {min: 0.9339126843682294, mean: 0.9632, std: 0.009751, worst: 0.9518, n: 5}
+    min_clearance_m: {min: 0.07363871482116068, mean: 0.1324, std: 0.0196, worst: 0.113, n: 5}
+    occ_iou_mean: {min: 0.44170941880452114, mean: 0.4669, std: 0.008395, worst: 0.4547, n: 5}
+    occ_precision_final: {min: 0.9529998781428831, mean: 0.9796, std: 0.008872, worst: 0.9688, n: 5}
+    occ_precision_mean: {min: 0.9326309075021822, mean: 0.966, std: 0.01112, worst: 0.9525, n: 5}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    occ_recall_mean: {min: 0.9786373324604359, mean: 0.9886, std: 0.003337, worst: 0.9858, n: 5}
-    path_length_m: {max: 3.9118527116461443, mean: 3.605, std: 0.1024, worst: 3.725, n: 5}
+    occ_recall_mean: {min: 0.9719591162458401, mean: 0.9861, std: 0.004699, worst: 0.982, n: 5}
+    path_length_m: {max: 3.8039346427397653, mean: 3.427, std: 0.1258, worst: 3.625, n: 5}
+    provisional_steps: {max: 4.7115214431215895, mean: 0.8, std: 1.304, worst: 3.0, n: 5}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    reward_total: {min: 11.71208509049037, mean: 11.89, std: 0.05791, worst: 11.85, n: 5}
+    reward_total: {min: 11.75536040326119, mean: 12.03, std: 0.09175, worst: 11.93, n: 5}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    spl: {min: 0.8085859429618939, mean: 0.8844, std: 0.02527, worst: 0.8553, n: 5}
-    spl_vs_oracle: {min: 0.8805362471962659, mean: 0.9631, std: 0.02752, worst: 0.9314, n: 5}
+    spl: {min: 0.8309310491975114, mean: 0.9307, std: 0.03325, worst: 0.8788, n: 5}
+    spl_vs_oracle: {min: 0.8745494116778196, mean: 0.9795, std: 0.035, worst: 0.9249, n: 5}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    time_to_goal_s: {max: 11.958307770719742, mean: 10.6, std: 0.4528, worst: 10.9, n: 5}
+    time_to_goal_s: {max: 11.80672207954656, mean: 9.2, std: 0.8689, worst: 10.1, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
   box-2m-v0/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
@@ -206,8 +209,8 @@ jobs:
     epe_px[1-2m]: {max: 0.08469745555227465, mean: 0.07626, std: 0.002814, worst: 0.08113, n: 5}
     epe_px[2-3m]: {max: 0.3606461237854772, mean: 0.2838, std: 0.0256, worst: 0.3113, n: 5}
     epe_px[3-4.5m]: {max: 0.483333072484017, mean: 0.3816, std: 0.0339, worst: 0.4203, n: 5}
-    occ_iou: {min: 0.08933069542020633, mean: 0.1983, std: 0.03633, worst: 0.1583, n: 5}
-    occ_precision: {min: 0.1445296781999958, mean: 0.3715, std: 0.07565, worst: 0.2844, n: 5}
+    occ_iou: {min: 0.25587355414956364, mean: 0.3491, std: 0.03109, worst: 0.2969, n: 5}
+    occ_precision: {min: 0.464171619797777, mean: 0.7253, std: 0.08703, worst: 0.5849, n: 5}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0:
     bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
@@ -246,9 +249,9 @@ jobs:
     epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
     epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
     epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
-    occ_iou: {min: 0.06523029278033884, mean: 0.1061, std: 0.01362, worst: 0.09268, n: 5}
-    occ_precision: {min: 0.1326262075778821, mean: 0.2142, std: 0.02718, worst: 0.1856, n: 5}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
+    occ_iou: {min: 0.13264037132077056, mean: 0.2907, std: 0.05268, worst: 0.2373, n: 5}
+    occ_precision: {min: 0.16592433673626383, mean: 0.6948, std: 0.1763, worst: 0.5116, n: 5}
+    occ_recall: {min: 0.8, mean: 0.8, std: 0.0, worst: 0.8, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0.02:
     bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
     bad1_pct: {max: 12.490421951085075, mean: 11.01, std: 0.4927, worst: 11.61, n: 5}
@@ -282,9 +285,9 @@ jobs:
     epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
     epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
     epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
-    occ_iou: {min: 0.07376382869292233, mean: 0.1146, std: 0.01361, worst: 0.1005, n: 5}
-    occ_precision: {min: 0.13680162256540648, mean: 0.2145, std: 0.02589, worst: 0.191, n: 5}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
+    occ_iou: {min: 0.23619311057069708, mean: 0.3329, std: 0.03224, worst: 0.28, n: 5}
+    occ_precision: {min: 0.4565656874058565, mean: 0.8669, std: 0.1368, worst: 0.6471, n: 5}
+    occ_recall: {min: 0.8, mean: 0.8, std: 0.0, worst: 0.8, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0.05:
     bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
     bad1_pct: {max: 12.490421951085075, mean: 11.01, std: 0.4927, worst: 11.61, n: 5}
@@ -318,9 +321,9 @@ jobs:
     epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
     epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
     epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
-    occ_iou: {min: 0.021616766724451036, mean: 0.04599, std: 0.008124, worst: 0.0355, n: 5}
-    occ_precision: {min: 0.05121192501887567, mean: 0.1029, std: 0.01723, worst: 0.07586, n: 5}
-    occ_recall: {min: 0.5125025880166793, mean: 0.6467, std: 0.04472, worst: 0.6, n: 5}
+    occ_iou: {min: 0.09246903909110472, mean: 0.1102, std: 0.005897, worst: 0.1, n: 5}
+    occ_precision: {min: 0.45004420883589213, mean: 0.8886, std: 0.1462, worst: 0.6429, n: 5}
+    occ_recall: {min: 0.5333333333333333, mean: 0.5333, std: 0.0, worst: 0.5333, n: 5}
   calib-session-v0/v0/calibration:
     baseline_err_rel: {max: 0.0005693779509555999, mean: 0.0001452, std: 0.0001414, worst: 0.0003502,
       n: 5}
@@ -371,6 +374,6 @@ jobs:
     epe_px[1-2m]: {max: 0.14332248600676012, mean: 0.1409, std: 0.000823, worst: 0.1421, n: 5}
     epe_px[2-3m]: {max: 1.0911020924296158, mean: 0.712, std: 0.1264, worst: 0.8454, n: 5}
     epe_px[3-4.5m]: {max: 0.5161379425696697, mean: 0.3552, std: 0.05365, worst: 0.4283, n: 5}
-    occ_iou: {min: 0.038178854182155705, mean: 0.05907, std: 0.006963, worst: 0.04762, n: 5}
-    occ_precision: {min: 0.2379485720988237, mean: 0.5927, std: 0.1183, worst: 0.41, n: 5}
+    occ_iou: {min: 0.03804923430024644, mean: 0.06409, std: 0.00868, worst: 0.05109, n: 5}
+    occ_precision: {min: 0.1929582858245294, mean: 0.6864, std: 0.1645, worst: 0.4556, n: 5}
     occ_recall: {min: 0.6296296296296297, mean: 0.6296, std: 0.0, worst: 0.6296, n: 5}
