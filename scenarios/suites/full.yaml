@@ -7,11 +7,10 @@ description: >-
   episodes of the oracle and the stereo agent, and a sweep of the yaw between the cameras.
 timeout_s: 900
 tolerance: {rel: 0.05, abs: 1.0e-6}
-# No per-job thresholds file yet: the one derived over 3 seeds before the dense left band and
-# SPL's independent optimum no longer held (re-derive: stereonav run full --seeds 3
-# --derive-thresholds FILE, about 45 min on 2 cores, and name it here). Jobs are held to their
-# scenarios' thresholds, the checks' defaults (episodes: success, no collision, spl_vs_oracle)
-# and the baseline.
+# Per-job bounds from the spread over seeds (stereonav run full --seeds 3 --derive-thresholds,
+# about 15 min on 2 cores), on top of the scenarios' thresholds and the checks' defaults
+# (episodes: success, no collision, spl_vs_oracle):
+thresholds: ../thresholds/full.yaml
 # Floors where 5 % of a small number is noise (first matching pattern wins):
 tolerances:
   "depth_*bias_pct*": {rel: 0.05, abs: 1.0}    # percentage points
