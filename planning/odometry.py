@@ -83,9 +83,10 @@ class VisualOdometry:
     rectified left camera in the robot frame (the stack's); fallback: the pose source whose
     motion stands in where tracking fails (it is asked every frame); start: (x, y, yaw).
 
-    Per frame: the keyframe's corners are tracked from the previous image (Lucas-Kanade, checked
-    by tracking back), ``cv2.solvePnPRansac`` finds the camera's motion since the keyframe from
-    their 3-D points (the keyframe's depth) and tracked pixels, refined on the inliers
+    Per frame: the keyframe's corners are tracked from the previous image (Lucas-Kanade,
+    starting where the fallback's motion since the last frame puts them, checked by tracking
+    back), ``cv2.solvePnPRansac`` finds the camera's motion since the keyframe from their 3-D
+    points (the keyframe's depth) and tracked pixels, refined on the inliers
     (``cv2.solvePnPRefineLM``), and the robot's pose is the keyframe's composed with it,
     projected onto the floor (x, y, yaw). :attr:`inliers` is the last frame's count,
     :attr:`fallbacks` the frames where the fallback's motion was used.
@@ -117,10 +118,11 @@ class VisualOdometry:
         before, self._fallback_pose = self._fallback_pose, fallback
         gray = cv2.cvtColor(stereo.left_rect, cv2.COLOR_RGB2GRAY)
         if self._gray is not None:
-            T_key_cam = self._track(gray)
+            predicted = compose_pose(self._pose, relative_pose(before, fallback))
+            T_key_cam = self._track(gray, predicted)
             if T_key_cam is None:
                 self.fallbacks += 1
-                self._pose = compose_pose(self._pose, relative_pose(before, fallback))
+                self._pose = predicted
                 self._points = None
             else:
                 self._pose = planar_pose(self._T_world_key @ T_key_cam @ self.T_rect_robot)
@@ -129,15 +131,25 @@ class VisualOdometry:
         self._gray = gray
         return self._pose.copy()
 
-    def _track(self, gray: np.ndarray) -> np.ndarray | None:
+    def _track(self, gray: np.ndarray, predicted: np.ndarray) -> np.ndarray | None:
         """T_key_cam (4, 4): the current camera in the keyframe's, or None when too few
-        tracks agree."""
+        tracks agree. predicted: (x, y, yaw) the fallback's motion puts the robot at: where the
+        keyframe's points should appear is where Lucas-Kanade starts looking, and PnP too
+        (a turn in place moves the image 40 px a frame: from the last position, a repetitive
+        texture such as brick courses locks the tracks one period off, all alike)."""
         cfg = self.config
         if self._points is None or len(self._points) < cfg.min_inliers:
             return None
+        T_guess = invert(invert(self._T_world_key) @ pose_matrix(predicted) @ self.T_robot_rect)
+        guess = self._pixels.copy()
+        cam = self._points @ T_guess[:3, :3].T + T_guess[:3, 3]
+        ahead = cam[:, 2] > 1e-3
+        uvw = cam[ahead] @ self.K.T
+        guess[ahead] = (uvw[:, :2] / uvw[:, 2:]).astype(np.float32)
         lk = {"winSize": LK_WINDOW, "maxLevel": LK_LEVELS}
         p0 = self._pixels.reshape(-1, 1, 2)
-        p1, ok1, _ = cv2.calcOpticalFlowPyrLK(self._gray, gray, p0, None, **lk)
+        p1, ok1, _ = cv2.calcOpticalFlowPyrLK(self._gray, gray, p0, guess.reshape(-1, 1, 2),
+                                              flags=cv2.OPTFLOW_USE_INITIAL_FLOW, **lk)
         back, ok2, _ = cv2.calcOpticalFlowPyrLK(gray, self._gray, p1, None, **lk)
         h, w = gray.shape
         p1 = p1.reshape(-1, 2)
@@ -149,8 +161,9 @@ class VisualOdometry:
         self.inliers = 0
         if len(points) < cfg.min_inliers:
             return None
+        rvec0 = cv2.Rodrigues(np.ascontiguousarray(T_guess[:3, :3]))[0].ravel()
         found, rvec, tvec, inliers = cv2.solvePnPRansac(
-            points, pixels, self.K, None, self._rvec.copy(), self._tvec.copy(),
+            points, pixels, self.K, None, rvec0, T_guess[:3, 3].copy(),
             useExtrinsicGuess=True, iterationsCount=100,
             reprojectionError=cfg.reprojection_error, confidence=0.999,
             flags=cv2.SOLVEPNP_ITERATIVE)
