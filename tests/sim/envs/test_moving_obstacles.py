@@ -57,10 +57,16 @@ def test_true_poses_follow_the_script_and_are_the_bodies_poses():
     # 3 s at 0.5 m/s: 1.5 m up the crossing; 0.9 m down for the cart
     assert seen[-1]["person"][:2] == pytest.approx((2.0, -0.5), abs=1e-6)
     assert seen[-1]["cart"][:2] == pytest.approx((4.0, 0.1), abs=1e-6)
-    # the clearance to them: to the nearer one's (the person's) surface, less the robot's radius
-    robot = env.pose[:2]
-    d = math.hypot(*(seen[-1]["person"][:2] - robot)) - 0.25 - env.task.robot_radius
-    assert info["clearance_moving"] == pytest.approx(d, abs=1e-9)
+    # the clearance to them: from the nearer one's (the person's) surface to the AGV's chassis
+    # and wheels (boxes about the axle; plain geometry, the outline is sampled every 5 mm)
+    agv, (x, y, yaw) = spec.agv, env.pose
+    person = np.asarray(seen[-1]["person"][:2]) - (x, y)
+    u, v = person @ np.array([[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]])
+    boxes = [(agv.chassis_x, 0.0, agv.footprint[0] / 2, agv.footprint[1] / 2)] + [
+        (0.0, s * agv.wheel_base / 2, agv.wheel_radius, agv.wheel_width / 2) for s in (1, -1)]
+    d = min(math.hypot(max(abs(u - cx) - a, 0.0), max(abs(v - cy) - b, 0.0))
+            for cx, cy, a, b in boxes) - 0.25
+    assert info["clearance_moving"] == pytest.approx(d, abs=3e-3)
     # the top-down picture draws them where they are now (the robot stood still)
     moved = np.any(env.render() != before, axis=2)
     assert moved.any()
@@ -79,7 +85,7 @@ def test_a_person_walking_into_the_robot_is_a_moving_collision():
     assert result.metrics["collision_moving"] == 1.0 and result.metrics["collision_static"] == 0.0
     # the robot disc met the person after (2 - 0.25 - front of the chassis) / 0.5 s
     assert result.collision.t == pytest.approx((2.0 - 0.25 - 0.10) / 0.5, abs=0.15)
-    assert result.metrics["min_clearance_moving_m"] < 0.0
+    assert result.metrics["min_clearance_moving_m"] == pytest.approx(0.0, abs=0.01)  # touching
 
 
 def test_driving_into_a_static_box_is_a_static_collision():
