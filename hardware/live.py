@@ -70,7 +70,7 @@ class LiveLoop:
             navigator=self.agent.navigator, follower=self.agent.follower,
             calibration=calibration, matcher=self.agent.matcher, mount=cfg.camera)
         if pose_source is None:
-            commands = DeadReckoning(drive)
+            commands = DeadReckoning(drive, limits=self.stack.follower.limits)
             drive = commands if drive is not None else None
             pose_source = make_pose_source(
                 cfg.pose, commands=commands, read_ticks=encoders, wheel_base=wheel_base,

@@ -85,15 +85,21 @@ class DeadReckoning:
     It is a :class:`planning.drive.Drive` in front of ``drive``: commands and stops pass on to
     it (None: nothing is driven; the commands are only remembered, as the simulator's agent
     sends its own). :meth:`pose` advances the pose by the last command sent, held since the
-    previous frame (:func:`frame_interval`), along the exact arc of constant (v, ω) (a robot
-    that was never commanded stays at ``start``). start: (x, y, yaw), m and rad.
+    previous frame (:func:`frame_interval`), along the arc of the distance and turn it drove
+    (a robot that was never commanded stays at ``start``). With ``limits`` the velocity runs
+    from the one the previous interval ended at toward the command at the drive's
+    ``max_accel`` and ``max_alpha`` (a trapezoidal profile, as motor controllers and the
+    simulated AGV ramp it), else it jumps to the command at once. start: (x, y, yaw), m and rad.
     """
 
     def __init__(self, drive: Drive | None = None,
-                 start: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
+                 start: tuple[float, float, float] = (0.0, 0.0, 0.0), *,
+                 limits: DriveLimits | None = None) -> None:
         self.drive = drive
+        self.limits = limits
         self._pose = np.array(start, np.float64)
         self._command = (0.0, 0.0)
+        self._velocity = (0.0, 0.0)  # where the previous interval's profile ended
         self._t: float | None = None
 
     def command(self, v: float, omega: float) -> None:
@@ -111,10 +117,28 @@ class DeadReckoning:
     def pose(self, frame: StereoFrame, stereo: StereoOutput | None = None) -> np.ndarray:
         dt = frame_interval(frame.t_left, self._t, 0.0)
         self._t = frame.t_left
-        v, w = self._command
-        if dt > 0 and (v or w):
-            self._pose = arc_step(self._pose, v * dt, w * dt)
+        if dt <= 0:
+            return self._pose.copy()
+        if self.limits is None:
+            (ds, v), (dyaw, w) = ((c * dt, c) for c in self._command)
+        else:
+            lim = self.limits
+            (ds, v), (dyaw, w) = (
+                ramp(start, target, rate, dt) for start, target, rate in zip(
+                    self._velocity, self._command, (lim.max_accel, lim.max_alpha), strict=True))
+        self._velocity = (v, w)
+        if ds or dyaw:
+            self._pose = arc_step(self._pose, ds, dyaw)
         return self._pose.copy()
+
+
+def ramp(start: float, target: float, rate: float, dt: float) -> tuple[float, float]:
+    """(integral over dt, final value) of a quantity going from ``start`` toward ``target`` at
+    ``rate`` per second for ``dt`` s, then holding: a trapezoidal velocity profile."""
+    step = target - start
+    t = min(abs(step) / rate, dt)
+    end = start + math.copysign(rate * t, step)
+    return (start + end) / 2 * t + end * (dt - t), end
 
 
 def nearest_obstacle(points_robot: np.ndarray, floor_height: float, robot_height: float

@@ -126,7 +126,7 @@ class _StackAgent:
             navigator=self.config.navigator, follower=self.config.follower,
             **self._perception())
         start = task.scenario.start
-        self.commands = DeadReckoning(start=(start.x, start.y, start.yaw))
+        self.commands = DeadReckoning(start=(start.x, start.y, start.yaw), limits=task.limits)
         self._ticks = np.zeros(2, np.int64)
         self.pose_source = self._pose_source()
         self.trace = None

@@ -6,6 +6,8 @@ import re
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from planning.drive import DriveLimits
 from planning.grid import GridSpec
@@ -81,6 +83,35 @@ def test_dead_reckoning_integrates_the_commands_sent_on_arcs():
     np.testing.assert_array_equal(own.pose(_frame(1.0)), np.zeros(3))  # never commanded
     own.command(0.5, 0.0)
     np.testing.assert_allclose(own.pose(_frame(2.0)), [0.5, 0.0, 0.0], atol=1e-12)
+
+
+@given(st.lists(st.tuples(st.floats(-0.5, 0.5), st.floats(-1.5, 1.5)), min_size=1, max_size=8))
+def test_dead_reckoning_with_limits_follows_the_drives_trapezoidal_ramp(commands):
+    """Against the drive's set-point stepped every 1 ms toward each command at max_accel and
+    max_alpha (the simulated AGV's controller, at 4x its physics rate) and integrated along
+    the way: the distance and the turn agree to a millimetre and 0.1°."""
+    limits = DriveLimits(max_accel=1.0, max_alpha=3.0)
+    dr = DeadReckoning(limits=limits)
+    dr.pose(_frame(0.0))
+    x = y = yaw = v = w = 0.0
+    h = 1e-3
+    for k, (cv, cw) in enumerate(commands):
+        dr.command(cv, cw)
+        for _ in range(100):  # one 0.1 s frame
+            v += min(max(cv - v, -limits.max_accel * h), limits.max_accel * h)
+            w += min(max(cw - w, -limits.max_alpha * h), limits.max_alpha * h)
+            x, y, yaw = x + v * h * math.cos(yaw), y + v * h * math.sin(yaw), yaw + w * h
+        got = dr.pose(_frame(0.1 * (k + 1)))
+    assert np.hypot(got[0] - x, got[1] - y) < 1e-3
+    assert abs(math.remainder(got[2] - yaw, math.tau)) < math.radians(0.1)
+    jumping = DeadReckoning()  # without limits the command holds from the frame on: 25 cm
+    jumping.pose(_frame(0.0))
+    jumping.command(0.5, 0.0)
+    ramped = DeadReckoning(limits=limits)
+    ramped.pose(_frame(0.0))
+    ramped.command(0.5, 0.0)
+    assert jumping.pose(_frame(0.5))[0] == pytest.approx(0.25)
+    assert ramped.pose(_frame(0.5))[0] == pytest.approx(0.25 - 0.5 * 0.5 / 2)  # 0.5 s to 0.5 m/s
 
 
 def test_a_step_sees_the_wall_places_the_camera_and_times_every_stage():
