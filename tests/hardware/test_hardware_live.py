@@ -80,8 +80,9 @@ def test_loop_drives_the_gpio_motors_and_stops_them_at_the_end(recording):
         assert all(v > seen[0][0] for v, _, _ in seen[1:])
         assert seen[-1][1] > 0 and seen[-1][2] > 0  # both wheels forward
         np.testing.assert_array_equal(poses[0], np.zeros(3))
-        # Dead reckoning: each command held for the 0.1 s to the next frame.
-        np.testing.assert_allclose(poses[1], [seen[0][0] * 0.1, 0.0, 0.0], atol=1e-12)
+        # Dead reckoning: the speed ramps from rest to the first command at max_accel over the
+        # 0.1 s to the next frame (it is reachable in that time): half of it, on average.
+        np.testing.assert_allclose(poses[1], [seen[0][0] / 2 * 0.1, 0.0, 0.0], atol=1e-12)
         assert poses[-1][0] > poses[1][0]
         assert pins.pin(4).state == 0 and pins.pin(17).state == 0  # stopped when it ended
 
