@@ -329,7 +329,7 @@ class Navigator:
         cfg = self.config
         if cfg.look_closer_range <= 0:
             return None
-        waived = self._far(xy) & (self._distance <= cfg.inflation.inscribed_radius + 1e-9)
+        waived = self._far(xy) & self._blocked
         if not cfg.allow_unknown:
             waived &= ~self._unknown  # unknown space stays out of bounds
         blocked = self._blocked & ~waived
@@ -341,8 +341,10 @@ class Navigator:
 
     def _far(self, xy: np.ndarray) -> np.ndarray:
         """(rows, cols) bool: cells whose centre lies beyond ``look_closer_range`` of ``xy``."""
-        centres = self.grid.cell_to_world(np.stack(np.indices(self.grid.shape), axis=-1))
-        return np.hypot(*(centres - xy).transpose(2, 0, 1)) > self.config.look_closer_range
+        g = self.grid
+        x = g.origin[0] + (np.arange(g.shape[1]) + 0.5) * g.resolution - xy[0]
+        y = g.origin[1] + (np.arange(g.shape[0]) + 0.5) * g.resolution - xy[1]
+        return np.hypot(x[None, :], y[:, None]) > self.config.look_closer_range
 
     def _shortcut_blocked(self, cells: np.ndarray) -> np.ndarray:
         """Where a shortcut of the A* path ``cells`` may not pass: blocked cells, and unknown

@@ -119,13 +119,10 @@ class DeadReckoning:
         self._t = frame.t_left
         if dt <= 0:
             return self._pose.copy()
-        if self.limits is None:
-            (ds, v), (dyaw, w) = ((c * dt, c) for c in self._command)
-        else:
-            lim = self.limits
-            (ds, v), (dyaw, w) = (
-                ramp(start, target, rate, dt) for start, target, rate in zip(
-                    self._velocity, self._command, (lim.max_accel, lim.max_alpha), strict=True))
+        lim = self.limits
+        rates = (math.inf, math.inf) if lim is None else (lim.max_accel, lim.max_alpha)
+        (ds, v), (dyaw, w) = (ramp(start, target, rate, dt) for start, target, rate in
+                              zip(self._velocity, self._command, rates, strict=True))
         self._velocity = (v, w)
         if ds or dyaw:
             self._pose = arc_step(self._pose, ds, dyaw)
@@ -134,10 +131,13 @@ class DeadReckoning:
 
 def ramp(start: float, target: float, rate: float, dt: float) -> tuple[float, float]:
     """(integral over dt, final value) of a quantity going from ``start`` toward ``target`` at
-    ``rate`` per second for ``dt`` s, then holding: a trapezoidal velocity profile."""
+    ``rate`` per second for ``dt`` s, then holding: a trapezoidal velocity profile (an infinite
+    rate jumps to the target at once)."""
     step = target - start
-    t = min(abs(step) / rate, dt)
-    end = start + math.copysign(rate * t, step)
+    if abs(step) <= rate * dt:  # reached within the interval
+        t, end = abs(step) / rate, target
+    else:
+        t, end = dt, start + math.copysign(rate * dt, step)
     return (start + end) / 2 * t + end * (dt - t), end
 
 
