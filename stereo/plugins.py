@@ -16,8 +16,8 @@ The class is built once per matcher with the whole configuration (``num_disparit
 ``min_disparity``, ``block_size`` and the rest are there to be used or ignored). Its output is
 treated as the built-ins' is: values outside ``[min_disparity, max_disparity]`` become NaN,
 ``min_texture`` and ``min_texture_per_noise`` apply, ``refine_subpixel`` does not (the
-plug-in's own values are kept). So a
-plug-in is scored, tuned, recorded and benchmarked wherever a configuration names a backend:
+plug-in's own values are kept). So a plug-in is scored, tuned, recorded and benchmarked
+wherever a configuration names a backend:
 ``stereonav disparity --backend mypkg.matchers:MyMatcher``, a suite's stereo check, ``tune``.
 
 A path that does not import, names no class, or a class whose instances do not follow the
