@@ -161,9 +161,11 @@ class VisualOdometry:
         self.inliers = 0
         if len(points) < cfg.min_inliers:
             return None
-        rvec0 = cv2.Rodrigues(np.ascontiguousarray(T_guess[:3, :3]))[0].ravel()
+        # The guess goes in as (3, 1) columns: given (3,) vectors, OpenCV's binding starts
+        # from a copy it may not fill, and the same frame gives a different pose run to run.
+        rvec0 = cv2.Rodrigues(np.ascontiguousarray(T_guess[:3, :3]))[0].reshape(3, 1)
         found, rvec, tvec, inliers = cv2.solvePnPRansac(
-            points, pixels, self.K, None, rvec0, T_guess[:3, 3].copy(),
+            points, pixels, self.K, None, rvec0, T_guess[:3, 3].reshape(3, 1).copy(),
             useExtrinsicGuess=True, iterationsCount=100,
             reprojectionError=cfg.reprojection_error, confidence=0.999,
             flags=cv2.SOLVEPNP_ITERATIVE)
