@@ -25,6 +25,7 @@ from collections.abc import Callable, Sequence
 
 import cv2
 import numpy as np
+from scipy.optimize import least_squares
 
 from planning.settings import PoseConfig, VisualOdometryConfig
 from planning.stack import DeadReckoning, PoseSource
@@ -33,6 +34,7 @@ from planning.transforms import (
     compose_pose,
     homogeneous,
     invert,
+    nearest_arc,
     planar_pose,
     pose_matrix,
     relative_pose,
@@ -88,7 +90,8 @@ class VisualOdometry:
     back), ``cv2.solvePnPRansac`` finds the camera's motion since the keyframe from their 3-D
     points (the keyframe's depth) and tracked pixels, refined on the inliers
     (``cv2.solvePnPRefineLM``), and the robot's pose is the keyframe's composed with it,
-    projected onto the floor (x, y, yaw). :attr:`inliers` is the last frame's count,
+    projected onto the floor (x, y, yaw); with ``nonholonomic``, the frame's step from the
+    last measured pose is driven as the arc nearest it. :attr:`inliers` is the last frame's count,
     :attr:`fallbacks` the frames where the fallback's motion was used.
     """
 
@@ -101,13 +104,13 @@ class VisualOdometry:
         self.config = config
         self.fallback = fallback
         self._pose = np.array(start, np.float64)
+        self._measured = self._pose  # the last frame's pose as PnP measured it
         self._fallback_pose: np.ndarray | None = None
         self._gray: np.ndarray | None = None
         self._points: np.ndarray | None = None  # (N, 3) keyframe camera frame, m
         self._pixels: np.ndarray | None = None  # (N, 2) float32, tracked in the last image
         self._T_world_key: np.ndarray | None = None  # (4, 4) the keyframe's rectified camera
-        self._rvec = np.zeros(3)
-        self._tvec = np.zeros(3)
+        self._T_cam_key = np.eye(4)  # the last frame's camera in the keyframe's
         self.inliers = 0
         self.fallbacks = 0
 
@@ -125,7 +128,11 @@ class VisualOdometry:
                 self._pose = predicted
                 self._points = None
             else:
-                self._pose = planar_pose(self._T_world_key @ T_key_cam @ self.T_rect_robot)
+                measured = planar_pose(self._T_world_key @ T_key_cam @ self.T_rect_robot)
+                self._pose = (arc_step(self._pose, *nearest_arc(relative_pose(self._measured,
+                                                                              measured)))
+                              if self.config.nonholonomic else measured)
+                self._measured = measured
         if self._points is None or len(self._points) < self.config.keyframe_tracks:
             self._keyframe(gray, stereo.depth)
         self._gray = gray
@@ -173,18 +180,43 @@ class VisualOdometry:
             return None
         inliers = inliers.ravel()
         points, pixels = points[inliers], pixels[inliers]
-        rvec, tvec = cv2.solvePnPRefineLM(points, pixels, self.K, None, rvec, tvec)
-        rvec, tvec = rvec.ravel(), tvec.ravel()
-        T_cam_key = homogeneous(cv2.Rodrigues(rvec)[0], tvec)
-        step = T_cam_key @ invert(homogeneous(cv2.Rodrigues(self._rvec)[0], self._tvec))
+        if cfg.planar:
+            T_cam_key = self._refine_planar(points, pixels,
+                                            homogeneous(cv2.Rodrigues(rvec)[0], tvec.ravel()))
+        else:
+            rvec, tvec = cv2.solvePnPRefineLM(points, pixels, self.K, None, rvec, tvec)
+            T_cam_key = homogeneous(cv2.Rodrigues(rvec)[0], tvec.ravel())
+        step = T_cam_key @ invert(self._T_cam_key)
         turn = math.acos(min(1.0, max(-1.0, (np.trace(step[:3, :3]) - 1) / 2)))
         if not (np.isfinite(step).all() and np.linalg.norm(step[:3, 3]) <= cfg.max_step
                 and turn <= cfg.max_turn):
             return None
-        self._rvec, self._tvec = rvec, tvec
+        self._T_cam_key = T_cam_key
         self._points, self._pixels = points, pixels
         self.inliers = len(inliers)
         return invert(T_cam_key)
+
+    def _camera_motion(self, motion: np.ndarray) -> np.ndarray:
+        """T_cam_key (4, 4) of the robot's planar motion (x, y, yaw) since the keyframe."""
+        return self.T_rect_robot @ invert(pose_matrix(motion)) @ self.T_robot_rect
+
+    def _refine_planar(self, points: np.ndarray, pixels: np.ndarray,
+                       T_cam_key: np.ndarray) -> np.ndarray:
+        """T_cam_key refined on the inliers over the robot's planar motion alone (x, y, yaw
+        on the floor, the camera fixed on it), from PnP's 6-DoF solution: a robot on a floor
+        neither rolls, pitches nor rises, and leaving those free lets them soak up the
+        depth's noise, which then leaks into the yaw (Huber loss at the reprojection error)."""
+        K = self.K
+
+        def residuals(motion: np.ndarray) -> np.ndarray:
+            T = self._camera_motion(motion)
+            uvw = (points @ T[:3, :3].T + T[:3, 3]) @ K.T
+            return (uvw[:, :2] / uvw[:, 2:] - pixels).ravel()
+
+        start = planar_pose(self.T_robot_rect @ invert(T_cam_key) @ self.T_rect_robot)
+        fit = least_squares(residuals, start, loss="huber",
+                            f_scale=self.config.reprojection_error, x_scale=[0.01, 0.01, 0.01])
+        return self._camera_motion(fit.x)
 
     def _keyframe(self, gray: np.ndarray, depth: np.ndarray) -> None:
         """Start a keyframe at the current pose: corners with smooth, valid depth."""
@@ -194,7 +226,8 @@ class VisualOdometry:
         corners = cv2.goodFeaturesToTrack(gray, cfg.max_features, cfg.quality, cfg.min_distance,
                                           mask=mask, blockSize=7)
         self._T_world_key = pose_matrix(self._pose) @ self.T_robot_rect
-        self._rvec, self._tvec = np.zeros(3), np.zeros(3)
+        self._measured = self._pose
+        self._T_cam_key = np.eye(4)
         if corners is None:
             self._points, self._pixels = np.zeros((0, 3)), np.zeros((0, 2), np.float32)
             return
@@ -205,7 +238,7 @@ class VisualOdometry:
         offsets = np.array([-1, 0, 1])
         patch = z[v[:, None, None] + offsets[None, :, None],
                   u[:, None, None] + offsets[None, None, :]]  # (N, 3, 3)
-        zc = z[v, u]
+        zc = np.median(patch, axis=(1, 2))
         smooth = (patch.min(axis=(1, 2)) > 0) & (
             patch.max(axis=(1, 2)) - patch.min(axis=(1, 2)) <= cfg.depth_step * zc)
         uv, zc = uv[smooth].astype(np.float32), zc[smooth].astype(np.float64)

@@ -254,7 +254,13 @@ class VisualOdometryConfig(Config):
     tracked. When fewer than ``min_inliers`` agree, or the camera would have moved more than
     ``max_step`` m or turned more than ``max_turn`` rad since the previous frame (a degenerate
     solution), the frame's motion is the ``fallback`` source's (``commands`` or
-    ``wheel_odometry``) and a new keyframe starts.
+    ``wheel_odometry``) and a new keyframe starts. ``nonholonomic``: the robot is a
+    differential drive, so each frame's motion is taken as the arc nearest the measured step
+    (:func:`planning.transforms.nearest_arc`: its sideways part, which such a robot cannot
+    make, is dropped); False: the measured pose as it is. ``planar``: the pose is refined on
+    the inliers over the robot's motion on the floor alone (x, y, yaw: the camera rides on a
+    robot that neither rolls, pitches nor rises); False: over all six degrees of freedom
+    (``cv2.solvePnPRefineLM``).
     """
 
     max_features: int = Field(500, ge=8)
@@ -264,11 +270,13 @@ class VisualOdometryConfig(Config):
     depth_step: float = Field(0.03, gt=0)
     max_track_error: float = Field(1.0, gt=0)
     reprojection_error: float = Field(0.5, gt=0)
-    min_inliers: int = Field(20, ge=6)
+    min_inliers: int = Field(40, ge=6)
     keyframe_tracks: int = Field(200, ge=6)
     max_step: float = Field(0.3, gt=0)
     max_turn: float = Field(0.5, gt=0)
     fallback: Literal["commands", "wheel_odometry"] = "commands"
+    nonholonomic: bool = True
+    planar: bool = True
 
 
 class PoseConfig(Config):

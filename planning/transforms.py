@@ -74,6 +74,17 @@ def arc_step(pose: np.ndarray, ds: float, dyaw: float) -> np.ndarray:
     return np.array([x, y, math.remainder(yaw + dyaw, math.tau)])
 
 
+def nearest_arc(step: np.ndarray) -> tuple[float, float]:
+    """(ds, dyaw) of the arc (:func:`arc_step`) nearest a planar step (dx, dy, dyaw) in the
+    robot's frame: its turn, and the length of the arc whose chord is the step projected onto
+    the chord's direction (half the turn off the heading). A differential drive moves only
+    along such arcs: the step's sideways part is dropped."""
+    dx, dy, dyaw = (float(v) for v in step)
+    half = dyaw / 2
+    chord = dx * math.cos(half) + dy * math.sin(half)
+    return (chord * half / math.sin(half) if abs(half) > 1e-9 else chord), dyaw
+
+
 def relative_pose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Planar poses (..., 3) (x, y, yaw) -> the pose of b in a's frame (inv(a)·b), (..., 3),
     yaw wrapped to [-π, π]."""

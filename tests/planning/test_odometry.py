@@ -15,7 +15,7 @@ from pydantic import ValidationError
 from planning.odometry import VisualOdometry, WheelOdometry, trajectory_errors
 from planning.settings import PoseConfig, VisualOdometryConfig
 from planning.stack import DeadReckoning, PoseSource
-from planning.transforms import arc_step, relative_pose
+from planning.transforms import arc_step, nearest_arc, relative_pose
 from stereo.frame import StereoFrame
 
 
@@ -150,10 +150,25 @@ def test_the_pi_has_no_truth_and_wheel_odometry_there_needs_its_pins():
         LiveConfig(pose={"source": "wheel_odometry"})
 
 
-def test_visual_odometry_recovers_the_simulators_motion_on_rendered_frames():
-    """box-2m rendered at 640x480 from the start and after known motions (forward, a turn, a
-    curve): the motion VO finds from the stack's own rectified images and depth is the true one
-    within 5 mm and 0.2° (a few per cent of the step)."""
+@given(st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-math.pi, math.pi)),
+       st.floats(-0.3, 0.3), st.floats(-1.0, 1.0), st.floats(-0.02, 0.02))
+def test_the_arc_nearest_a_step_is_the_arc_itself_less_any_sideways_slip(start, ds, dyaw,
+                                                                         slip):
+    """An arc, measured from any pose, is found again exactly; a sideways slip across its
+    chord changes neither its length nor its turn."""
+    arc = relative_pose(start, arc_step(start, ds, dyaw))
+    assert np.allclose(nearest_arc(arc), (ds, dyaw), atol=1e-9)
+    c, s = math.cos(dyaw / 2), math.sin(dyaw / 2)
+    slipped = arc + np.array([-s * slip, c * slip, 0.0])
+    assert np.allclose(nearest_arc(slipped), (ds, dyaw), atol=1e-9)
+
+
+@pytest.mark.parametrize("planar", [True, False], ids=["planar", "six-dof"])
+def test_visual_odometry_recovers_the_simulators_motion_on_rendered_frames(planar):
+    """box-2m rendered at 640x480 from the start and after known motions along arcs (forward,
+    a turn in place, a curve): the motion VO finds from the stack's own rectified images and
+    depth is the true one within 5 mm and 0.2° (a few per cent of the step), refined over the
+    robot's planar motion or over all six degrees of freedom."""
     from planning.settings import AGENT_MATCHER
     from sim.scenario.loading import load_scenario
     from sim.scenario.schema import Pose2D
@@ -162,12 +177,14 @@ def test_visual_odometry_recovers_the_simulators_motion_on_rendered_frames():
 
     spec = load_scenario("box-2m-v0")
     s = spec.start
-    poses = [(s.x, s.y, s.yaw), (s.x + 0.08, s.y, s.yaw), (s.x + 0.08, s.y, s.yaw + 0.08),
-             (s.x + 0.15, s.y + 0.02, s.yaw + 0.12)]
+    poses = [np.array([s.x, s.y, s.yaw])]
+    for ds, dyaw in [(0.08, 0.0), (0.0, 0.08), (0.07, 0.06)]:
+        poses.append(arc_step(poses[-1], ds, dyaw))
     with SimStereoRig(spec, truth=False) as rig:
         pipeline = StereoPipeline(rig.calibration, AGENT_MATCHER)
         T_robot_rect = spec.agv.camera.T_robot_rect(rig.calibration.R1)
-        vo = VisualOdometry(rig.calibration.P1, T_robot_rect, VisualOdometryConfig(),
+        vo = VisualOdometry(rig.calibration.P1, T_robot_rect,
+                            VisualOdometryConfig(planar=planar),
                             fallback=DeadReckoning(), start=poses[0])
         for x, y, yaw in poses:
             rig.reset(Pose2D(x=x, y=y, yaw=yaw))
