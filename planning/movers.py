@@ -94,23 +94,19 @@ def blobs(hits: np.ndarray, fresh: np.ndarray, grid: GridSpec, max_extent: float
     """The frame's hit cells ((rows, cols) bool) grouped into blobs 8-connected within one cell
     (a gap of one missed cell does not split a person), those no wider than ``max_extent`` m
     (walls are not movers); fresh: (rows, cols) bool, the hits that read free before."""
-    rows, cols = np.flatnonzero(hits.any(axis=1)), np.flatnonzero(hits.any(axis=0))
-    if not len(rows):
+    labels, n = ndimage.label(ndimage.binary_dilation(hits, _EIGHT), _EIGHT)
+    if n == 0:
         return []
-    lo = np.maximum([rows[0] - 1, cols[0] - 1], 0)  # the frame's view: label only there
-    window = (slice(lo[0], rows[-1] + 2), slice(lo[1], cols[-1] + 2))
-    sub = hits[window]
-    labels, n = ndimage.label(ndimage.binary_dilation(sub, _EIGHT), _EIGHT)
-    labels = np.where(sub, labels, 0)
+    labels = np.where(hits, labels, 0)
     rc = np.argwhere(labels)
     lab = labels[rc[:, 0], rc[:, 1]] - 1
-    fresh = fresh[window]
-    xy = grid.cell_to_world(rc + lo)
+    xy = grid.cell_to_world(rc)
     count = np.bincount(lab, minlength=n)
     centre = np.column_stack([np.bincount(lab, xy[:, k], n) for k in range(2)]) / np.maximum(
         count, 1)[:, None]
     half = grid.resolution / 2
-    lo, hi = np.full((n, 2), np.inf), np.full((n, 2), -np.inf)
+    lo = np.full((n, 2), np.inf)
+    hi = np.full((n, 2), -np.inf)
     np.minimum.at(lo, lab, xy)
     np.maximum.at(hi, lab, xy)
     reach = np.zeros(n)
