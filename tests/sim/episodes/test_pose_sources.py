@@ -40,3 +40,11 @@ def test_every_source_drives_and_its_drift_is_scored(metrics):
     assert metrics["wheels"]["pose_ate_m"] < 0.01
     assert metrics["slipping"]["pose_ate_m"] > 3 * metrics["wheels"]["pose_ate_m"]
     assert metrics["visual"]["pose_ate_m"] < 0.02
+
+
+def test_visual_odometry_gives_the_same_poses_run_to_run(metrics):
+    """The same frames, the same poses: OpenCV's PnP once started from memory it had not
+    filled, and the same episode drifted differently each time."""
+    again = _episode(source="visual_odometry")
+    assert again["pose_ate_m"] == metrics["visual"]["pose_ate_m"]
+    assert again["path_length_m"] == metrics["visual"]["path_length_m"]
