@@ -38,6 +38,7 @@ from planning.transforms import (
     planar_pose,
     pose_matrix,
     relative_pose,
+    transform_points,
 )
 from stereo.frame import StereoFrame
 from stereo.pipeline import StereoOutput
@@ -206,16 +207,39 @@ class VisualOdometry:
         on the floor, the camera fixed on it), from PnP's 6-DoF solution: a robot on a floor
         neither rolls, pitches nor rises, and leaving those free lets them soak up the
         depth's noise, which then leaks into the yaw (Huber loss at the reprojection error)."""
-        K = self.K
+        fx, fy, cx, cy = self.K[0, 0], self.K[1, 1], self.K[0, 2], self.K[1, 2]
+        R_cam = self.T_rect_robot[:3, :3]
+        # the keyframe's points in the keyframe's robot frame, X; the current robot at motion
+        # (x, y, yaw) in it sees them at Y = Rz(yaw)^T (X - (x, y, 0)), its camera at R_cam Y + t
+        X = transform_points(self.T_robot_rect, points)
+
+        def robot_points(motion: np.ndarray) -> tuple[np.ndarray, float, float]:
+            c, s = math.cos(motion[2]), math.sin(motion[2])
+            d = X - np.array([motion[0], motion[1], 0.0])
+            return np.column_stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1],
+                                    d[:, 2]]), c, s
 
         def residuals(motion: np.ndarray) -> np.ndarray:
-            T = self._camera_motion(motion)
-            uvw = (points @ T[:3, :3].T + T[:3, 3]) @ K.T
-            return (uvw[:, :2] / uvw[:, 2:] - pixels).ravel()
+            p = robot_points(motion)[0] @ R_cam.T + self.T_rect_robot[:3, 3]
+            return np.column_stack([fx * p[:, 0] / p[:, 2] + cx - pixels[:, 0],
+                                    fy * p[:, 1] / p[:, 2] + cy - pixels[:, 1]]).ravel()
+
+        def jacobian(motion: np.ndarray) -> np.ndarray:
+            Y, c, s = robot_points(motion)
+            p = Y @ R_cam.T + self.T_rect_robot[:3, 3]
+            # d p / d (x, y, yaw): R_cam times dY = (-c, s, 0), (-s, -c, 0), (Y_y, -Y_x, 0)
+            dp = np.stack([np.broadcast_to(R_cam @ [-c, s, 0.0], p.shape),
+                           np.broadcast_to(R_cam @ [-s, -c, 0.0], p.shape),
+                           np.column_stack([Y[:, 1], -Y[:, 0]]) @ R_cam[:, :2].T], axis=2)
+            z = p[:, 2:3]
+            du = fx * (dp[:, 0] / z - p[:, 0:1] * dp[:, 2] / z ** 2)
+            dv = fy * (dp[:, 1] / z - p[:, 1:2] * dp[:, 2] / z ** 2)
+            return np.stack([du, dv], axis=1).reshape(-1, 3)
 
         start = planar_pose(self.T_robot_rect @ invert(T_cam_key) @ self.T_rect_robot)
-        fit = least_squares(residuals, start, loss="huber",
-                            f_scale=self.config.reprojection_error, x_scale=[0.01, 0.01, 0.01])
+        fit = least_squares(residuals, start, jac=jacobian, loss="huber",
+                            f_scale=self.config.reprojection_error, x_scale=[0.01, 0.01, 0.01],
+                            xtol=1e-6, ftol=1e-6)
         return self._camera_motion(fit.x)
 
     def _keyframe(self, gray: np.ndarray, depth: np.ndarray) -> None:

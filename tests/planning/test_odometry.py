@@ -163,6 +163,25 @@ def test_the_arc_nearest_a_step_is_the_arc_itself_less_any_sideways_slip(start, 
     assert np.allclose(nearest_arc(slipped), (ds, dyaw), atol=1e-9)
 
 
+@given(st.floats(-0.2, 0.2), st.floats(-0.05, 0.05), st.floats(-0.3, 0.3))
+def test_the_planar_refinement_finds_a_planar_motion_from_a_rough_start(x, y, yaw):
+    """Keyframe points seen after a known motion on the floor, from a camera pitched, offset
+    and turned on the robot: refined from a start 2 cm and 0.6° off, the motion comes back
+    exactly."""
+    from planning.transforms import camera_mount
+
+    K = np.array([[500.0, 0, 320, 0], [0, 500, 240, 0], [0, 0, 1, 0]])
+    vo = VisualOdometry(K, camera_mount(0.3, 0.1, (0.08, 0.02), 0.01), VisualOdometryConfig(),
+                        fallback=DeadReckoning())
+    rng = np.random.default_rng(0)
+    points = np.column_stack([rng.uniform(-1, 1, 200), rng.uniform(-0.5, 0.3, 200),
+                              rng.uniform(1, 4, 200)])
+    T = vo._camera_motion(np.array([x, y, yaw]))
+    uvw = (points @ T[:3, :3].T + T[:3, 3]) @ vo.K.T
+    start = vo._camera_motion(np.array([x + 0.02, y - 0.02, yaw + 0.01]))
+    assert np.allclose(vo._refine_planar(points, uvw[:, :2] / uvw[:, 2:], start), T, atol=1e-9)
+
+
 @pytest.mark.parametrize("planar", [True, False], ids=["planar", "six-dof"])
 def test_visual_odometry_recovers_the_simulators_motion_on_rendered_frames(planar):
     """box-2m rendered at 640x480 from the start and after known motions along arcs (forward,
