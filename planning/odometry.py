@@ -206,7 +206,8 @@ class VisualOdometry:
         """T_cam_key refined on the inliers over the robot's planar motion alone (x, y, yaw
         on the floor, the camera fixed on it), from PnP's 6-DoF solution: a robot on a floor
         neither rolls, pitches nor rises, and leaving those free lets them soak up the
-        depth's noise, which then leaks into the yaw (Huber loss at the reprojection error)."""
+        depth's noise, which then leaks into the yaw (Levenberg-Marquardt on the RANSAC
+        inliers, as ``cv2.solvePnPRefineLM`` does over six)."""
         fx, fy, cx, cy = self.K[0, 0], self.K[1, 1], self.K[0, 2], self.K[1, 2]
         R_cam = self.T_rect_robot[:3, :3]
         # the keyframe's points in the keyframe's robot frame, X; the current robot at motion
@@ -237,9 +238,8 @@ class VisualOdometry:
             return np.stack([du, dv], axis=1).reshape(-1, 3)
 
         start = planar_pose(self.T_robot_rect @ invert(T_cam_key) @ self.T_rect_robot)
-        fit = least_squares(residuals, start, jac=jacobian, loss="huber",
-                            f_scale=self.config.reprojection_error, x_scale=[0.01, 0.01, 0.01],
-                            xtol=1e-6, ftol=1e-6)
+        fit = least_squares(residuals, start, jac=jacobian, method="lm",
+                            x_scale=[0.01, 0.01, 0.01], xtol=1e-6, ftol=1e-6)
         return self._camera_motion(fit.x)
 
     def _keyframe(self, gray: np.ndarray, depth: np.ndarray) -> None:
