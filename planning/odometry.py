@@ -122,17 +122,24 @@ class VisualOdometry:
         before, self._fallback_pose = self._fallback_pose, fallback
         gray = cv2.cvtColor(stereo.left_rect, cv2.COLOR_RGB2GRAY)
         if self._gray is not None:
-            predicted = compose_pose(self._pose, relative_pose(before, fallback))
+            cfg = self.config
+            expected = relative_pose(before, fallback)
+            predicted = compose_pose(self._pose, expected)
             T_key_cam = self._track(gray, predicted)
-            if T_key_cam is None:
+            measured = (None if T_key_cam is None else
+                        planar_pose(self._T_world_key @ T_key_cam @ self.T_rect_robot))
+            if measured is not None:
+                step = relative_pose(self._measured, measured)
+                if abs(step[2] - expected[2]) > (cfg.max_turn_disagreement
+                                                 + cfg.turn_disagreement * abs(expected[2])):
+                    measured = None  # tracks locked a period off on a repetitive texture
+            if measured is None:
                 self.fallbacks += 1
                 self._pose = predicted
                 self._points = None
             else:
-                measured = planar_pose(self._T_world_key @ T_key_cam @ self.T_rect_robot)
-                self._pose = (arc_step(self._pose, *nearest_arc(relative_pose(self._measured,
-                                                                              measured)))
-                              if self.config.nonholonomic else measured)
+                self._pose = (arc_step(self._pose, *nearest_arc(step)) if cfg.nonholonomic
+                              else measured)
                 self._measured = measured
         if self._points is None or len(self._points) < self.config.keyframe_tracks:
             self._keyframe(gray, stereo.depth)

@@ -253,8 +253,11 @@ class VisualOdometryConfig(Config):
     inliers. A new keyframe starts when fewer than ``keyframe_tracks`` of its features remain
     tracked. When fewer than ``min_inliers`` agree, or the camera would have moved more than
     ``max_step`` m or turned more than ``max_turn`` rad since the previous frame (a degenerate
-    solution), the frame's motion is the ``fallback`` source's (``commands`` or
-    ``wheel_odometry``) and a new keyframe starts. ``nonholonomic``: the robot is a
+    solution), or its turn differs from the fallback's by more than ``max_turn_disagreement``
+    rad plus ``turn_disagreement`` times the fallback's turn (a turning robot's tracks locked
+    onto the wrong course of a repetitive texture all agree on a wrong rotation; the commands
+    or the wheels are never that far off), the frame's motion is the ``fallback`` source's
+    (``commands`` or ``wheel_odometry``) and a new keyframe starts. ``nonholonomic``: the robot is a
     differential drive, so each frame's motion is taken as the arc nearest the measured step
     (:func:`planning.transforms.nearest_arc`: its sideways part, which such a robot cannot
     make, is dropped); False: the measured pose as it is. ``planar``: the pose is refined on
@@ -274,6 +277,8 @@ class VisualOdometryConfig(Config):
     keyframe_tracks: int = Field(200, ge=6)
     max_step: float = Field(0.3, gt=0)
     max_turn: float = Field(0.5, gt=0)
+    max_turn_disagreement: float = Field(0.01, gt=0)
+    turn_disagreement: float = Field(0.1, ge=0)
     fallback: Literal["commands", "wheel_odometry"] = "commands"
     nonholonomic: bool = True
     planar: bool = True

@@ -182,12 +182,9 @@ def test_the_planar_refinement_finds_a_planar_motion_from_a_rough_start(x, y, ya
     assert np.allclose(vo._refine_planar(points, uvw[:, :2] / uvw[:, 2:], start), T, atol=1e-9)
 
 
-@pytest.mark.parametrize("planar", [True, False], ids=["planar", "six-dof"])
-def test_visual_odometry_recovers_the_simulators_motion_on_rendered_frames(planar):
-    """box-2m rendered at 640x480 from the start and after known motions along arcs (forward,
-    a turn in place, a curve): the motion VO finds from the stack's own rectified images and
-    depth is the true one within 5 mm and 0.2° (a few per cent of the step), refined over the
-    robot's planar motion or over all six degrees of freedom."""
+def _rendered_arcs(steps, scale, config):
+    """VO over box-2m rendered after each (ds, dyaw) arc, its fallback reporting the arcs
+    ``scale`` times as long and turned: [(true pose, VO's pose)], the VO."""
     from planning.settings import AGENT_MATCHER
     from sim.scenario.loading import load_scenario
     from sim.scenario.schema import Pose2D
@@ -196,21 +193,49 @@ def test_visual_odometry_recovers_the_simulators_motion_on_rendered_frames(plana
 
     spec = load_scenario("box-2m-v0")
     s = spec.start
-    poses = [np.array([s.x, s.y, s.yaw])]
-    for ds, dyaw in [(0.08, 0.0), (0.0, 0.08), (0.07, 0.06)]:
+    poses, commanded = [np.array([s.x, s.y, s.yaw])], [np.array([s.x, s.y, s.yaw])]
+    for ds, dyaw in steps:
         poses.append(arc_step(poses[-1], ds, dyaw))
+        commanded.append(arc_step(commanded[-1], scale * ds, scale * dyaw))
+    reports = iter(commanded)
+
+    class Commands:
+        def pose(self, frame, stereo=None):
+            return next(reports)
+
+    out = []
     with SimStereoRig(spec, truth=False) as rig:
         pipeline = StereoPipeline(rig.calibration, AGENT_MATCHER)
         T_robot_rect = spec.agv.camera.T_robot_rect(rig.calibration.R1)
-        vo = VisualOdometry(rig.calibration.P1, T_robot_rect,
-                            VisualOdometryConfig(planar=planar),
-                            fallback=DeadReckoning(), start=poses[0])
+        vo = VisualOdometry(rig.calibration.P1, T_robot_rect, config, fallback=Commands(),
+                            start=poses[0])
         for x, y, yaw in poses:
             rig.reset(Pose2D(x=x, y=y, yaw=yaw))
             frame = rig.read()
-            true = rig.agv.pose
-            got = vo.pose(frame, pipeline.process(frame.left, frame.right))
-            err = relative_pose(true, got)
-            assert np.hypot(err[0], err[1]) < 0.005 and abs(np.degrees(err[2])) < 0.2
+            out.append((rig.agv.pose, vo.pose(frame, pipeline.process(frame.left, frame.right))))
+    return out, vo
+
+
+def test_visual_odometry_distrusts_a_turn_its_fallback_disagrees_with():
+    """The fallback reports a turn in place of 0.08 rad as 0.02: VO's own turn is set aside
+    for the fallback's (a track locked a texture period off looks just like this)."""
+    out, vo = _rendered_arcs([(0.0, 0.08)], 0.25, VisualOdometryConfig())
+    assert vo.fallbacks == 1
+    assert abs(relative_pose(out[0][1], out[1][1])[2] - 0.02) < 1e-9
+
+
+@pytest.mark.parametrize("planar", [True, False], ids=["planar", "six-dof"])
+def test_visual_odometry_recovers_the_simulators_motion_on_rendered_frames(planar):
+    """box-2m rendered at 640x480 from the start and after known motions along arcs (forward,
+    a turn in place, a curve): the motion VO finds from the stack's own rectified images and
+    depth is the true one within 5 mm and 0.2° (a few per cent of the step), refined over the
+    robot's planar motion or over all six degrees of freedom. The fallback (the commands, say)
+    reports each arc 8 % long and turned (within what VO trusts it for), 1.6 cm and 0.4° off
+    by the end: VO's own measure is what lands within the bounds."""
+    out, vo = _rendered_arcs([(0.08, 0.0), (0.0, 0.08), (0.07, 0.06)], 1.08,
+                             VisualOdometryConfig(planar=planar))
+    for true, got in out:
+        err = relative_pose(true, got)
+        assert np.hypot(err[0], err[1]) < 0.005 and abs(np.degrees(err[2])) < 0.2
     assert vo.fallbacks == 0 and vo.inliers >= 50
 
