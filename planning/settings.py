@@ -273,7 +273,7 @@ class VisualOdometryConfig(Config):
     depth_step: float = Field(0.03, gt=0)
     max_track_error: float = Field(1.0, gt=0)
     reprojection_error: float = Field(0.5, gt=0)
-    min_inliers: int = Field(40, ge=6)
+    min_inliers: int = Field(20, ge=6)
     keyframe_tracks: int = Field(200, ge=6)
     max_step: float = Field(0.3, gt=0)
     max_turn: float = Field(0.5, gt=0)
