@@ -89,11 +89,12 @@ class VisualOdometry:
     Per frame: the keyframe's corners are tracked from the previous image (Lucas-Kanade,
     starting where the fallback's motion since the last frame puts them, checked by tracking
     back), ``cv2.solvePnPRansac`` finds the camera's motion since the keyframe from their 3-D
-    points (the keyframe's depth) and tracked pixels, refined on the inliers
-    (``cv2.solvePnPRefineLM``), and the robot's pose is the keyframe's composed with it,
-    projected onto the floor (x, y, yaw); with ``nonholonomic``, the frame's step from the
-    last measured pose is driven as the arc nearest it. :attr:`inliers` is the last frame's count,
-    :attr:`fallbacks` the frames where the fallback's motion was used.
+    points (the keyframe's depth) and tracked pixels, refined on the inliers (over the robot's
+    planar motion, :meth:`_refine_planar`, or ``cv2.solvePnPRefineLM`` over six degrees of
+    freedom), and the robot's pose is the keyframe's composed with it, projected onto the floor
+    (x, y, yaw); with ``nonholonomic``, the frame's step from the last measured pose is driven
+    as the arc nearest it. :attr:`inliers` is the last frame's count, :attr:`fallbacks` the
+    frames where the fallback's motion was used.
     """
 
     def __init__(self, calibration_P1: np.ndarray, T_robot_rect: np.ndarray,
