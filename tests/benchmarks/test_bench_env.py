@@ -9,7 +9,9 @@
   CPU time (all threads) against the 2 cores x 100 ms the budget allows, the same figure without
   the wall-clock noise of a shared machine. ``env.stereo_step_vo.*``: the same with the stack's
   pose from its own stereo visual odometry (``agent.pose.source: visual_odometry``), the Pi's
-  loop: the whole stack at 10 frames/s.
+  loop: the whole stack at 10 frames/s. ``<name>.stack``: the stack's own time in the step
+  (the simulator's render and physics left out: what the Pi's loop runs per frame) against the
+  same 100 ms.
 - ``env.step_320``: ``StereoNavEnv.step`` without an agent at 320x240 against the bare rig doing
   the same work (physics for one control period, then the stereo pair with truth) on the same
   OpenGL context: the env's own overhead (contacts, observations, reward), target <= 1.3.
@@ -76,6 +78,8 @@ def test_stereo_agent_step_640x480(report, timings, source):
     report(f"{name}.budget", 1e3 * total, "ms", 1e3 * STEREO_FLOOR_S, target=1.0)
     report(f"{name}.cpu", 1e3 * statistics.median(cpu[-30:]), "ms",
            2e3 * STEREO_FLOOR_S, target=1.0)
+    report(f"{name}.stack", 1e3 * statistics.median(s["total"] for s in measured), "ms",
+           1e3 * STEREO_FLOOR_S, target=1.0)
     print(f"{name}: {1 / total:.2f} steps/s (floor 10)")
 
 
