@@ -32,6 +32,7 @@ from planning.astar import astar
 from planning.astar import warm_up as warm_up_astar
 from planning.costmap import cost_map, obstacle_distance, planning_cost
 from planning.grid import GridSpec, OccupancyMap
+from planning.movers import MoverTracker
 from planning.occupancy import LogOddsMap, UpdateStats
 from planning.settings import NavigatorConfig
 from planning.smoothing import polyline_free, shortcut
@@ -117,15 +118,23 @@ class Navigator:
         self._near_flank: np.ndarray | None = None
         self._cost: np.ndarray | None = None
         self._distance: np.ndarray | None = None
+        self.movers = (MoverTracker(grid, self.config.movers) if self.config.movers.enabled
+                       else None)
+        self.predicted = np.zeros(grid.shape, bool)
         warm_up()
 
     # -- mapping -------------------------------------------------------------------------------
     def update(self, points_cam: np.ndarray, *, T_world_cam: np.ndarray,
-               pose: np.ndarray | None = None) -> UpdateStats:
+               pose: np.ndarray | None = None, t: float | None = None) -> UpdateStats:
         """Fuse one point cloud ((N, 3), m, camera frame) seen from T_world_cam ((4, 4) the
         camera's pose in the world); with the robot's pose (x, y, yaw), also clear its
-        footprint."""
+        footprint; with the frame's time t (s), track moving obstacles
+        (:mod:`planning.movers`): :attr:`predicted` is where they go next, an obstacle to the
+        planner."""
         stats = self.map.update(points_cam, T_world_cam)
+        if self.movers is not None and t is not None:
+            self.movers.update(self.map.hits, self.map.fresh, t, T_world_cam[:2, 3])
+            self.predicted = self.movers.predicted(t)
         if pose is not None and self.config.clear_footprint:
             self.map.clear_disc(np.asarray(pose, float)[:2], self.config.inflation.inscribed_radius)
         self.invalidate()
@@ -170,7 +179,8 @@ class Navigator:
             return
         occ = self.map.occupancy()
         cfg = self.config
-        d = obstacle_distance(occ.occupied, self.grid, surface_xy=self.map.surface_xy,
+        obstacles = occ.occupied | self.predicted
+        d = obstacle_distance(obstacles, self.grid, surface_xy=self.map.surface_xy,
                               max_distance=max(cfg.inflation.inflation_radius,
                                                cfg.unknown_margin))
         radius = cfg.inflation.inscribed_radius + 1e-9
@@ -185,7 +195,7 @@ class Navigator:
                             else np.zeros_like(flank))
         cost = None
         if cfg.use_cost:
-            cost = planning_cost(cost_map(occ.occupied, self.grid, cfg.inflation, distance=d),
+            cost = planning_cost(cost_map(obstacles, self.grid, cfg.inflation, distance=d),
                                  cfg.inflation.cost_weight)
             if cfg.unknown_cost > 0:
                 cost += cfg.unknown_cost * occ.unknown

@@ -72,9 +72,10 @@ class UpdateStats:
 @numba.njit(cache=True)
 def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi, floor_h,
           robot_h, min_points, l_hit, l_miss, l_min, l_max, error_per_m, surface_xy,
-          surface_weight, surface_memory):  # pragma: no cover - compiled
+          surface_weight, surface_memory, frame_hits):  # pragma: no cover - compiled
     """Steps 1-6 of the module docstring, in place on ``log_odds``, ``surface_xy`` and
-    ``surface_weight``. Returns (kept, hits, misses).
+    ``surface_weight``; ``frame_hits`` (all False on entry) is set True at the frame's hit
+    cells. Returns (kept, hits, misses).
 
     error_per_m: Δd / (f·B), 1/m: a point at depth z is uncertain by ΔZ = z²·error_per_m along
     its ray (:func:`stereo.geometry.depth_error`; 0: exact points).
@@ -176,6 +177,7 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
                     surface_xy[gr, gc, k] = (mean if old == 0.0 else
                                              (surface_xy[gr, gc, k] * old + mean * w) / (old + w))
                 surface_weight[gr, gc] = min(surface_memory, old + w)
+                frame_hits[gr, gc] = True
                 n_hit += 1
             elif missed[er, ec]:
                 log_odds[gr, gc] = max(l_min, log_odds[gr, gc] + l_miss)
@@ -230,12 +232,16 @@ class LogOddsMap:
         self.log_odds = np.zeros(grid.shape, np.float64)
         self.surface_xy = np.full((*grid.shape, 2), np.nan)
         self.surface_weight = np.zeros(grid.shape, np.float64)
+        self.hits = np.zeros(grid.shape, bool)
+        self.fresh = np.zeros(grid.shape, bool)
 
     def update(self, points_cam: np.ndarray, T_world_cam: np.ndarray) -> UpdateStats:
         """Fuse one point cloud.
 
         points_cam: (N, 3) float, m, OpenCV camera frame; NaN/inf rows are ignored.
         T_world_cam: (4, 4) pose of that camera in the world frame.
+        Afterwards ``hits`` ((rows, cols) bool) holds the cells this frame hit, and ``fresh``
+        those of them that read free before it (something moved in).
         """
         cfg = self.config
         pts = np.ascontiguousarray(points_cam, np.float32)
@@ -250,6 +256,8 @@ class LogOddsMap:
             plane = fit_floor_plane(transform_points(T, sub), cfg.floor_fit_band,
                                     cfg.floor_height)
         cam_rc = (T[1, 3] - self.grid.origin[1], T[0, 3] - self.grid.origin[0])
+        was_free = self.free
+        self.hits = np.zeros(self.grid.shape, bool)
         kept, hits, misses = _fuse(
             self.log_odds, pts, np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]),
             np.array(plane), np.array(cam_rc) / self.grid.resolution,
@@ -257,7 +265,8 @@ class LogOddsMap:
             cfg.min_depth, cfg.max_depth, cfg.floor_height, cfg.robot_height, cfg.min_points,
             cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
             depth_error_per_m(cfg), self.surface_xy, self.surface_weight,
-            float(cfg.surface_memory))
+            float(cfg.surface_memory), self.hits)
+        self.fresh = self.hits & was_free
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:

@@ -149,6 +149,44 @@ class SafetyConfig(Config):
     max_invalid: float = Field(0.6, gt=0, le=1)
 
 
+class MoversConfig(Config):
+    """Moving obstacles the stack sees (:class:`planning.movers.MoverTracker`), and how far
+    ahead the planner keeps clear of where they are going.
+
+    Each frame, the cells the frame hit fall into blobs (8-connected within one cell); a blob
+    no wider than ``max_extent`` m and within ``max_range`` m of the camera (farther, the
+    depth's noise moves blobs about) is matched to the track whose predicted position lies
+    nearest, within ``gate`` m. A track's velocity is the least-squares slope of its blob
+    centres over the last ``window`` s (at least ``min_observations`` of them, spanning half
+    the window; only blobs of at least ``partial`` times the track's most cells: one leaving
+    the view, half seen, has its centre off the obstacle's). It is *moving* when that speed
+    lies in ``min_speed``..``max_speed`` m/s and at least ``min_fresh`` of the cells it hit
+    over the window had been seen free before (a box that is only seen from a new side hits
+    cells that were unknown, not free). For ``horizon`` s ahead, a moving track's disc (its
+    blob's radius plus ``margin`` m) swept along its velocity is an obstacle to the planner,
+    and it is predicted so for ``memory`` s after it was last seen (a cart that leaves the
+    60° view keeps coming into the robot's way). The oracle keeps clear of the ground the
+    movers' scripts will cover over the same horizon. ``enabled``: track (default off: on
+    corridors' walls and door frames, seen piecemeal while the robot drives past, it reads
+    static structure as movers at 0.15-0.3 m/s; a scenario with people turns it on, as
+    ``gen-moving-v1`` does).
+    """
+
+    enabled: bool = False
+    horizon: float = Field(1.0, ge=0)
+    memory: float = Field(6.0, ge=0)
+    gate: float = Field(0.5, gt=0)
+    window: float = Field(1.0, gt=0)
+    min_observations: int = Field(4, ge=2)
+    min_speed: float = Field(0.15, ge=0)
+    max_speed: float = Field(2.0, gt=0)
+    min_fresh: int = Field(5, ge=0)
+    max_extent: float = Field(1.0, gt=0)
+    max_range: float = Field(3.0, gt=0)
+    partial: float = Field(0.7, ge=0, le=1)
+    margin: float = Field(0.1, ge=0)
+
+
 class NavigatorConfig(Config):
     """occupancy, inflation: the map and cost settings; allow_unknown: plan through unknown
     cells (at ``unknown_cost``: A* cost, in cells, added on entering one, so that paths prefer
@@ -171,7 +209,8 @@ class NavigatorConfig(Config):
     looked at from nearer, where it is seen free or confirmed; nearer than the range obstacles
     block as always (0: never);
     clear_footprint: mark the cells under the robot (within the inscribed radius) free on every
-    pose update; recovery, safety: see :class:`RecoveryConfig`, :class:`SafetyConfig`."""
+    pose update; movers, recovery, safety: see :class:`MoversConfig`, :class:`RecoveryConfig`,
+    :class:`SafetyConfig`."""
 
     occupancy: OccupancyConfig = OccupancyConfig()
     inflation: InflationConfig = InflationConfig()
@@ -187,6 +226,7 @@ class NavigatorConfig(Config):
     look_closer_range: float = Field(1.0, ge=0)
     look_closer_cost: float = Field(50.0, ge=0)
     clear_footprint: bool = True
+    movers: MoversConfig = MoversConfig()
     recovery: RecoveryConfig = RecoveryConfig()
     safety: SafetyConfig = SafetyConfig()
 

@@ -306,7 +306,7 @@ class NavigationStack:
             t1 = time.perf_counter()
             points = stereo.cloud.points
             T_world_cam = pose_matrix(pose) @ self.T_robot_rect
-            nav.update(points, T_world_cam=T_world_cam, pose=pose)
+            nav.update(points, T_world_cam=T_world_cam, pose=pose, t=t)
             occupancy = nav.occupancy()
             band = nav.config.occupancy
             points_robot = transform_points(self.T_robot_rect, points)

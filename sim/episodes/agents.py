@@ -19,7 +19,8 @@ env advances that much per step), so the stack's frame interval is the control p
 - :class:`OracleAgent` runs the same navigator and follower on the true obstacle map: the upper
   bound that tells perception errors from planning errors. In a scenario with moving obstacles
   it also knows their scripts: at every step its map is the true map plus the ground each
-  moving obstacle covers over the next :data:`ORACLE_HORIZON_S` seconds.
+  moving obstacle covers over the next ``navigator.movers.horizon`` seconds (the horizon over
+  which the stereo stack keeps clear of the movers it tracks).
 
 Both are built from the episode's :class:`sim.envs.env.Task` (``env.unwrapped.task`` after
 ``reset``). After each ``act``, :attr:`trace` holds what the step computed (a
@@ -51,9 +52,6 @@ from stereo.errors import InputFileError
 from stereo.frame import StereoFrame
 from stereo.matcher_config import MatcherConfig
 from stereo.stereo_calibration import StereoCalibration, load_calibration
-
-#: How far ahead (s) the oracle keeps clear of moving obstacles' scripted paths.
-ORACLE_HORIZON_S = 1.0
 
 
 @runtime_checkable
@@ -174,7 +172,8 @@ class OracleAgent(_StackAgent):
         task = self.task
         t = self._steps * task.control_dt if t is None else float(t)
         if any(ob.path is not None for ob in task.scenario.obstacles):
-            ahead = t + np.arange(0.0, ORACLE_HORIZON_S + 1e-9, task.control_dt)
+            horizon = self.navigator.config.movers.horizon
+            ahead = t + np.arange(0.0, horizon + 1e-9, task.control_dt)
             swept = [fp for ti in ahead
                      for fp in footprints(task.scenario, t=float(ti), static=False)]
             occupied = task.truth_map.occupied | rasterize(swept, task.truth_map.grid)

@@ -124,6 +124,7 @@ SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("gen-corridor-v0", "gen_corridor.yaml", ("generated",)),
     ("gen-office-v0", "gen_office.yaml", ("generated",)),
     ("gen-moving-v0", "gen_moving.yaml", ("generated",)),
+    ("gen-moving-v1", "gen_moving_v1.yaml", ("generated",)),
 )
 
 for _id, _file, _tags in SCENARIOS:

@@ -29,7 +29,15 @@ FAMILIES = [e.id for e in entries("generated")]
 
 
 def test_the_families_are_registered():
-    assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-moving-v0"}
+    assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-moving-v0",
+                             "gen-moving-v1"}
+
+
+def test_gen_moving_v1_is_v0s_rooms_with_the_mover_tracker_on():
+    for i in range(3):
+        v0, v1 = load_scenario(f"gen-moving-v0:{i}"), load_scenario(f"gen-moving-v1:{i}")
+        assert v0.obstacles == v1.obstacles and v0.start == v1.start and v0.goal == v1.goal
+        assert not v0.agent.navigator.movers.enabled and v1.agent.navigator.movers.enabled
 
 
 @pytest.mark.parametrize("family", FAMILIES)
@@ -83,8 +91,9 @@ def test_the_families_have_what_they_promise():
              for f, ss in by.items()}
     assert {"partition"} <= names["gen-corridor-v0"] and {"partition"} <= names["gen-office-v0"]
     assert {"table", "bench", "panel"} <= names["gen-office-v0"]
-    assert all(any(o.path is not None for o in s.obstacles) for s in by["gen-moving-v0"])
-    assert not any(o.path is not None for f in FAMILIES if f != "gen-moving-v0"
+    moving = {"gen-moving-v0", "gen-moving-v1"}
+    assert all(any(o.path is not None for o in s.obstacles) for f in moving for s in by[f])
+    assert not any(o.path is not None for f in FAMILIES if f not in moving
                    for s in by[f] for o in s.obstacles)
     # a table top lies above the camera (the robot drives under it), its legs are thin
     table = next(o for s in by["gen-office-v0"] for o in s.obstacles if o.name.endswith("_top")

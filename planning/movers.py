@@ -1,0 +1,191 @@
+"""Moving obstacles the stack sees: tracked from frame to frame, and the ground they will
+cover next, so that the planner keeps clear of where a person or a cart is going and not only
+of where it was (:class:`planning.settings.MoversConfig` says how).
+
+The map alone cannot: a cart crossing the robot's route at the edge of the cameras' view is
+mapped where it was seen, the planned path runs just in front of it, and the cart drives into
+the robot's side. :meth:`MoverTracker.update` takes each frame's hit cells
+(:attr:`planning.occupancy.LogOddsMap.hits`, and ``fresh``: those that read free before),
+groups them into blobs, and matches blobs to tracks (Hungarian assignment on the distance
+from each track's predicted position, ``scipy.optimize.linear_sum_assignment``); a track's
+velocity is fitted over its last ``window`` s of blob centres. :meth:`MoverTracker.predicted`
+rasterises, for each moving track, its disc swept over the next ``horizon`` s: the navigator
+treats those cells as obstacles (:class:`planning.navigator.Navigator`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import ndimage
+from scipy.optimize import linear_sum_assignment
+
+from planning.grid import GridSpec
+from planning.settings import MoversConfig
+
+#: 8-connectivity for blobs of cells.
+_EIGHT = np.ones((3, 3), bool)
+
+
+@dataclass(frozen=True)
+class Blob:
+    """One frame's connected hit cells: centre (x, y) and radius (m, to the farthest cell's
+    far corner), how many cells, and how many of them read free before the frame."""
+
+    xy: np.ndarray
+    radius: float
+    cells: int
+    fresh: int
+
+
+@dataclass
+class Track:
+    """A blob followed over the last window: its observations, oldest first."""
+
+    blobs: list[Blob] = field(default_factory=list)
+    times: list[float] = field(default_factory=list)
+
+    def add(self, t: float, blob: Blob, config: MoversConfig) -> None:
+        """Append an observation and forget those older than the window before the latest
+        whole view (partial views do not push whole ones out)."""
+        self.times.append(t)
+        self.blobs.append(blob)
+        latest = self.times[int(np.flatnonzero(self._whole(config))[-1])]
+        keep = next(i for i, ti in enumerate(self.times) if ti >= latest - config.window - 1e-9)
+        del self.times[:keep], self.blobs[:keep]
+
+    def _whole(self, config: MoversConfig) -> np.ndarray:
+        """Which observations show at least ``partial`` times the most cells of any."""
+        cells = np.array([b.cells for b in self.blobs])
+        return cells >= config.partial * cells.max()
+
+    @property
+    def radius(self) -> float:
+        return max(b.radius for b in self.blobs)
+
+    @property
+    def last_t(self) -> float:
+        return self.times[-1]
+
+    def fit(self, config: MoversConfig) -> tuple[np.ndarray, np.ndarray] | None:
+        """(position at the last observation's time, velocity), (2,) each, m and m/s, fitted
+        by least squares over the window's whole views; None with too few or too short a
+        span."""
+        whole = self._whole(config)
+        t = np.asarray(self.times)[whole]
+        if len(t) < config.min_observations or t[-1] - t[0] < config.window / 2 - 1e-9:
+            return None
+        xy = np.array([b.xy for b in self.blobs])[whole]
+        tc = t - t.mean()
+        velocity = tc @ (xy - xy.mean(axis=0)) / (tc @ tc)
+        return xy.mean(axis=0) + velocity * (self.last_t - t.mean()), velocity
+
+    def moving(self, config: MoversConfig) -> tuple[np.ndarray, np.ndarray] | None:
+        """The fit, when the track moves (speed within bounds, enough fresh cells)."""
+        fit = self.fit(config)
+        if fit is None or sum(b.fresh for b in self.blobs) < config.min_fresh:
+            return None
+        speed = float(np.hypot(*fit[1]))
+        return fit if config.min_speed <= speed <= config.max_speed else None
+
+
+def blobs(hits: np.ndarray, fresh: np.ndarray, grid: GridSpec, max_extent: float) -> list[Blob]:
+    """The frame's hit cells ((rows, cols) bool) grouped into blobs 8-connected within one cell
+    (a gap of one missed cell does not split a person), those no wider than ``max_extent`` m
+    (walls are not movers); fresh: (rows, cols) bool, the hits that read free before."""
+    rows, cols = np.flatnonzero(hits.any(axis=1)), np.flatnonzero(hits.any(axis=0))
+    if not len(rows):
+        return []
+    lo = np.maximum([rows[0] - 1, cols[0] - 1], 0)  # the frame's view: label only there
+    window = (slice(lo[0], rows[-1] + 2), slice(lo[1], cols[-1] + 2))
+    sub = hits[window]
+    labels, n = ndimage.label(ndimage.binary_dilation(sub, _EIGHT), _EIGHT)
+    labels = np.where(sub, labels, 0)
+    rc = np.argwhere(labels)
+    lab = labels[rc[:, 0], rc[:, 1]] - 1
+    fresh = fresh[window]
+    xy = grid.cell_to_world(rc + lo)
+    count = np.bincount(lab, minlength=n)
+    centre = np.column_stack([np.bincount(lab, xy[:, k], n) for k in range(2)]) / np.maximum(
+        count, 1)[:, None]
+    half = grid.resolution / 2
+    lo, hi = np.full((n, 2), np.inf), np.full((n, 2), -np.inf)
+    np.minimum.at(lo, lab, xy)
+    np.maximum.at(hi, lab, xy)
+    reach = np.zeros(n)
+    np.maximum.at(reach, lab, np.hypot(*(xy - centre[lab]).T))
+    n_fresh = np.bincount(lab, fresh[rc[:, 0], rc[:, 1]].astype(np.int64), n)
+    small = (count > 0) & ((hi - lo).max(axis=1) + 2 * half <= max_extent)
+    return [Blob(centre[i], float(reach[i] + half * np.sqrt(2)), int(count[i]), int(n_fresh[i]))
+            for i in np.flatnonzero(small)]
+
+
+class MoverTracker:
+    """Tracks of the compact blobs the map's frames hit (see the module docstring).
+
+    grid: the map's geometry; config: :class:`MoversConfig`.
+    """
+
+    def __init__(self, grid: GridSpec, config: MoversConfig | None = None) -> None:
+        self.grid = grid
+        self.config = config or MoversConfig()
+        self.tracks: list[Track] = []
+
+    def update(self, hits: np.ndarray, fresh: np.ndarray, t: float,
+               camera_xy: np.ndarray) -> None:
+        """One frame's hit cells and fresh hit cells ((rows, cols) bool) at time t (s), seen
+        from the camera at camera_xy (world x, y, m)."""
+        cfg = self.config
+        self.tracks = [tr for tr in self.tracks if t - tr.last_t <= cfg.memory]
+        found = [b for b in blobs(hits, fresh, self.grid, cfg.max_extent)
+                 if np.hypot(*(b.xy - np.asarray(camera_xy, float)[:2])) <= cfg.max_range]
+        matched: set[int] = set()
+        if found and self.tracks:
+            ahead = np.array([self._position(tr, t) for tr in self.tracks])
+            at = np.array([b.xy for b in found])
+            d = np.hypot(*(ahead[:, None, :] - at[None, :, :]).transpose(2, 0, 1))
+            rows, cols = linear_sum_assignment(np.where(d <= cfg.gate, d, 1e9))
+            for r, c in zip(rows, cols, strict=True):
+                if d[r, c] <= cfg.gate:
+                    self.tracks[r].add(t, found[c], cfg)
+                    matched.add(int(c))
+        for i, blob in enumerate(found):
+            if i not in matched:
+                track = Track()
+                track.add(t, blob, cfg)
+                self.tracks.append(track)
+
+    def _position(self, track: Track, t: float) -> np.ndarray:
+        fit = track.fit(self.config)
+        return track.blobs[-1].xy if fit is None else fit[0] + fit[1] * (t - track.last_t)
+
+    def moving(self) -> list[tuple[np.ndarray, np.ndarray, float, float]]:
+        """(position, velocity, radius, last seen) of every moving track."""
+        out = []
+        for tr in self.tracks:
+            fit = tr.moving(self.config)
+            if fit is not None:
+                out.append((fit[0], fit[1], tr.radius, tr.last_t))
+        return out
+
+    def predicted(self, t: float) -> np.ndarray:
+        """(rows, cols) bool: the cells each moving track's disc (radius + ``margin``) sweeps
+        from where it is at time t (s) over the next ``horizon`` s."""
+        cfg, g = self.config, self.grid
+        out = np.zeros(g.shape, bool)
+        for xy, v, radius, seen in self.moving():
+            a = xy + v * (t - seen)  # where it is now; b: where it will be
+            b = a + v * cfg.horizon
+            r = radius + cfg.margin
+            lo = np.maximum(g.world_to_cell(np.minimum(a, b) - r), 0)
+            hi = np.minimum(g.world_to_cell(np.maximum(a, b) + r) + 1, g.shape)
+            if (hi <= lo).any():
+                continue
+            rr, cc = np.mgrid[lo[0]:hi[0], lo[1]:hi[1]]
+            cells = g.cell_to_world(np.stack([rr, cc], axis=-1)).reshape(-1, 2)
+            ab = b - a
+            s = np.clip((cells - a) @ ab / max(float(ab @ ab), 1e-18), 0.0, 1.0)
+            near = np.hypot(*(a + s[:, None] * ab - cells).T) <= r
+            out[rr.ravel()[near], cc.ravel()[near]] = True
+        return out

@@ -1,0 +1,117 @@
+"""Moving obstacles: tracks and their predicted sweep against discs moved along known
+velocities, what must not become a mover (still or jittering blobs, walls, far blobs, boxes
+only seen from new sides), and a box pushed across the cameras' view through the navigator."""
+
+import math
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from planning.grid import GridSpec
+from planning.movers import MoverTracker
+from planning.navigator import Navigator
+from planning.settings import MoversConfig, NavigatorConfig
+from planning.testing import pinhole, render_points
+from planning.transforms import camera_mount, pose_matrix
+
+GRID = GridSpec(0.05, (-1.0, -3.0), (120, 160))  # x -1..7, y -3..3
+DT = 0.1
+CAMERA = np.array([2.5, 0.0])  # only its range matters here
+
+
+def disc(centre, radius=0.2, grid=GRID):
+    rc = np.stack(np.mgrid[0:grid.shape[0], 0:grid.shape[1]], axis=-1)
+    return np.hypot(*(grid.cell_to_world(rc) - centre).transpose(2, 0, 1)) <= radius
+
+
+def drive(tracker, shapes, fresh=True):
+    """Feed one frame per shape (bool grids), DT apart; fresh: the cells new since the last
+    frame read free before it (as when the floor there was seen)."""
+    previous = np.zeros(GRID.shape, bool)
+    for k, hits in enumerate(shapes):
+        tracker.update(hits, hits & ~previous if fresh else np.zeros_like(hits), k * DT, CAMERA)
+        previous = hits
+    return (len(shapes) - 1) * DT
+
+
+@settings(deadline=None, max_examples=30)
+@given(st.floats(0.3, 1.5), st.floats(-math.pi, math.pi))
+def test_a_disc_moving_at_constant_velocity_is_tracked_and_its_way_ahead_predicted(speed,
+                                                                                   heading):
+    v = speed * np.array([math.cos(heading), math.sin(heading)])
+    start = np.array([2.5, 0.0]) - v * 0.7  # passes the camera, stays on the map
+    tracker = MoverTracker(GRID)
+    t = drive(tracker, [disc(start + v * k * DT) for k in range(15)])
+    (xy, velocity, radius, _), = tracker.moving()
+    assert np.hypot(*(velocity - v)) <= 0.05 * speed + 0.02
+    now = start + v * t
+    assert np.hypot(*(xy - now)) <= 0.03 and 0.2 <= radius <= 0.3
+    predicted = tracker.predicted(t)
+    horizon = tracker.config.horizon
+    for s in (0.0, 0.5, 1.0):  # where it is now, halfway, at the horizon
+        assert predicted[tuple(GRID.world_to_cell(now + v * s * horizon))]
+    behind = now - v / speed * (radius + tracker.config.margin + 0.1)
+    assert not predicted[tuple(GRID.world_to_cell(behind))]
+
+
+def test_a_still_blob_whose_cells_jitter_is_no_mover():
+    rng = np.random.default_rng(0)
+    tracker = MoverTracker(GRID)
+    drive(tracker, [disc(np.array([1.5, 0.3]) + rng.normal(0, 0.025, 2)) for _ in range(20)])
+    assert tracker.tracks and not tracker.moving()
+    assert not tracker.predicted(1.9).any()
+
+
+def test_a_box_seen_from_new_sides_hits_no_free_cells_and_is_no_mover():
+    tracker = MoverTracker(GRID)
+    drive(tracker, [disc(np.array([1.0 + 0.03 * k, 0.0])) for k in range(15)], fresh=False)
+    assert not tracker.moving()
+
+
+def test_walls_and_blobs_beyond_range_are_not_tracked():
+    wall = np.zeros(GRID.shape, bool)
+    tracker = MoverTracker(GRID)
+    shapes = []
+    for k in range(15):
+        wall = np.zeros(GRID.shape, bool)
+        rc = GRID.world_to_cell(np.array([[1.5 + 0.05 * k, -0.8], [1.5 + 0.05 * k, 0.8]]))
+        wall[rc[0, 0]:rc[1, 0] + 1, rc[0, 1]] = True
+        shapes.append(wall | disc(np.array([5.5 + 0.05 * k, 2.5])))  # 1.6 m long; 3.9 m away
+    drive(tracker, shapes)
+    assert not tracker.tracks
+
+
+def test_a_mover_leaving_the_view_half_seen_keeps_its_velocity():
+    v = np.array([0.0, -0.4])
+    tracker = MoverTracker(GRID)
+    shapes = [disc(np.array([1.5, 0.6]) + v * k * DT) for k in range(15)]
+    x = GRID.cell_to_world(np.stack(np.mgrid[0:GRID.shape[0], 0:GRID.shape[1]], -1))[..., 0]
+    for k in range(10, 15):  # the last half second, its near half only: the view's edge
+        shapes[k] = shapes[k] & (x < 1.5)
+    drive(tracker, shapes)
+    (_, velocity, _, _), = tracker.moving()
+    assert np.hypot(*(velocity - v)) <= 0.04
+
+
+def test_a_box_pushed_across_the_view_blocks_the_navigator_where_it_goes():
+    """A 0.3 m box slides across the view at 0.4 m/s, 2 m ahead of a still robot: the cells
+    it will cover within the horizon are blocked before it gets there; a box that stands still
+    blocks only its own cells' surroundings."""
+    K = pinhole(200, 150, np.deg2rad(80))
+    mount = camera_mount(0.3, 0.3, (0.08, 0.0))
+    pose = np.zeros(3)
+    T = pose_matrix(pose) @ mount
+
+    def box(y):
+        return np.array([[1.85, 2.15, y - 0.15, y + 0.15, 0.0, 0.5]])
+
+    for speed in (0.4, 0.0):
+        nav = Navigator(GRID, NavigatorConfig(movers=MoversConfig(enabled=True)))
+        for k in range(15):
+            y = 0.8 - speed * k * DT
+            nav.update(render_points(K, (200, 150), T, box(y)), T_world_cam=T, pose=pose,
+                       t=k * DT)
+        ahead = GRID.world_to_cell(np.array([2.0, y - 0.45]))  # its centre in 1.1 s at 0.4 m/s
+        assert nav.blocked[tuple(ahead)] == (speed > 0)
+        assert nav.predicted.any() == (speed > 0)
