@@ -2,7 +2,9 @@
 
 The job's rig (:mod:`sim.harness.world`) renders ``frames`` pairs — the robot driving at the
 check's ``drive`` (v, ω) between them, one ``episode.control_dt`` apart — and
-:class:`stereo.pipeline.StereoPipeline` processes each with the calibration the stack believes.
+:class:`stereo.pipeline.StereoPipeline` processes each with the calibration the stack believes
+and the matcher its robot runs (the scenario's ``agent.matcher``, unless the check overrides
+it: :func:`sim.harness.suite.matcher_config`).
 Metrics pool the pixels of every frame (:mod:`stereo.metrics`; missing estimates count as
 errors): disparity EPE, bad-x, D1, density; depth AbsRel, RMSE, δ<1.25 and the median relative
 depth error (``depth_bias_pct`` signed, informational; ``depth_abs_bias_pct`` its size); most
@@ -134,9 +136,10 @@ def run(job: Job) -> CheckResult:
     check: StereoCheck = job.check  # type: ignore[assignment]
     n = min(check.frames, job.max_frames or check.frames)
     frames, truth_calib, calib, t_render = render_frames(job, n, check.drive)
-    pipeline = StereoPipeline(calib, matcher_config(check, job.base_dir))
+    spec = job_scenario(job)
+    pipeline = StereoPipeline(calib, matcher_config(check, job.base_dir, spec.agent.matcher))
     timings = {"render": t_render, "occupancy": 0.0}
-    occupancy = _OccupancyScore(job_scenario(job), check.occupancy_resolution, calib)
+    occupancy = _OccupancyScore(spec, check.occupancy_resolution, calib)
     est_d, est_z, conf, gt_d, gt_z = [], [], [], [], []
     first = None
     for frame in frames:

@@ -117,19 +117,24 @@ def _resolve_scenario_ref(ref: str, base: Path) -> str:
     return ref
 
 
-def matcher_config(check: StereoCheck, base_dir: str):
-    """The MatcherConfig of a stereo check: a YAML file (relative to the suite), inline fields, or
-    the defaults; ``backend`` always from the check (a stereo check measures a matcher; an
-    episode check runs the scenario's agent: :func:`agent_overrides`)."""
+def matcher_config(check: StereoCheck, base_dir: str, agent_matcher):
+    """The MatcherConfig of a stereo check: a YAML file (relative to the suite), inline fields
+    over ``agent_matcher`` (the scenario's ``agent.matcher``), or that itself; then the check's
+    ``backend``, if set (an explicit override, as an episode check's: :func:`agent_overrides`).
+    """
+    from sim.scenario.loading import deep_merge
     from stereo.config import parse_config
     from stereo.matcher_config import MatcherConfig
 
     if isinstance(check.matcher, str):
         path = Path(check.matcher)
         cfg = load_config(MatcherConfig, path if path.is_absolute() else Path(base_dir) / path)
+    elif check.matcher:
+        cfg = parse_config(MatcherConfig, deep_merge(agent_matcher.model_dump(), check.matcher),
+                           source=f"suite: check {check.label}: matcher")
     else:
-        cfg = parse_config(MatcherConfig, check.matcher or {}, source="suite: matcher")
-    return cfg.model_copy(update={"backend": check.backend})
+        cfg = agent_matcher
+    return cfg if check.backend is None else cfg.model_copy(update={"backend": check.backend})
 
 
 def agent_overrides(check: EpisodeCheck, agent: AgentConfig, base_dir: str) -> dict:
@@ -168,7 +173,8 @@ def _check_matchers(spec, checks: list, base: Path) -> None:
     for check in checks:
         if check.kind == "stereo" or (check.kind == "episode" and check.agent == "stereo"):
             try:
-                cfg = (matcher_config(check, str(base)) if check.kind == "stereo" else
+                cfg = (matcher_config(check, str(base), spec.agent.matcher)
+                       if check.kind == "stereo" else
                        spec.agent.resolve(**agent_overrides(check, spec.agent, str(base))).matcher)
             except StereonavError:
                 continue

@@ -50,17 +50,18 @@ class _CheckBase(Config):
 class StereoCheck(_CheckBase):
     """Stereo accuracy on rendered frames against the true disparity and depth.
 
-    It measures a matcher, not the agent: its matcher is ``matcher`` (a YAML path relative to
-    the suite, or inline fields; default :class:`stereo.matcher_config.MatcherConfig`'s) with
-    ``backend`` always from the check (default ``sgbm+wls``), whatever the scenario's
-    ``agent.matcher`` says. An episode check runs the scenario's agent instead.
+    It measures the matcher the scenario's robot runs (``agent.matcher``) unless the check
+    says otherwise, explicitly: ``matcher`` a YAML path (relative to the suite: the whole
+    :class:`stereo.matcher_config.MatcherConfig`) or inline fields laid over the scenario's,
+    and ``backend`` (e.g. ``sgbm+wls``) over either.
     """
 
     kind: Literal["stereo"]
     frames: int = Field(2, ge=1)
-    backend: Backend = "sgbm+wls"
+    backend: Backend | None = None
     matcher: str | dict | None = Field(
-        None, description="MatcherConfig: a YAML path (relative to the suite) or inline fields")
+        None, description="MatcherConfig: a YAML path (relative to the suite) or inline fields "
+        "over the scenario's agent.matcher")
     range_bins: list[float] = Field([0.3, 1.0, 2.0, 3.0, 4.5], min_length=2,
                                     description="edges of the depth bins, m")
     drive: tuple[float, float] = Field((0.0, 0.0),

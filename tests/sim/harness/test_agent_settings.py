@@ -15,7 +15,7 @@ from planning.settings import AGENT_MATCHER, AgentConfig, PoseConfig
 from sim.envs.env import StereoNavEnv
 from sim.episodes.agents import agent_config, make_agent
 from sim.harness.checks import run_job
-from sim.harness.suite import agent_overrides, expand_jobs, load_suite
+from sim.harness.suite import agent_overrides, expand_jobs, load_suite, matcher_config
 from sim.harness.world import job_scenario
 from sim.scenario.schema import AgentSpec
 from stereo.console import main
@@ -38,6 +38,9 @@ scenarios:
       - {kind: episode, agent: stereo, name: tuned, max_steps: 5, matcher: tuned.yaml,
          navigator: {max_deviation: 0.5, inflation: {cost_weight: 2.0}},
          follower: {lookahead: 0.5}}
+      - {kind: stereo, name: stereo}
+      - {kind: stereo, name: stereo-wls, backend: sgbm+wls, matcher: {block_size: 7}}
+      - {kind: stereo, name: stereo-file, matcher: tuned.yaml}
 """
 
 #: Metrics that a step of the stack decides (deterministic: equal bit for bit).
@@ -125,3 +128,17 @@ def test_the_suite_job_and_stereonav_episode_drive_the_same_episode(jobs, tmp_pa
     wls = run_job(jobs["wls"])
     assert wls.ok, wls.error
     assert wls.metrics["epe_px_mean"] != suite.metrics["epe_px_mean"]
+
+
+def test_a_stereo_check_measures_the_scenarios_matcher_unless_it_says_otherwise(jobs):
+    """The stereo checks of ``full`` score the map the robot would build: the matcher is the
+    scenario's ``agent.matcher``; inline fields lie over it, a file replaces it, ``backend``
+    overrides either."""
+    spec = job_scenario(jobs["stereo"])
+    same = [matcher_config(jobs[k].check, jobs[k].base_dir, spec.agent.matcher)
+            for k in ("stereo", "stereo-wls", "stereo-file")]
+    assert same[0] == spec.agent.matcher == AGENT_MATCHER
+    assert same[1] == spec.agent.matcher.model_copy(update={"backend": "sgbm+wls",
+                                                            "block_size": 7})
+    assert (same[2].backend, same[2].num_disparities, same[2].block_size) == ("bm", 64, 9)
+    assert same[2].min_texture != spec.agent.matcher.min_texture

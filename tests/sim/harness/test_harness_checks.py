@@ -90,7 +90,8 @@ sweep: {axis: camera_yaw, values: [0.01], scenarios: [{scenario: box.yaml}]}
 def test_stereo_check_scores_the_stack_against_truth_and_is_deterministic(suite_dir):
     jobs = _jobs(suite_dir, """
 name: s
-checks: [{kind: stereo, frames: 1, matcher: {num_disparities: 64}}]
+checks: [{kind: stereo, frames: 1, backend: sgbm+wls,
+          matcher: {num_disparities: 64, confidence: true}}]
 scenarios: [{scenario: box.yaml}]
 sweep: {axis: baseline_error, values: [0.05], scenarios: [{scenario: box.yaml}]}
 """)
