@@ -10,8 +10,8 @@ variants:
   obstacles.0.pose.y: [-0.2, 0.2]
   obstacles.0.pose.yaw: [-0.4, 0.4]
   lighting.ambient: [0.25, 0.45]
-# mean + 3 std of full's and smoke's stereo checks over seeds and variants (19 jobs: epe
-# 0.23 +- 0.12, worst 0.56 px; bad2 19.4 +- 1.1, worst 21.6 %), rounded up
+# mean + 3 std of full's and smoke's stereo checks (the agent's matcher) over seeds and variants
+# (19 jobs: epe 0.28 +- 0.02, worst 0.31 px; bad2 6.5 +- 0.2, worst 6.9 %), rounded up
 thresholds:
-  epe_px: 0.6
-  bad2_pct: 23.0
+  epe_px: 0.35
+  bad2_pct: 7.5

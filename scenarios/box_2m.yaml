@@ -10,8 +10,8 @@ variants:
   obstacles.0.pose.y: [-0.2, 0.2]
   obstacles.0.pose.yaw: [-0.4, 0.4]
   lighting.ambient: [0.25, 0.45]
-# mean + 3 std of full's and smoke's stereo checks over seeds and variants (14 jobs: epe
-# 0.24 +- 0.03, worst 0.28 px; bad2 21.9 +- 0.5, worst 22.7 %), rounded up
+# mean + 3 std of full's and smoke's stereo checks (the agent's matcher) over seeds and variants
+# (14 jobs: epe 0.23 +- 0.01, worst 0.26 px; bad2 6.4 +- 0.2, worst 6.8 %), rounded up
 thresholds:
-  epe_px: 0.35
-  bad2_pct: 24.0
+  epe_px: 0.3
+  bad2_pct: 7.5

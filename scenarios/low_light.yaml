@@ -8,8 +8,8 @@ lens:
   left: {gain: 4.0}
   right: {gain: 4.0}
   noise: {read_sigma_dn: 1.5, electrons_at_white: 2000.0}
-# mean + 3 std of full's stereo checks (the agent's matcher) over 3 variants (epe 1.12 +- 0.08,
-# worst 1.21 px; bad2 19.8 +- 0.7, worst 20.6 %), rounded up
-thresholds: {epe_px: 1.4, bad2_pct: 22.0}
+# mean + 3 std of full's stereo checks (the agent's matcher) over 3 seeds and 3 variants (epe
+# 1.11 +- 0.07, worst 1.21 px; bad2 19.6 +- 0.9, worst 21.1 %), rounded up
+thresholds: {epe_px: 1.35, bad2_pct: 23.0}
 variants:
   lighting.ambient: [0.04, 0.08]   # replaces box_2m's range (mappings merge key by key)

@@ -12,32 +12,37 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.08361586110921, mean: 2.084, std: 0.0, worst: 2.084, n: 3}
   box-0.5m-v0/v0/stereo:
-    bad0.5_pct: {max: 10.45858197998605, mean: 10.46, std: 0.0001702, worst: 10.46, n: 3}
-    bad1_pct: {max: 10.457717234208134, mean: 10.46, std: 0.0, worst: 10.46, n: 3}
-    bad2_pct: {max: 10.457717234208134, mean: 10.46, std: 0.0, worst: 10.46, n: 3}
-    bad2_pct[0.3-1m]: {max: 9.566681940333627, mean: 9.567, std: 0.0, worst: 9.567, n: 3}
+    bad0.5_pct: {max: 11.0260378278122, mean: 10.94, std: 0.02889, worst: 10.97, n: 3}
+    bad1_pct: {max: 10.987579672686833, mean: 10.91, std: 0.02638, worst: 10.94, n: 3}
+    bad2_pct: {max: 10.90703663728716, mean: 10.83, std: 0.02466, worst: 10.86, n: 3}
+    bad2_pct[0.3-1m]: {max: 10.020978297530913, mean: 9.946, std: 0.02505, worst: 9.974, n: 3}
     bad2_pct[1-2m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
     bad2_pct[2-3m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad2_pct[3-4.5m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad3_pct: {max: 10.457717234208134, mean: 10.46, std: 0.0, worst: 10.46, n: 3}
-    d1_pct: {max: 10.457717234208134, mean: 10.46, std: 0.0, worst: 10.46, n: 3}
-    density_pct: {min: 89.54228276579187, mean: 89.54, std: 0.0, worst: 89.54, n: 3}
-    density_pct[0.3-1m]: {min: 90.43331805966638, mean: 90.43, std: 0.0, worst: 90.43, n: 3}
-    density_pct[1-2m]: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct[2-3m]: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct[3-4.5m]: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    depth_abs_bias_pct: {max: 0.0010675985162087935, mean: 0.0002984, std: 0.0002564, worst: 0.0005423,
+    bad2_pct[3-4.5m]: {max: 100.06214680720832, mean: 99.99, std: 0.02565, worst: 100.0, n: 3}
+    bad3_pct: {max: 10.891575488727392, mean: 10.83, std: 0.02186, worst: 10.85, n: 3}
+    d1_pct: {max: 10.891665483099134, mean: 10.82, std: 0.02223, worst: 10.85, n: 3}
+    density_pct: {min: 89.25609267967793, mean: 89.39, std: 0.0437, worst: 89.35, n: 3}
+    density_pct[0.3-1m]: {min: 90.12026907499542, mean: 90.22, std: 0.03386, worst: 90.19, n: 3}
+    density_pct[1-2m]: {min: 8.650253243508422, mean: 10.38, std: 0.5769, worst: 9.749, n: 3}
+    density_pct[2-3m]: {min: 0.9339682653304564, mean: 9.433, std: 2.833, worst: 6.46, n: 3}
+    density_pct[3-4.5m]: {min: -3.2200672601532236, mean: 3.268, std: 2.163, worst: 1.481, n: 3}
+    depth_abs_bias_pct: {max: 0.005519236870522004, mean: 0.003514, std: 0.0006685, worst: 0.003949, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.005523848942534616, mean: 0.00351, std: 0.0006713, worst: 0.003948,
       n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.0010675985162087935, mean: 0.0002984, std: 0.0002564, worst: 0.0005423,
-      n: 3}
-    depth_absrel: {max: 0.000408676546764155, mean: 0.0003837, std: 8.337e-06, worst: 0.0003928, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.000408676546764155, mean: 0.0003837, std: 8.337e-06, worst: 0.0003928,
-      n: 3}
-    depth_delta1.25_pct: {min: 89.54228276579187, mean: 89.54, std: 0.0, worst: 89.54, n: 3}
-    depth_rmse_m: {max: 0.00026556118268983135, mean: 0.0002511, std: 4.829e-06, worst: 0.0002564, n: 3}
-    epe_px: {max: 0.028122642122224366, mean: 0.0264, std: 0.0005756, worst: 0.02703, n: 3}
-    epe_px[0.3-1m]: {max: 0.028122642122224366, mean: 0.0264, std: 0.0005756, worst: 0.02703, n: 3}
-    occ_iou: {min: 0.4074074074074074, mean: 0.4074, std: 0.0, worst: 0.4074, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 10467.465008409214, mean: 5180.0, std: 1762.0, worst: 7213.0, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 1832.5874613098822, mean: 685.5, std: 382.4, worst: 1096.0, n: 3}
+    depth_absrel: {max: 0.17500225159023824, mean: 0.04203, std: 0.04433, worst: 0.093, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.1736015984315983, mean: 0.04038, std: 0.04441, worst: 0.09157, n: 3}
+    depth_absrel[1-2m]: {max: 389.44461915590136, mean: 107.6, std: 93.94, worst: 214.1, n: 3}
+    depth_absrel[3-4.5m]: {max: 17.56430951338136, mean: 10.19, std: 2.457, worst: 12.34, n: 3}
+    depth_delta1.25_pct: {min: 89.10597610054596, mean: 89.18, std: 0.02327, worst: 89.15, n: 3}
+    depth_rmse_m: {max: 36.07424806432694, mean: 6.735, std: 9.78, worst: 18.0, n: 3}
+    epe_px: {max: 0.21616878630596026, mean: 0.1503, std: 0.02195, worst: 0.1747, n: 3}
+    epe_px[0.3-1m]: {max: 0.20338091335871206, mean: 0.1397, std: 0.02123, worst: 0.1629, n: 3}
+    epe_px[1-2m]: {max: 29.6840251190509, mean: 25.24, std: 1.481, worst: 26.63, n: 3}
+    epe_px[2-3m]: {max: 14.83142451084124, mean: 13.87, std: 0.3221, worst: 14.23, n: 3}
+    epe_px[3-4.5m]: {max: 8.904637744436883, mean: 7.804, std: 0.3669, worst: 8.226, n: 3}
+    occ_iou: {min: 0.3284900636368733, mean: 0.4568, std: 0.04277, worst: 0.4074, n: 3}
     occ_precision: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     occ_recall: {min: 0.8518518518518513, mean: 0.8519, std: 1.36e-16, worst: 0.8519, n: 3}
   box-0.5m-v0/v1/planning:
@@ -46,42 +51,40 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.2937944951879348, mean: 2.033, std: 0.08704, worst: 2.084, n: 3}
   box-0.5m-v0/v1/stereo:
-    bad0.5_pct: {max: 20.06899207642955, mean: 13.77, std: 2.099, worst: 15.29, n: 3}
-    bad1_pct: {max: 16.091660830828626, mean: 12.48, std: 1.203, worst: 13.38, n: 3}
-    bad2_pct: {max: 13.484563473020332, mean: 11.68, std: 0.6019, worst: 12.06, n: 3}
-    bad2_pct[0.3-1m]: {max: 15.743767780945182, mean: 12.18, std: 1.187, worst: 13.38, n: 3}
-    bad2_pct[1-2m]: {max: 7.920111606680654, mean: 1.8, std: 2.04, worst: 4.02, n: 3}
-    bad2_pct[2-3m]: {max: 118.09159656060378, mean: 33.19, std: 28.3, worst: 55.06, n: 3}
-    bad2_pct[3-4.5m]: {max: 31.07945862637753, mean: 8.354, std: 7.575, worst: 16.46, n: 3}
-    bad3_pct: {max: 13.050781198780115, mean: 11.49, std: 0.5214, worst: 11.94, n: 3}
-    confidence_auc: {min: 0.7174115874044796, mean: 0.8976, std: 0.06005, worst: 0.8287, n: 3}
-    d1_pct: {max: 13.050781198780115, mean: 11.49, std: 0.5214, worst: 11.94, n: 3}
-    density_pct: {min: 86.92560174343137, mean: 88.6, std: 0.5565, worst: 88.14, n: 3}
-    density_pct[0.3-1m]: {min: 84.7198813084469, mean: 87.95, std: 1.077, worst: 86.89, n: 3}
-    density_pct[1-2m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    density_pct[2-3m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    density_pct[3-4.5m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    depth_abs_bias_pct: {max: 0.003974184818796581, mean: 0.001275, std: 0.0008997, worst: 0.002048, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.004047500744689996, mean: 0.001294, std: 0.0009178, worst: 0.002086,
+    bad0.5_pct: {max: 15.053010643100505, mean: 12.8, std: 0.7504, worst: 13.4, n: 3}
+    bad1_pct: {max: 14.493339682678869, mean: 12.43, std: 0.6871, worst: 13.03, n: 3}
+    bad2_pct: {max: 14.328777626498649, mean: 12.34, std: 0.6622, worst: 12.93, n: 3}
+    bad2_pct[0.3-1m]: {max: 15.83263846132529, mean: 12.64, std: 1.064, worst: 13.61, n: 3}
+    bad2_pct[1-2m]: {max: 39.07193619799292, mean: 12.44, std: 8.876, worst: 18.64, n: 3}
+    bad2_pct[2-3m]: {max: 134.35451128307812, mean: 40.18, std: 31.39, worst: 62.84, n: 3}
+    bad2_pct[3-4.5m]: {max: 31.789849638745395, mean: 16.18, std: 5.204, worst: 22.14, n: 3}
+    bad3_pct: {max: 14.32116715876207, mean: 12.33, std: 0.6632, worst: 12.92, n: 3}
+    d1_pct: {max: 14.320757529408827, mean: 12.33, std: 0.6631, worst: 12.92, n: 3}
+    density_pct: {min: 86.53110028742498, mean: 88.27, std: 0.5784, worst: 87.79, n: 3}
+    density_pct[0.3-1m]: {min: 84.74947219145821, mean: 87.77, std: 1.008, worst: 86.82, n: 3}
+    density_pct[1-2m]: {min: 88.40608565019907, mean: 96.18, std: 2.591, worst: 93.92, n: 3}
+    density_pct[2-3m]: {min: 55.9541259049287, mean: 86.98, std: 10.34, worst: 77.16, n: 3}
+    density_pct[3-4.5m]: {min: 84.88031476669757, mean: 91.26, std: 2.128, worst: 88.82, n: 3}
+    depth_abs_bias_pct: {max: 0.0020220423704699264, mean: 0.001674, std: 0.000116, worst: 0.001786, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.0022850968570315286, mean: 0.001537, std: 0.0002493, worst: 0.001805,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.32458231388032943, mean: 0.1094, std: 0.07174, worst: 0.1542, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 34.545062135488045, mean: 9.613, std: 8.311, worst: 18.86, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.8154215484884432, mean: 0.2005, std: 0.205, worst: 0.4366, n: 3}
-    depth_absrel: {max: 0.006871197260804424, mean: 0.002753, std: 0.001373, worst: 0.004327, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.0016532613291082995, mean: 0.0008569, std: 0.0002654, worst: 0.001037,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.06757057322572264, mean: 0.02258, std: 0.015, worst: 0.03648, n: 3}
-    depth_absrel[2-3m]: {max: 0.5246294998491665, mean: 0.1816, std: 0.1143, worst: 0.2769, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.21809246953525274, mean: 0.08064, std: 0.04582, worst: 0.1335, n: 3}
-    depth_delta1.25_pct: {min: 86.8237435610593, mean: 88.44, std: 0.5388, worst: 88.04, n: 3}
-    depth_rmse_m: {max: 0.1407431374952462, mean: 0.08004, std: 0.02023, worst: 0.0946, n: 3}
-    epe_px: {max: 0.10010546435517115, mean: 0.0823, std: 0.005935, worst: 0.08653, n: 3}
-    epe_px[0.3-1m]: {max: 0.09991380425842833, mean: 0.0546, std: 0.0151, worst: 0.06618, n: 3}
-    epe_px[1-2m]: {max: 4.254667889156164, mean: 0.8994, std: 1.118, worst: 2.184, n: 3}
-    epe_px[2-3m]: {max: 7.464850066324864, mean: 2.399, std: 1.689, worst: 4.029, n: 3}
-    epe_px[3-4.5m]: {max: 13.415230868574316, mean: 2.543, std: 3.624, worst: 6.728, n: 3}
-    occ_iou: {min: 0.1333333333333333, mean: 0.4333, std: 0.1, worst: 0.3333, n: 3}
-    occ_precision: {min: 0.28987488058569266, mean: 0.8422, std: 0.1841, worst: 0.6296, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 0.6063971267087978, mean: 0.1452, std: 0.1537, worst: 0.3088, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 2.3622603639814628, mean: 0.6289, std: 0.5778, worst: 1.155, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.574754874191854, mean: 0.1663, std: 0.1362, worst: 0.248, n: 3}
+    depth_absrel: {max: 0.1461847404872308, mean: 0.1083, std: 0.01263, worst: 0.1228, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.1472612251793909, mean: 0.1122, std: 0.0117, worst: 0.1228, n: 3}
+    depth_absrel[1-2m]: {max: 0.17951852753421582, mean: 0.05755, std: 0.04066, worst: 0.08883, n: 3}
+    depth_absrel[2-3m]: {max: 0.7590110928320453, mean: 0.227, std: 0.1774, worst: 0.3531, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.2262601305598037, mean: 0.0766, std: 0.04989, worst: 0.1297, n: 3}
+    depth_delta1.25_pct: {min: 85.72838238647567, mean: 87.67, std: 0.6487, worst: 87.1, n: 3}
+    depth_rmse_m: {max: 11.433908773189936, mean: 6.072, std: 1.787, worst: 8.112, n: 3}
+    epe_px: {max: 0.6832322012199812, mean: 0.4298, std: 0.08449, worst: 0.5073, n: 3}
+    epe_px[0.3-1m]: {max: 0.5757143076882598, mean: 0.3375, std: 0.0794, worst: 0.4035, n: 3}
+    epe_px[1-2m]: {max: 12.171862849741686, mean: 3.656, std: 2.839, worst: 6.32, n: 3}
+    epe_px[2-3m]: {max: 24.489972319192372, mean: 7.598, std: 5.631, worst: 12.12, n: 3}
+    epe_px[3-4.5m]: {max: 12.172864395179841, mean: 3.304, std: 2.956, worst: 6.654, n: 3}
+    occ_iou: {min: 0.21690672340608108, mean: 0.448, std: 0.07702, worst: 0.3793, n: 3}
+    occ_precision: {min: 0.6356403985672036, mean: 0.8835, std: 0.08263, worst: 0.7895, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
   box-0.5m-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
@@ -89,33 +92,42 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.171709052235409, mean: 2.118, std: 0.01777, worst: 2.138, n: 3}
   box-0.5m-v0/v2/stereo:
-    bad0.5_pct: {max: 26.070419903458863, mean: 14.0, std: 4.023, worst: 18.26, n: 3}
-    bad1_pct: {max: 19.57678910385527, mean: 12.26, std: 2.439, worst: 14.98, n: 3}
-    bad2_pct: {max: 10.337010501259002, mean: 10.25, std: 0.02966, worst: 10.27, n: 3}
-    bad2_pct[0.3-1m]: {max: 14.185909316290555, mean: 9.935, std: 1.417, worst: 10.77, n: 3}
-    bad2_pct[1-2m]: {max: 206.53841409022107, mean: 33.33, std: 57.74, worst: 100.0, n: 3}
-    bad2_pct[2-3m]: {max: 205.14037863597196, mean: 34.24, std: 56.97, worst: 100.0, n: 3}
-    bad2_pct[3-4.5m]: {max: 205.20265164480253, mean: 34.2, std: 57.0, worst: 100.0, n: 3}
-    bad3_pct: {max: 10.692413812716625, mean: 10.12, std: 0.1918, worst: 10.27, n: 3}
-    d1_pct: {max: 10.692413812716625, mean: 10.12, std: 0.1918, worst: 10.27, n: 3}
-    density_pct: {min: 89.30362531438129, mean: 89.88, std: 0.1934, worst: 89.73, n: 3}
-    density_pct[0.3-1m]: {min: 86.18088542147099, mean: 90.17, std: 1.33, worst: 89.29, n: 3}
-    density_pct[1-2m]: {min: -106.53841409022108, mean: 66.67, std: 57.74, worst: 0.0, n: 3}
-    density_pct[2-3m]: {min: -106.53841409022108, mean: 66.67, std: 57.74, worst: 0.0, n: 3}
-    density_pct[3-4.5m]: {min: -106.53841409022108, mean: 66.67, std: 57.74, worst: 0.0, n: 3}
-    depth_abs_bias_pct: {max: 0.020924448550802208, mean: 0.005732, std: 0.005064, worst: 0.01095, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.021062412099303467, mean: 0.005804, std: 0.005086, worst: 0.011,
+    bad0.5_pct: {max: 12.094079736540873, mean: 11.17, std: 0.3075, worst: 11.39, n: 3}
+    bad1_pct: {max: 11.10693840890846, mean: 10.87, std: 0.07888, worst: 10.92, n: 3}
+    bad2_pct: {max: 11.021273651544112, mean: 10.81, std: 0.06897, worst: 10.87, n: 3}
+    bad2_pct[0.3-1m]: {max: 14.481660389668672, mean: 10.36, std: 1.373, worst: 11.18, n: 3}
+    bad2_pct[1-2m]: {max: 199.87624667901127, mean: 37.51, std: 54.12, worst: 100.0, n: 3}
+    bad2_pct[2-3m]: {max: 196.85939683163036, mean: 39.43, std: 52.48, worst: 100.0, n: 3}
+    bad2_pct[3-4.5m]: {max: 196.36972005095316, mean: 39.71, std: 52.22, worst: 100.0, n: 3}
+    bad3_pct: {max: 11.027925892027088, mean: 10.81, std: 0.07241, worst: 10.87, n: 3}
+    d1_pct: {max: 11.028735557206442, mean: 10.81, std: 0.07276, worst: 10.87, n: 3}
+    density_pct: {min: 89.2678896734564, mean: 89.69, std: 0.1414, worst: 89.59, n: 3}
+    density_pct[0.3-1m]: {min: 86.2887267695998, mean: 89.98, std: 1.23, worst: 89.16, n: 3}
+    density_pct[1-2m]: {min: -88.33541764427234, mean: 68.38, std: 52.24, worst: 8.062, n: 3}
+    density_pct[2-3m]: {min: -80.4167579924072, mean: 67.8, std: 49.41, worst: 10.76, n: 3}
+    density_pct[3-4.5m]: {min: -64.37479910900556, mean: 67.49, std: 43.96, worst: 16.76, n: 3}
+    depth_abs_bias_pct: {max: 0.0031956141801172608, mean: 0.0007801, std: 0.0008052, worst: 0.001649,
       n: 3}
-    depth_absrel: {max: 0.006362571706748784, mean: 0.001866, std: 0.001499, worst: 0.003381, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.0033478276072776013, mean: 0.001064, std: 0.0007612, worst: 0.001887,
+    depth_abs_bias_pct[0.3-1m]: {max: 0.002793195732894619, mean: 0.0007334, std: 0.0006866, worst: 0.001402,
       n: 3}
-    depth_delta1.25_pct: {min: 89.39418554169184, mean: 89.85, std: 0.1519, worst: 89.73, n: 3}
-    depth_rmse_m: {max: 0.11202269151442124, mean: 0.02983, std: 0.0274, worst: 0.05435, n: 3}
-    epe_px: {max: 0.26798479752322746, mean: 0.08252, std: 0.06182, worst: 0.1488, n: 3}
-    epe_px[0.3-1m]: {max: 0.2528166158717868, mean: 0.07796, std: 0.05828, worst: 0.1412, n: 3}
-    occ_iou: {min: 0.2893986690690677, mean: 0.4059, std: 0.03884, worst: 0.3704, n: 3}
-    occ_precision: {min: 0.44540344051418246, mean: 0.8472, std: 0.1339, worst: 0.75, n: 3}
-    occ_recall: {min: 0.735362616948578, mean: 0.9002, std: 0.05496, worst: 0.8519, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 7089.299160629534, mean: 1144.0, std: 1982.0, worst: 3432.0, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 5537.823249925458, mean: 893.8, std: 1548.0, worst: 2681.0, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 615.4692636511776, mean: 99.45, std: 172.0, worst: 298.1, n: 3}
+    depth_absrel: {max: 0.21428410023576236, mean: 0.09454, std: 0.03992, worst: 0.1356, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.23337973613066504, mean: 0.09568, std: 0.0459, worst: 0.1417, n: 3}
+    depth_absrel[1-2m]: {max: 153.09521028232564, mean: 24.74, std: 42.79, worst: 74.14, n: 3}
+    depth_absrel[2-3m]: {max: 54.80889679379385, mean: 8.884, std: 15.31, worst: 26.56, n: 3}
+    depth_absrel[3-4.5m]: {max: 19.017546268399364, mean: 3.105, std: 5.304, worst: 9.23, n: 3}
+    depth_delta1.25_pct: {min: 89.06706966049798, mean: 89.22, std: 0.05029, worst: 89.17, n: 3}
+    depth_rmse_m: {max: 35.81325821540513, mean: 13.3, std: 7.506, worst: 17.81, n: 3}
+    epe_px: {max: 0.6440750603699441, mean: 0.2754, std: 0.1229, worst: 0.3872, n: 3}
+    epe_px[0.3-1m]: {max: 0.421220852136709, mean: 0.1988, std: 0.07413, worst: 0.26, n: 3}
+    epe_px[1-2m]: {max: 48.497054506004375, mean: 9.805, std: 12.9, worst: 24.69, n: 3}
+    epe_px[2-3m]: {max: 25.446240688252036, mean: 6.56, std: 6.296, worst: 13.72, n: 3}
+    epe_px[3-4.5m]: {max: 13.312820881237338, mean: 3.543, std: 3.257, worst: 7.296, n: 3}
+    occ_iou: {min: 0.40015885414601177, mean: 0.4833, std: 0.02773, worst: 0.4643, n: 3}
+    occ_precision: {min: 0.7258674022334439, mean: 0.9084, std: 0.06083, worst: 0.84, n: 3}
+    occ_recall: {min: 0.7350021766555869, mean: 0.9249, std: 0.06331, worst: 0.8519, n: 3}
   box-1m-v0/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -171,134 +183,126 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.46684896504512, mean: 2.467, std: 0.0, worst: 2.467, n: 3}
   box-1m-v0/v0/stereo:
-    bad0.5_pct: {max: 12.731007704273805, mean: 12.4, std: 0.1107, worst: 12.48, n: 3}
-    bad1_pct: {max: 9.55289084846153, mean: 9.122, std: 0.1435, worst: 9.232, n: 3}
-    bad2_pct: {max: 4.9364934760394865, mean: 4.621, std: 0.1053, worst: 4.729, n: 3}
-    bad2_pct[0.3-1m]: {max: 4.461332017578985, mean: 3.982, std: 0.1596, worst: 4.119, n: 3}
-    bad2_pct[1-2m]: {max: 8.388769478950593, mean: 8.351, std: 0.0126, worst: 8.362, n: 3}
-    bad2_pct[2-3m]: {max: 7.052856167769475, mean: 5.611, std: 0.4805, worst: 5.976, n: 3}
-    bad2_pct[3-4.5m]: {max: 19.285486380456657, mean: 17.08, std: 0.7344, worst: 17.93, n: 3}
-    bad3_pct: {max: 3.6284361955479225, mean: 3.392, std: 0.0789, worst: 3.474, n: 3}
-    confidence_auc: {min: 0.6599962678330304, mean: 0.6805, std: 0.006835, worst: 0.6751, n: 3}
-    d1_pct: {max: 3.6284361955479225, mean: 3.392, std: 0.0789, worst: 3.474, n: 3}
-    density_pct: {min: 96.754500330644, mean: 96.78, std: 0.007726, worst: 96.77, n: 3}
-    density_pct[0.3-1m]: {min: 97.39736530986704, mean: 97.4, std: 0.001357, worst: 97.4, n: 3}
-    density_pct[1-2m]: {min: 91.60653101087844, mean: 91.65, std: 0.01496, worst: 91.64, n: 3}
-    density_pct[2-3m]: {min: 95.27951961896024, mean: 95.55, std: 0.08853, worst: 95.44, n: 3}
-    density_pct[3-4.5m]: {min: 82.6158117196866, mean: 83.36, std: 0.2496, worst: 83.09, n: 3}
-    depth_abs_bias_pct: {max: 0.01352256996041547, mean: 0.009668, std: 0.001285, worst: 0.01103, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.011004037265518114, mean: 0.007308, std: 0.001232, worst: 0.008708,
+    bad0.5_pct: {max: 7.495246936985444, mean: 7.222, std: 0.09092, worst: 7.327, n: 3}
+    bad1_pct: {max: 6.923848247545079, mean: 6.591, std: 0.1109, worst: 6.719, n: 3}
+    bad2_pct: {max: 6.768569185245395, mean: 6.434, std: 0.1115, worst: 6.563, n: 3}
+    bad2_pct[0.3-1m]: {max: 2.8661266275156687, mean: 2.802, std: 0.02125, worst: 2.824, n: 3}
+    bad2_pct[1-2m]: {max: 14.656752681041906, mean: 14.06, std: 0.1997, worst: 14.19, n: 3}
+    bad2_pct[2-3m]: {max: 18.187368665426003, mean: 17.08, std: 0.3678, worst: 17.31, n: 3}
+    bad2_pct[3-4.5m]: {max: 39.50163579826535, mean: 34.7, std: 1.601, worst: 36.49, n: 3}
+    bad3_pct: {max: 6.740439460037832, mean: 6.406, std: 0.1115, worst: 6.535, n: 3}
+    d1_pct: {max: 6.740439460037832, mean: 6.406, std: 0.1115, worst: 6.535, n: 3}
+    density_pct: {min: 94.36661422948772, mean: 94.53, std: 0.05388, worst: 94.47, n: 3}
+    density_pct[0.3-1m]: {min: 97.27728075945737, mean: 97.37, std: 0.03154, worst: 97.34, n: 3}
+    density_pct[1-2m]: {min: 88.94453627269183, mean: 89.0, std: 0.01751, worst: 88.99, n: 3}
+    density_pct[2-3m]: {min: 86.21474163567653, mean: 87.45, std: 0.4112, worst: 86.97, n: 3}
+    density_pct[3-4.5m]: {min: 72.18840808276872, mean: 72.59, std: 0.1352, worst: 72.48, n: 3}
+    depth_abs_bias_pct: {max: 0.011405126740989957, mean: 0.00701, std: 0.001465, worst: 0.008667, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009493944015917482, mean: 0.005528, std: 0.001322, worst: 0.007052,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.021287022950974867, mean: 0.01171, std: 0.003193, worst: 0.01492,
+    depth_abs_bias_pct[1-2m]: {max: 0.02918288157636863, mean: 0.00955, std: 0.006544, worst: 0.01686,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 9.327869736183525, mean: 3.423, std: 1.968, worst: 4.645, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.0894921639068356, mean: 0.4046, std: 0.2283, worst: 0.6472, n: 3}
-    depth_absrel: {max: 0.009961910101162581, mean: 0.009802, std: 5.325e-05, worst: 0.009843, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.003455372310720244, mean: 0.00331, std: 4.832e-05, worst: 0.003339,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.00802653659472582, mean: 0.005711, std: 0.000772, worst: 0.006582, n: 3}
-    depth_absrel[2-3m]: {max: 0.07526837849830814, mean: 0.05233, std: 0.007647, worst: 0.05809, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.05039042425155113, mean: 0.04412, std: 0.00209, worst: 0.04627, n: 3}
-    depth_delta1.25_pct: {min: 96.25510573114049, mean: 96.29, std: 0.01009, worst: 96.28, n: 3}
-    depth_rmse_m: {max: 0.20446504563840126, mean: 0.145, std: 0.01982, worst: 0.1678, n: 3}
-    epe_px: {max: 0.1975311807474675, mean: 0.1845, std: 0.004335, worst: 0.189, n: 3}
-    epe_px[0.3-1m]: {max: 0.16631142730080584, mean: 0.1576, std: 0.002888, worst: 0.1595, n: 3}
-    epe_px[1-2m]: {max: 0.16100672953445272, mean: 0.1201, std: 0.01362, worst: 0.1356, n: 3}
-    epe_px[2-3m]: {max: 0.8974598127247895, mean: 0.6318, std: 0.08855, worst: 0.69, n: 3}
-    epe_px[3-4.5m]: {max: 0.4668142291699641, mean: 0.4013, std: 0.02182, worst: 0.4208, n: 3}
-    occ_iou: {min: 0.16876013862564526, mean: 0.25, std: 0.02707, worst: 0.2297, n: 3}
-    occ_precision: {min: 0.29540936948527136, mean: 0.502, std: 0.06886, worst: 0.459, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.16333034202807345, mean: 0.1163, std: 0.01569, worst: 0.1314, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.36176350861496714, mean: 0.1101, std: 0.0839, worst: 0.184, n: 3}
+    depth_absrel: {max: 0.14388031964886147, mean: 0.04708, std: 0.03227, worst: 0.08351, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.1643596709481157, mean: 0.03368, std: 0.04356, worst: 0.08363, n: 3}
+    depth_absrel[1-2m]: {max: 0.15517004104572774, mean: 0.08542, std: 0.02325, worst: 0.1083, n: 3}
+    depth_absrel[2-3m]: {max: 0.19011484648347102, mean: 0.08484, std: 0.03509, worst: 0.1224, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.9159790786691739, mean: 0.4036, std: 0.1708, worst: 0.5047, n: 3}
+    depth_delta1.25_pct: {min: 93.2872593359707, mean: 93.61, std: 0.1081, worst: 93.49, n: 3}
+    depth_rmse_m: {max: 38.28095123583192, mean: 11.92, std: 8.786, worst: 20.46, n: 3}
+    epe_px: {max: 0.2858374351047031, mean: 0.2649, std: 0.006966, worst: 0.2692, n: 3}
+    epe_px[0.3-1m]: {max: 0.12149741405591122, mean: 0.1109, std: 0.003547, worst: 0.1135, n: 3}
+    epe_px[1-2m]: {max: 0.7120761735072951, mean: 0.6294, std: 0.02757, worst: 0.6519, n: 3}
+    epe_px[2-3m]: {max: 1.1374093067823972, mean: 0.9748, std: 0.05421, worst: 1.033, n: 3}
+    epe_px[3-4.5m]: {max: 1.763869777852857, mean: 1.279, std: 0.1616, worst: 1.459, n: 3}
+    occ_iou: {min: 0.30532352093541815, mean: 0.3539, std: 0.01621, worst: 0.3409, n: 3}
+    occ_precision: {min: 0.8075039564993988, mean: 0.8719, std: 0.02147, worst: 0.8571, n: 3}
+    occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
   box-1m-v0/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.740222943972527, mean: 2.55, std: 0.06327, worst: 2.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.624294115941024, mean: 2.434, std: 0.06344, worst: 2.474, n: 3}
   box-1m-v0/v1/stereo:
-    bad0.5_pct: {max: 20.700997929336786, mean: 13.24, std: 2.488, worst: 15.32, n: 3}
-    bad1_pct: {max: 14.980384954836625, mean: 9.568, std: 1.804, worst: 10.92, n: 3}
-    bad2_pct: {max: 7.218786345904933, mean: 4.936, std: 0.761, worst: 5.394, n: 3}
-    bad2_pct[0.3-1m]: {max: 9.263482383536909, mean: 5.209, std: 1.351, worst: 6.603, n: 3}
-    bad2_pct[1-2m]: {max: 7.535343047665894, mean: 4.061, std: 1.158, worst: 5.024, n: 3}
-    bad2_pct[2-3m]: {max: 17.468463276152885, mean: 6.923, std: 3.515, worst: 10.98, n: 3}
-    bad2_pct[3-4.5m]: {max: 19.892764944116355, mean: 16.84, std: 1.017, worst: 17.88, n: 3}
-    bad3_pct: {max: 4.208790140285381, mean: 3.53, std: 0.2261, worst: 3.688, n: 3}
-    confidence_auc: {min: 0.6080073212904373, mean: 0.6778, std: 0.02326, worst: 0.6517, n: 3}
-    d1_pct: {max: 4.208790140285381, mean: 3.53, std: 0.2261, worst: 3.688, n: 3}
-    density_pct: {min: 96.73548062802195, mean: 96.78, std: 0.01616, worst: 96.77, n: 3}
-    density_pct[0.3-1m]: {min: 95.85940307074077, mean: 96.93, std: 0.3572, worst: 96.52, n: 3}
-    density_pct[1-2m]: {min: 92.460838981698, mean: 95.94, std: 1.16, worst: 94.98, n: 3}
-    density_pct[2-3m]: {min: 95.12954940479946, mean: 95.63, std: 0.1662, worst: 95.44, n: 3}
-    density_pct[3-4.5m]: {min: 81.04671136124857, mean: 83.81, std: 0.9201, worst: 83.21, n: 3}
-    depth_abs_bias_pct: {max: 0.0059505177148457475, mean: 0.004413, std: 0.0005126, worst: 0.004988,
+    bad0.5_pct: {max: 8.21789706132856, mean: 7.288, std: 0.3099, worst: 7.532, n: 3}
+    bad1_pct: {max: 7.686399644421628, mean: 6.734, std: 0.3176, worst: 6.959, n: 3}
+    bad2_pct: {max: 7.579188821576196, mean: 6.605, std: 0.3249, worst: 6.831, n: 3}
+    bad2_pct[0.3-1m]: {max: 4.525164882520183, mean: 3.336, std: 0.3963, worst: 3.793, n: 3}
+    bad2_pct[1-2m]: {max: 12.419442098675717, mean: 6.92, std: 1.833, worst: 8.505, n: 3}
+    bad2_pct[2-3m]: {max: 22.884091764623868, mean: 18.29, std: 1.532, worst: 19.52, n: 3}
+    bad2_pct[3-4.5m]: {max: 45.334084677389086, mean: 35.08, std: 3.419, worst: 37.46, n: 3}
+    bad3_pct: {max: 7.5496383680899015, mean: 6.579, std: 0.3235, worst: 6.804, n: 3}
+    d1_pct: {max: 7.5496383680899015, mean: 6.579, std: 0.3235, worst: 6.804, n: 3}
+    density_pct: {min: 93.59018569982891, mean: 94.47, std: 0.2938, worst: 94.24, n: 3}
+    density_pct[0.3-1m]: {min: 95.77733183563325, mean: 96.9, std: 0.3745, worst: 96.47, n: 3}
+    density_pct[1-2m]: {min: 90.53578910561787, mean: 94.67, std: 1.379, worst: 93.42, n: 3}
+    density_pct[2-3m]: {min: 83.41790365349588, mean: 86.95, std: 1.176, worst: 86.26, n: 3}
+    density_pct[3-4.5m]: {min: 65.34755350181592, mean: 73.27, std: 2.64, worst: 71.65, n: 3}
+    depth_abs_bias_pct: {max: 0.00576164015351488, mean: 0.003335, std: 0.0008088, worst: 0.004262, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.005918349872710167, mean: 0.001302, std: 0.001539, worst: 0.003078,
       n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.006692276236784861, mean: 0.002009, std: 0.001561, worst: 0.003224,
-      n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.01809189415590154, mean: 0.009099, std: 0.002998, worst: 0.01213,
-      n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 9.271388845148131, mean: 3.042, std: 2.076, worst: 4.627, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.5683955762375024, mean: 0.2205, std: 0.1159, worst: 0.2983, n: 3}
-    depth_absrel: {max: 0.016391567290184473, mean: 0.01033, std: 0.002021, worst: 0.01191, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.0072721024342024335, mean: 0.004124, std: 0.001049, worst: 0.005058,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.0065307870427166615, mean: 0.003534, std: 0.0009989, worst: 0.004635,
-      n: 3}
-    depth_absrel[2-3m]: {max: 0.10411863815171862, mean: 0.05174, std: 0.01746, worst: 0.06859, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.07352513151834561, mean: 0.04433, std: 0.009733, worst: 0.05299, n: 3}
-    depth_delta1.25_pct: {min: 95.76800074643147, mean: 96.27, std: 0.168, worst: 96.14, n: 3}
-    depth_rmse_m: {max: 0.19759299511587483, mean: 0.1382, std: 0.01978, worst: 0.1546, n: 3}
-    epe_px: {max: 0.32179252879688997, mean: 0.1956, std: 0.04206, worst: 0.2234, n: 3}
-    epe_px[0.3-1m]: {max: 0.3587635626355856, mean: 0.1995, std: 0.05308, worst: 0.2479, n: 3}
-    epe_px[1-2m]: {max: 0.13869297571224853, mean: 0.07992, std: 0.01959, worst: 0.1011, n: 3}
-    epe_px[2-3m]: {max: 1.184855072102843, mean: 0.6195, std: 0.1884, worst: 0.7881, n: 3}
-    epe_px[3-4.5m]: {max: 0.672593743770538, mean: 0.3999, std: 0.0909, worst: 0.4782, n: 3}
-    occ_iou: {min: 0.17549168244054225, mean: 0.2597, std: 0.02805, worst: 0.2353, n: 3}
-    occ_precision: {min: 0.28283232284821536, mean: 0.4869, std: 0.06803, worst: 0.4306, n: 3}
-    occ_recall: {min: 0.8748252035816843, mean: 0.9798, std: 0.03499, worst: 0.9394, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 0.012820914310118935, mean: 0.00982, std: 0.001, worst: 0.01081, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.228450089717361, mean: 0.05966, std: 0.05626, worst: 0.122, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.621749691102043, mean: 0.1592, std: 0.1542, worst: 0.3277, n: 3}
+    depth_absrel: {max: 0.47280488683544336, mean: 0.1618, std: 0.1037, worst: 0.2667, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.58454276259045, mean: 0.1688, std: 0.1386, worst: 0.3028, n: 3}
+    depth_absrel[1-2m]: {max: 0.29727124649135983, mean: 0.1007, std: 0.06551, worst: 0.1747, n: 3}
+    depth_absrel[2-3m]: {max: 0.8647540567811913, mean: 0.3021, std: 0.1875, worst: 0.4399, n: 3}
+    depth_absrel[3-4.5m]: {max: 2.2643904175222582, mean: 0.8632, std: 0.4671, worst: 1.326, n: 3}
+    depth_delta1.25_pct: {min: 92.4612198795774, mean: 93.44, std: 0.3254, worst: 93.21, n: 3}
+    depth_rmse_m: {max: 161.2835851912633, mean: 57.73, std: 34.52, worst: 82.33, n: 3}
+    epe_px: {max: 0.31333354907885325, mean: 0.2926, std: 0.006895, worst: 0.2996, n: 3}
+    epe_px[0.3-1m]: {max: 0.18035397504960538, mean: 0.1453, std: 0.01169, worst: 0.1584, n: 3}
+    epe_px[1-2m]: {max: 0.5969518400008531, mean: 0.3235, std: 0.09116, worst: 0.3904, n: 3}
+    epe_px[2-3m]: {max: 1.447077023104717, mean: 1.137, std: 0.1033, worst: 1.232, n: 3}
+    epe_px[3-4.5m]: {max: 1.7437430486272674, mean: 1.421, std: 0.1074, worst: 1.536, n: 3}
+    occ_iou: {min: 0.343640505346433, mean: 0.4451, std: 0.03382, worst: 0.4091, n: 3}
+    occ_precision: {min: 0.7627339854700474, mean: 0.9083, std: 0.04851, worst: 0.8667, n: 3}
+    occ_recall: {min: 0.7569148540492907, mean: 0.9388, std: 0.06062, worst: 0.8788, n: 3}
   box-1m-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.6056349186104053, mean: 2.606, std: 4.441e-16, worst: 2.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.5448079216043307, mean: 2.494, std: 0.01702, worst: 2.513, n: 3}
   box-1m-v0/v2/stereo:
-    bad0.5_pct: {max: 19.651934677309804, mean: 13.63, std: 2.006, worst: 15.66, n: 3}
-    bad1_pct: {max: 15.014884347721907, mean: 10.09, std: 1.643, worst: 11.8, n: 3}
-    bad2_pct: {max: 7.596028687987896, mean: 5.415, std: 0.7269, worst: 6.217, n: 3}
-    bad2_pct[0.3-1m]: {max: 8.567959728162378, mean: 5.937, std: 0.8769, worst: 6.924, n: 3}
-    bad2_pct[1-2m]: {max: 6.766859846186575, mean: 4.671, std: 0.6986, worst: 5.283, n: 3}
-    bad2_pct[2-3m]: {max: 7.277088917021516, mean: 5.322, std: 0.6517, worst: 5.802, n: 3}
-    bad2_pct[3-4.5m]: {max: 18.366312746654657, mean: 16.26, std: 0.7031, worst: 16.85, n: 3}
-    bad3_pct: {max: 4.361360253192508, mean: 3.865, std: 0.1653, worst: 3.977, n: 3}
-    confidence_auc: {min: 0.5382584016264333, mean: 0.752, std: 0.07126, worst: 0.6849, n: 3}
-    d1_pct: {max: 4.361360253192508, mean: 3.865, std: 0.1653, worst: 3.977, n: 3}
-    density_pct: {min: 96.69781082620324, mean: 96.79, std: 0.03023, worst: 96.76, n: 3}
-    density_pct[0.3-1m]: {min: 95.61027189294666, mean: 96.61, std: 0.3316, worst: 96.39, n: 3}
-    density_pct[1-2m]: {min: 94.66693405103298, mean: 96.98, std: 0.7701, worst: 96.09, n: 3}
-    density_pct[2-3m]: {min: 95.48422903838132, mean: 95.63, std: 0.04718, worst: 95.57, n: 3}
-    density_pct[3-4.5m]: {min: 82.35557069705227, mean: 84.19, std: 0.6127, worst: 83.56, n: 3}
-    depth_abs_bias_pct: {max: 0.009339728975243725, mean: 0.003852, std: 0.001829, worst: 0.005838, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.027604268482792387, mean: 0.006945, std: 0.006886, worst: 0.01484,
+    bad0.5_pct: {max: 9.267674081342447, mean: 7.766, std: 0.5005, worst: 8.343, n: 3}
+    bad1_pct: {max: 8.258863859810111, mean: 6.871, std: 0.4625, worst: 7.367, n: 3}
+    bad2_pct: {max: 7.498012913195786, mean: 6.571, std: 0.309, worst: 6.821, n: 3}
+    bad2_pct[0.3-1m]: {max: 5.093348615688997, mean: 3.804, std: 0.4297, worst: 4.146, n: 3}
+    bad2_pct[1-2m]: {max: 9.926531929126373, mean: 5.524, std: 1.468, worst: 6.747, n: 3}
+    bad2_pct[2-3m]: {max: 19.86184503740485, mean: 16.28, std: 1.192, worst: 17.66, n: 3}
+    bad2_pct[3-4.5m]: {max: 41.76182067108288, mean: 34.95, std: 2.271, worst: 37.12, n: 3}
+    bad3_pct: {max: 7.264392745196749, mean: 6.49, std: 0.2582, worst: 6.648, n: 3}
+    d1_pct: {max: 7.264392745196749, mean: 6.49, std: 0.2582, worst: 6.648, n: 3}
+    density_pct: {min: 93.86549771698262, mean: 94.6, std: 0.2432, worst: 94.38, n: 3}
+    density_pct[0.3-1m]: {min: 95.45386881236419, mean: 96.51, std: 0.3533, worst: 96.3, n: 3}
+    density_pct[1-2m]: {min: 92.59886851606643, mean: 95.89, std: 1.097, worst: 94.73, n: 3}
+    density_pct[2-3m]: {min: 85.11448292548938, mean: 88.97, std: 1.285, worst: 87.49, n: 3}
+    density_pct[3-4.5m]: {min: 68.56254994928409, mean: 73.48, std: 1.639, worst: 71.6, n: 3}
+    depth_abs_bias_pct: {max: 0.006881274916766543, mean: 0.001861, std: 0.001673, worst: 0.003606, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009926261462575895, mean: 0.002558, std: 0.002456, worst: 0.005354,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.00653901976322756, mean: 0.004122, std: 0.0008057, worst: 0.005014,
+    depth_abs_bias_pct[1-2m]: {max: 0.009909581400251891, mean: 0.002374, std: 0.002512, worst: 0.005232,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 11.760897880965157, mean: 3.226, std: 2.845, worst: 6.017, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.1627080939664094, mean: 0.3512, std: 0.2705, worst: 0.5519, n: 3}
-    depth_absrel: {max: 0.01524022753824608, mean: 0.01076, std: 0.001493, worst: 0.01235, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.007622206723642997, mean: 0.004869, std: 0.0009176, worst: 0.005925,
+    depth_abs_bias_pct[2-3m]: {max: 0.06083089400023086, mean: 0.03002, std: 0.01027, worst: 0.03785,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.00985172185132388, mean: 0.00515, std: 0.001567, worst: 0.006524, n: 3}
-    depth_absrel[2-3m]: {max: 0.09930590440027179, mean: 0.04769, std: 0.0172, worst: 0.06074, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.06528038225959386, mean: 0.04324, std: 0.007347, worst: 0.04844, n: 3}
-    depth_delta1.25_pct: {min: 95.91350557698443, mean: 96.33, std: 0.1405, worst: 96.21, n: 3}
-    depth_rmse_m: {max: 0.17767054308582775, mean: 0.1325, std: 0.01507, worst: 0.1446, n: 3}
-    epe_px: {max: 0.32217109803145505, mean: 0.2159, std: 0.03541, worst: 0.2548, n: 3}
-    epe_px[0.3-1m]: {max: 0.3474379477672571, mean: 0.2236, std: 0.0413, worst: 0.2686, n: 3}
-    epe_px[1-2m]: {max: 0.30556653043971405, mean: 0.14, std: 0.05518, worst: 0.1832, n: 3}
-    epe_px[2-3m]: {max: 1.205989144845785, mean: 0.5833, std: 0.2076, worst: 0.7453, n: 3}
-    epe_px[3-4.5m]: {max: 0.6119688026040968, mean: 0.3909, std: 0.07369, worst: 0.4454, n: 3}
-    occ_iou: {min: 0.1876514495706445, mean: 0.2728, std: 0.02838, worst: 0.2444, n: 3}
-    occ_precision: {min: 0.41083705089131595, mean: 0.517, std: 0.03539, worst: 0.4933, n: 3}
-    occ_recall: {min: 0.9360105096137105, mean: 0.9822, std: 0.0154, worst: 0.973, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.5365182436440008, mean: 0.1543, std: 0.1274, worst: 0.3014, n: 3}
+    depth_absrel: {max: 0.14773503430245838, mean: 0.0641, std: 0.02788, worst: 0.09419, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.06424396910732133, mean: 0.03272, std: 0.01051, worst: 0.04114, n: 3}
+    depth_absrel[1-2m]: {max: 0.4550272571190181, mean: 0.1081, std: 0.1156, worst: 0.2398, n: 3}
+    depth_absrel[2-3m]: {max: 0.27097490072073094, mean: 0.1218, std: 0.04974, worst: 0.1718, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.9796375587261628, mean: 0.6676, std: 0.104, worst: 0.7809, n: 3}
+    depth_delta1.25_pct: {min: 92.88058376969566, mean: 93.58, std: 0.2343, worst: 93.37, n: 3}
+    depth_rmse_m: {max: 56.288252458223496, mean: 16.5, std: 13.26, worst: 31.63, n: 3}
+    epe_px: {max: 0.3024040589096254, mean: 0.2802, std: 0.007409, worst: 0.2859, n: 3}
+    epe_px[0.3-1m]: {max: 0.1856487880525983, mean: 0.1573, std: 0.009452, worst: 0.1676, n: 3}
+    epe_px[1-2m]: {max: 0.43236242165819055, mean: 0.2527, std: 0.05989, worst: 0.3071, n: 3}
+    epe_px[2-3m]: {max: 1.2196656977591307, mean: 0.9857, std: 0.07799, worst: 1.076, n: 3}
+    epe_px[3-4.5m]: {max: 1.549788110224958, mean: 1.351, std: 0.06635, worst: 1.421, n: 3}
+    occ_iou: {min: 0.2660370765839151, mean: 0.501, std: 0.07831, worst: 0.4186, n: 3}
+    occ_precision: {min: 0.7435529731203843, mean: 0.9114, std: 0.05596, worst: 0.8621, n: 3}
+    occ_recall: {min: 0.929708969848265, mean: 0.9806, std: 0.01696, worst: 0.9688, n: 3}
   box-2m-v0/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -354,408 +358,402 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4048562501747557, mean: 3.405, std: 0.0, worst: 3.405, n: 3}
   box-2m-v0/v0/stereo:
-    bad0.5_pct: {max: 16.931084468032488, mean: 16.09, std: 0.2812, worst: 16.39, n: 3}
-    bad1_pct: {max: 12.432077554320339, mean: 11.75, std: 0.2286, worst: 11.95, n: 3}
-    bad2_pct: {max: 5.907109727662423, mean: 5.655, std: 0.08399, worst: 5.752, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.260510429943995, mean: 10.94, std: 0.4387, worst: 11.32, n: 3}
-    bad2_pct[1-2m]: {max: 2.684969820598391, mean: 2.67, std: 0.00495, worst: 2.675, n: 3}
-    bad2_pct[2-3m]: {max: 2.3046376268884, mean: 2.183, std: 0.04046, worst: 2.213, n: 3}
-    bad2_pct[3-4.5m]: {max: 14.640294951241287, mean: 13.0, std: 0.5473, worst: 13.63, n: 3}
-    bad3_pct: {max: 4.10188276121146, mean: 3.951, std: 0.0502, worst: 4.004, n: 3}
-    confidence_auc: {min: 0.47097520622238886, mean: 0.4837, std: 0.004234, worst: 0.4795, n: 3}
-    d1_pct: {max: 4.10188276121146, mean: 3.951, std: 0.0502, worst: 4.004, n: 3}
-    density_pct: {min: 96.22580596462011, mean: 96.25, std: 0.008594, worst: 96.24, n: 3}
-    density_pct[0.3-1m]: {min: 92.84751064525669, mean: 92.86, std: 0.003729, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 97.31503017940162, mean: 97.33, std: 0.00495, worst: 97.32, n: 3}
-    density_pct[2-3m]: {min: 98.14323410455471, mean: 98.26, std: 0.03818, worst: 98.21, n: 3}
-    density_pct[3-4.5m]: {min: 86.78440899820612, mean: 87.35, std: 0.1897, worst: 87.15, n: 3}
-    depth_abs_bias_pct: {max: 0.03499221319885363, mean: 0.02813, std: 0.002288, worst: 0.02947, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04463112991544194, mean: 0.0336, std: 0.003678, worst: 0.03784,
+    bad0.5_pct: {max: 7.7259267665643225, mean: 7.186, std: 0.18, worst: 7.386, n: 3}
+    bad1_pct: {max: 7.0010487391183, mean: 6.518, std: 0.1609, worst: 6.699, n: 3}
+    bad2_pct: {max: 6.829425192071733, mean: 6.347, std: 0.1606, worst: 6.528, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.915254824239668, mean: 7.72, std: 0.06522, worst: 7.788, n: 3}
+    bad2_pct[1-2m]: {max: 3.211401640515574, mean: 3.163, std: 0.01598, worst: 3.182, n: 3}
+    bad2_pct[2-3m]: {max: 4.890406548072262, mean: 4.366, std: 0.1746, worst: 4.548, n: 3}
+    bad2_pct[3-4.5m]: {max: 33.28029721177906, mean: 29.71, std: 1.19, worst: 31.08, n: 3}
+    bad3_pct: {max: 6.800470149537889, mean: 6.311, std: 0.163, worst: 6.496, n: 3}
+    d1_pct: {max: 6.800470149537889, mean: 6.311, std: 0.163, worst: 6.496, n: 3}
+    density_pct: {min: 94.2517572438541, mean: 94.59, std: 0.1121, worst: 94.46, n: 3}
+    density_pct[0.3-1m]: {min: 92.47622852373402, mean: 92.76, std: 0.0943, worst: 92.65, n: 3}
+    density_pct[1-2m]: {min: 97.25374320337379, mean: 97.28, std: 0.009868, worst: 97.27, n: 3}
+    density_pct[2-3m]: {min: 96.4366448544536, mean: 97.1, std: 0.222, worst: 96.85, n: 3}
+    density_pct[3-4.5m]: {min: 74.81178431402041, mean: 75.99, std: 0.3934, worst: 75.76, n: 3}
+    depth_abs_bias_pct: {max: 0.016025883222609782, mean: 0.01291, std: 0.001039, worst: 0.01393, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.010917821509149356, mean: 0.006046, std: 0.001624, worst: 0.007085,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.029572306096343173, mean: 0.02372, std: 0.001951, worst: 0.02596,
+    depth_abs_bias_pct[1-2m]: {max: 0.023771690076577215, mean: 0.01858, std: 0.001729, worst: 0.02032,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.329409778137711, mean: 0.2284, std: 0.03368, worst: 0.2661, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.630361439889247, mean: 0.3941, std: 0.07876, worst: 0.4452, n: 3}
-    depth_absrel: {max: 0.016182475086727783, mean: 0.01489, std: 0.0004324, worst: 0.01532, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008357877665162758, mean: 0.007907, std: 0.0001504, worst: 0.008003,
+    depth_abs_bias_pct[2-3m]: {max: 0.09624932272885736, mean: 0.07333, std: 0.00764, worst: 0.08211,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.004161343143299287, mean: 0.003491, std: 0.0002234, worst: 0.003733, n: 3}
-    depth_absrel[2-3m]: {max: 0.03824350265622872, mean: 0.02968, std: 0.002853, worst: 0.03286, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.050958380380907435, mean: 0.04499, std: 0.001989, worst: 0.0469, n: 3}
-    depth_delta1.25_pct: {min: 95.1052093595812, mean: 95.31, std: 0.06691, worst: 95.24, n: 3}
-    depth_rmse_m: {max: 0.19631218669014217, mean: 0.1802, std: 0.005366, worst: 0.1863, n: 3}
-    epe_px: {max: 0.24836341607183476, mean: 0.2377, std: 0.003565, worst: 0.24, n: 3}
-    epe_px[0.3-1m]: {max: 0.4249084355886909, mean: 0.3989, std: 0.008671, worst: 0.4042, n: 3}
-    epe_px[1-2m]: {max: 0.08146922375043238, mean: 0.07092, std: 0.003516, worst: 0.07478, n: 3}
-    epe_px[2-3m]: {max: 0.46696410808068706, mean: 0.3634, std: 0.03453, worst: 0.4001, n: 3}
-    epe_px[3-4.5m]: {max: 0.47186263569796844, mean: 0.4104, std: 0.02048, worst: 0.4289, n: 3}
-    occ_iou: {min: 0.12370942798830664, mean: 0.28, std: 0.0521, worst: 0.2432, n: 3}
-    occ_precision: {min: 0.2194856960381138, mean: 0.608, std: 0.1295, worst: 0.5161, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.18287565439997458, mean: 0.06058, std: 0.04076, worst: 0.1071,
+      n: 3}
+    depth_absrel: {max: 0.167243497476364, mean: 0.05454, std: 0.03757, worst: 0.09689, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.4742654673994436, mean: 0.09591, std: 0.1261, worst: 0.2405, n: 3}
+    depth_absrel[1-2m]: {max: 0.04478621990510576, mean: 0.02457, std: 0.006739, worst: 0.03115, n: 3}
+    depth_absrel[2-3m]: {max: 0.06502327036819334, mean: 0.02847, std: 0.01219, worst: 0.04155, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.6486289041662803, mean: 0.2849, std: 0.1212, worst: 0.357, n: 3}
+    depth_delta1.25_pct: {min: 93.18914244374312, mean: 93.68, std: 0.1628, worst: 93.49, n: 3}
+    depth_rmse_m: {max: 41.32110457864069, mean: 12.86, std: 9.487, worst: 22.08, n: 3}
+    epe_px: {max: 0.2318743394159396, mean: 0.2218, std: 0.003367, worst: 0.2247, n: 3}
+    epe_px[0.3-1m]: {max: 0.2958060412756876, mean: 0.2664, std: 0.0098, worst: 0.2739, n: 3}
+    epe_px[1-2m]: {max: 0.16729287180491353, mean: 0.1553, std: 0.003989, worst: 0.1584, n: 3}
+    epe_px[2-3m]: {max: 0.29205514318283865, mean: 0.2243, std: 0.02258, worst: 0.2499, n: 3}
+    epe_px[3-4.5m]: {max: 1.0239450994066976, mean: 0.6854, std: 0.1129, worst: 0.8056, n: 3}
+    occ_iou: {min: 0.2970911452933456, mean: 0.3616, std: 0.02149, worst: 0.34, n: 3}
+    occ_precision: {min: 0.8232678060214261, mean: 0.8771, std: 0.01795, worst: 0.8571, n: 3}
+    occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
   box-2m-v0/v0/stereo@camera_yaw=0:
-    bad0.5_pct: {max: 16.41180396030482, mean: 16.03, std: 0.1271, worst: 16.12, n: 3}
-    bad1_pct: {max: 12.313278379000018, mean: 11.71, std: 0.2007, worst: 11.9, n: 3}
-    bad2_pct: {max: 5.972096441927674, mean: 5.624, std: 0.116, worst: 5.758, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.413322495882328, mean: 10.85, std: 0.5201, worst: 11.34, n: 3}
-    bad2_pct[1-2m]: {max: 3.0250877548808193, mean: 2.996, std: 0.009543, worst: 3.007, n: 3}
-    bad2_pct[2-3m]: {max: 2.022157304365814, mean: 1.644, std: 0.126, worst: 1.789, n: 3}
-    bad2_pct[3-4.5m]: {max: 14.637199174813016, mean: 13.07, std: 0.5235, worst: 13.67, n: 3}
-    bad3_pct: {max: 4.119242009158113, mean: 3.942, std: 0.05921, worst: 4.007, n: 3}
-    confidence_auc: {min: 0.45344006820976046, mean: 0.4722, std: 0.006255, worst: 0.4655, n: 3}
-    d1_pct: {max: 4.119242009158113, mean: 3.942, std: 0.05921, worst: 4.007, n: 3}
-    density_pct: {min: 96.23408572717469, mean: 96.25, std: 0.005939, worst: 96.25, n: 3}
-    density_pct[0.3-1m]: {min: 92.8561215203937, mean: 92.86, std: 0.002222, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 96.97491224511917, mean: 97.0, std: 0.009543, worst: 96.99, n: 3}
-    density_pct[2-3m]: {min: 98.64784617068862, mean: 98.73, std: 0.02733, worst: 98.7, n: 3}
-    density_pct[3-4.5m]: {min: 86.80647328069483, mean: 87.35, std: 0.1828, worst: 87.16, n: 3}
-    depth_abs_bias_pct: {max: 0.060041286219049, mean: 0.04295, std: 0.005698, worst: 0.04911, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04560142472537323, mean: 0.03535, std: 0.003417, worst: 0.0382,
+    bad0.5_pct: {max: 7.9059216969068675, mean: 7.179, std: 0.2422, worst: 7.444, n: 3}
+    bad1_pct: {max: 7.07954767895343, mean: 6.5, std: 0.1931, worst: 6.714, n: 3}
+    bad2_pct: {max: 6.926967961243265, mean: 6.323, std: 0.2013, worst: 6.543, n: 3}
+    bad2_pct[0.3-1m]: {max: 8.014987373553678, mean: 7.698, std: 0.1057, worst: 7.819, n: 3}
+    bad2_pct[1-2m]: {max: 3.6778590713166, mean: 3.524, std: 0.05141, worst: 3.576, n: 3}
+    bad2_pct[2-3m]: {max: 3.6920297129090542, mean: 3.12, std: 0.1907, worst: 3.28, n: 3}
+    bad2_pct[3-4.5m]: {max: 33.05397636712695, mean: 29.21, std: 1.28, worst: 30.6, n: 3}
+    bad3_pct: {max: 6.8950067401695625, mean: 6.283, std: 0.2039, worst: 6.507, n: 3}
+    d1_pct: {max: 6.8950067401695625, mean: 6.283, std: 0.2039, worst: 6.507, n: 3}
+    density_pct: {min: 94.27346955403883, mean: 94.61, std: 0.1115, worst: 94.48, n: 3}
+    density_pct[0.3-1m]: {min: 92.42595890413872, mean: 92.79, std: 0.1226, worst: 92.65, n: 3}
+    density_pct[1-2m]: {min: 96.89553763351749, mean: 96.97, std: 0.02469, worst: 96.95, n: 3}
+    density_pct[2-3m]: {min: 97.48201663781367, mean: 97.94, std: 0.1536, worst: 97.77, n: 3}
+    density_pct[3-4.5m]: {min: 75.49480595580629, mean: 76.35, std: 0.2839, worst: 76.02, n: 3}
+    depth_abs_bias_pct: {max: 0.03135365427223763, mean: 0.02018, std: 0.003724, worst: 0.02338, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.007866336772165815, mean: 0.006086, std: 0.0005934, worst: 0.006561,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.0569553512536867, mean: 0.04057, std: 0.005461, worst: 0.04579,
+    depth_abs_bias_pct[1-2m]: {max: 0.054343674913527006, mean: 0.03131, std: 0.007676, worst: 0.03713,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.214442788734949, mean: 0.1737, std: 0.01357, worst: 0.1866, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.7549271193100534, mean: 0.5332, std: 0.0739, worst: 0.6104, n: 3}
-    depth_absrel: {max: 0.01619135640919637, mean: 0.01506, std: 0.0003778, worst: 0.0154, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.00879298641290457, mean: 0.007815, std: 0.0003258, worst: 0.008054,
+    depth_abs_bias_pct[2-3m]: {max: 0.1296900409961188, mean: 0.09238, std: 0.01244, worst: 0.1057, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.15192380022231478, mean: 0.0424, std: 0.03651, worst: 0.08255,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.004469981374289644, mean: 0.003771, std: 0.0002329, worst: 0.004035, n: 3}
-    depth_absrel[2-3m]: {max: 0.02906150493031632, mean: 0.02281, std: 0.002083, worst: 0.0252, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.05257763572865342, mean: 0.04396, std: 0.002872, worst: 0.04584, n: 3}
-    depth_delta1.25_pct: {min: 95.105115113442, mean: 95.3, std: 0.06568, worst: 95.23, n: 3}
-    depth_rmse_m: {max: 0.19616013419008368, mean: 0.1809, std: 0.005082, worst: 0.1867, n: 3}
-    epe_px: {max: 0.24895411749468233, mean: 0.2382, std: 0.003586, worst: 0.2422, n: 3}
-    epe_px[0.3-1m]: {max: 0.4473645931661482, mean: 0.3937, std: 0.01788, worst: 0.4064, n: 3}
-    epe_px[1-2m]: {max: 0.08786839040241724, mean: 0.07699, std: 0.003627, worst: 0.08113, n: 3}
-    epe_px[2-3m]: {max: 0.3568833062088713, mean: 0.2841, std: 0.02427, worst: 0.3113, n: 3}
-    epe_px[3-4.5m]: {max: 0.48882969309775215, mean: 0.4011, std: 0.02923, worst: 0.4203, n: 3}
-    occ_iou: {min: 0.23427728875358197, mean: 0.3357, std: 0.03382, worst: 0.2969, n: 3}
-    occ_precision: {min: 0.411280308987566, mean: 0.6892, std: 0.09266, worst: 0.5849, n: 3}
+    depth_absrel: {max: 0.09064003233875823, mean: 0.04112, std: 0.01651, worst: 0.05212, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.149468204650102, mean: 0.04229, std: 0.03573, worst: 0.06465, n: 3}
+    depth_absrel[1-2m]: {max: 0.07080928497941175, mean: 0.03291, std: 0.01263, worst: 0.04701, n: 3}
+    depth_absrel[2-3m]: {max: 0.07394230719872509, mean: 0.02535, std: 0.0162, worst: 0.0439, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.6709796199693681, mean: 0.2927, std: 0.1261, worst: 0.4289, n: 3}
+    depth_delta1.25_pct: {min: 93.09499732920226, mean: 93.71, std: 0.2036, worst: 93.48, n: 3}
+    depth_rmse_m: {max: 19.240360756010556, mean: 6.657, std: 4.195, worst: 11.48, n: 3}
+    epe_px: {max: 0.26366881602575365, mean: 0.2236, std: 0.01337, worst: 0.2379, n: 3}
+    epe_px[0.3-1m]: {max: 0.30682820547806094, mean: 0.2692, std: 0.01253, worst: 0.2837, n: 3}
+    epe_px[1-2m]: {max: 0.1930233390093484, mean: 0.1692, std: 0.007934, worst: 0.1778, n: 3}
+    epe_px[2-3m]: {max: 0.23378383371453226, mean: 0.1782, std: 0.01854, worst: 0.1994, n: 3}
+    epe_px[3-4.5m]: {max: 1.1217720834066682, mean: 0.6772, std: 0.1482, worst: 0.8247, n: 3}
+    occ_iou: {min: 0.30139717634195196, mean: 0.3423, std: 0.01362, worst: 0.3269, n: 3}
+    occ_precision: {min: 0.7574883457911642, mean: 0.8162, std: 0.01958, worst: 0.7949, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
   box-2m-v0/v0/stereo@camera_yaw=0.002:
-    bad0.5_pct: {max: 95.80510809094002, mean: 94.94, std: 0.2889, worst: 95.16, n: 3}
-    bad1_pct: {max: 88.6853967785122, mean: 87.01, std: 0.5586, worst: 87.59, n: 3}
-    bad2_pct: {max: 7.792945895260326, mean: 7.437, std: 0.1186, worst: 7.56, n: 3}
-    bad2_pct[0.3-1m]: {max: 15.277834085812188, mean: 13.23, std: 0.6815, worst: 13.73, n: 3}
-    bad2_pct[1-2m]: {max: 3.12132011931851, mean: 3.081, std: 0.01338, worst: 3.09, n: 3}
-    bad2_pct[2-3m]: {max: 1.3864001741652257, mean: 1.294, std: 0.0307, worst: 1.329, n: 3}
-    bad2_pct[3-4.5m]: {max: 30.85235969225144, mean: 22.86, std: 2.665, worst: 25.01, n: 3}
-    bad3_pct: {max: 4.889102064499433, mean: 4.625, std: 0.08802, worst: 4.716, n: 3}
-    confidence_auc: {min: 0.5779714962645423, mean: 0.6019, std: 0.007991, worst: 0.5933, n: 3}
-    d1_pct: {max: 4.889102064499433, mean: 4.625, std: 0.08802, worst: 4.716, n: 3}
-    density_pct: {min: 96.23612135663818, mean: 96.24, std: 0.0004047, worst: 96.24, n: 3}
-    density_pct[0.3-1m]: {min: 92.81682355047921, mean: 92.84, std: 0.007786, worst: 92.83, n: 3}
-    density_pct[1-2m]: {min: 96.9612817443502, mean: 96.97, std: 0.003463, worst: 96.97, n: 3}
-    density_pct[2-3m]: {min: 98.66450067389277, mean: 98.73, std: 0.02343, worst: 98.71, n: 3}
-    density_pct[3-4.5m]: {min: 86.95795315586493, mean: 87.07, std: 0.03763, worst: 87.03, n: 3}
-    depth_abs_bias_pct: {max: 5.858748166300461, mean: 5.824, std: 0.01174, worst: 5.836, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 2.738555535397039, mean: 2.704, std: 0.0116, worst: 2.714, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 5.106565563930538, mean: 5.021, std: 0.02848, worst: 5.047, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 6.205498838300489, mean: 6.165, std: 0.01351, worst: 6.18, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 14.171084196605745, mean: 12.54, std: 0.5425, worst: 13.02, n: 3}
-    depth_absrel: {max: 0.08464392061099912, mean: 0.08456, std: 2.807e-05, worst: 0.08458, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.02772612243535149, mean: 0.02643, std: 0.0004331, worst: 0.02683, n: 3}
-    depth_absrel[1-2m]: {max: 0.05122765617873272, mean: 0.05072, std: 0.0001692, worst: 0.05082, n: 3}
-    depth_absrel[2-3m]: {max: 0.06131986967508996, mean: 0.05744, std: 0.001293, worst: 0.05864, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.14371648479129417, mean: 0.1284, std: 0.005107, worst: 0.1325, n: 3}
-    depth_delta1.25_pct: {min: 92.22964028354774, mean: 92.54, std: 0.1044, worst: 92.47, n: 3}
-    depth_rmse_m: {max: 0.5766103555263351, mean: 0.5708, std: 0.001937, worst: 0.573, n: 3}
-    epe_px: {max: 1.226597644873932, mean: 1.211, std: 0.005169, worst: 1.216, n: 3}
-    epe_px[0.3-1m]: {max: 1.2560067535218495, mean: 1.187, std: 0.02303, worst: 1.209, n: 3}
-    epe_px[1-2m]: {max: 1.1793274242655996, mean: 1.171, std: 0.002809, worst: 1.173, n: 3}
-    epe_px[2-3m]: {max: 1.0149753799691028, mean: 0.9531, std: 0.02061, worst: 0.9736, n: 3}
-    epe_px[3-4.5m]: {max: 1.4648947107367971, mean: 1.279, std: 0.06193, worst: 1.326, n: 3}
-    occ_iou: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    occ_precision: {min: 0.0051373518465321795, mean: 0.008722, std: 0.001195, worst: 0.008, n: 3}
-    occ_recall: {min: 0.13333333333333333, mean: 0.1333, std: 0.0, worst: 0.1333, n: 3}
+    bad0.5_pct: {max: 99.76956139458224, mean: 99.52, std: 0.08275, worst: 99.62, n: 3}
+    bad1_pct: {max: 92.28475235088548, mean: 91.19, std: 0.3657, worst: 91.58, n: 3}
+    bad2_pct: {max: 6.945698768556902, mean: 6.486, std: 0.1533, worst: 6.66, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.977346313468701, mean: 7.707, std: 0.09015, worst: 7.81, n: 3}
+    bad2_pct[1-2m]: {max: 3.7878643137247767, mean: 3.653, std: 0.04497, worst: 3.692, n: 3}
+    bad2_pct[2-3m]: {max: 3.545079318249537, mean: 3.46, std: 0.0285, worst: 3.489, n: 3}
+    bad2_pct[3-4.5m]: {max: 32.727936646526686, mean: 30.32, std: 0.8036, worst: 31.15, n: 3}
+    bad3_pct: {max: 6.893716649424427, mean: 6.427, std: 0.1557, worst: 6.604, n: 3}
+    d1_pct: {max: 6.893716649424427, mean: 6.427, std: 0.1557, worst: 6.604, n: 3}
+    density_pct: {min: 94.25058172612711, mean: 94.55, std: 0.09972, worst: 94.43, n: 3}
+    density_pct[0.3-1m]: {min: 92.59945924026694, mean: 92.8, std: 0.0683, worst: 92.73, n: 3}
+    density_pct[1-2m]: {min: 96.7983159753388, mean: 96.9, std: 0.03351, worst: 96.87, n: 3}
+    density_pct[2-3m]: {min: 97.30061356785966, mean: 98.05, std: 0.2502, worst: 97.76, n: 3}
+    density_pct[3-4.5m]: {min: 73.66052163968057, mean: 75.57, std: 0.6354, worst: 74.92, n: 3}
+    depth_abs_bias_pct: {max: 6.0103627709618195, mean: 5.993, std: 0.005719, worst: 5.998, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 2.664610923029668, mean: 2.616, std: 0.01615, worst: 2.628, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 5.123132734936549, mean: 5.105, std: 0.006159, worst: 5.109, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 6.328250374657483, mean: 6.295, std: 0.01103, worst: 6.304, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 10.928771182916817, mean: 10.48, std: 0.1496, worst: 10.63, n: 3}
+    depth_absrel: {max: 3.07323667701204, mean: 0.6146, std: 0.8196, worst: 1.561, n: 3}
+    depth_absrel[0.3-1m]: {max: 10.135915729840848, mean: 1.717, std: 2.806, worst: 4.957, n: 3}
+    depth_absrel[1-2m]: {max: 0.41887202015277847, mean: 0.1458, std: 0.09103, worst: 0.2454, n: 3}
+    depth_absrel[2-3m]: {max: 0.1504623428461423, mean: 0.08966, std: 0.02027, worst: 0.1129, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.517474358179324, mean: 0.2436, std: 0.0913, worst: 0.3461, n: 3}
+    depth_delta1.25_pct: {min: 91.68344784411656, mean: 92.22, std: 0.1777, worst: 92.01, n: 3}
+    depth_rmse_m: {max: 1239.8923489828558, mean: 211.1, std: 342.9, worst: 607.0, n: 3}
+    epe_px: {max: 1.3968171598549965, mean: 1.356, std: 0.01369, worst: 1.365, n: 3}
+    epe_px[0.3-1m]: {max: 1.4749434049647916, mean: 1.402, std: 0.02429, worst: 1.418, n: 3}
+    epe_px[1-2m]: {max: 1.3568213106790665, mean: 1.31, std: 0.01564, worst: 1.327, n: 3}
+    epe_px[2-3m]: {max: 1.3352679540143493, mean: 1.237, std: 0.03284, worst: 1.258, n: 3}
+    epe_px[3-4.5m]: {max: 1.8299360865376317, mean: 1.609, std: 0.07368, worst: 1.692, n: 3}
+    occ_iou: {min: -0.006212333993733606, mean: 0.003887, std: 0.003367, worst: 0.0, n: 3}
+    occ_precision: {min: 0.013208939381395708, mean: 0.02584, std: 0.00421, worst: 0.02098, n: 3}
+    occ_recall: {min: 0.13115386196992626, mean: 0.1889, std: 0.01925, worst: 0.1667, n: 3}
   box-2m-v0/v0/stereo@camera_yaw=0.005:
-    bad0.5_pct: {max: 99.94540324954885, mean: 99.63, std: 0.1047, worst: 99.75, n: 3}
-    bad1_pct: {max: 99.42481185185059, mean: 99.01, std: 0.138, worst: 99.14, n: 3}
-    bad2_pct: {max: 95.75441917667307, mean: 95.5, std: 0.0834, worst: 95.59, n: 3}
-    bad2_pct[0.3-1m]: {max: 89.8725898963962, mean: 88.78, std: 0.3659, worst: 89.08, n: 3}
-    bad2_pct[1-2m]: {max: 99.84213083962044, mean: 99.56, std: 0.09365, worst: 99.62, n: 3}
-    bad2_pct[2-3m]: {max: 96.81153212752079, mean: 92.45, std: 1.455, worst: 93.3, n: 3}
-    bad2_pct[3-4.5m]: {max: 98.75300621795628, mean: 98.05, std: 0.2327, worst: 98.23, n: 3}
-    bad3_pct: {max: 44.57894690324907, mean: 42.94, std: 0.5449, worst: 43.35, n: 3}
-    confidence_auc: {min: 0.28419184878167913, mean: 0.3248, std: 0.01352, worst: 0.3109, n: 3}
-    d1_pct: {max: 44.57894690324907, mean: 42.94, std: 0.5449, worst: 43.35, n: 3}
-    density_pct: {min: 96.39282015595931, mean: 96.4, std: 0.003056, worst: 96.4, n: 3}
-    density_pct[0.3-1m]: {min: 92.98800359441543, mean: 93.02, std: 0.01129, worst: 93.01, n: 3}
-    density_pct[1-2m]: {min: 97.10130922858067, mean: 97.11, std: 0.003024, worst: 97.11, n: 3}
-    density_pct[2-3m]: {min: 98.72930670550593, mean: 98.79, std: 0.02123, worst: 98.77, n: 3}
-    density_pct[3-4.5m]: {min: 88.19292354114957, mean: 88.31, std: 0.03894, worst: 88.27, n: 3}
-    depth_abs_bias_pct: {max: 14.216208948105047, mean: 14.15, std: 0.02363, worst: 14.17, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 6.289476846430544, mean: 6.153, std: 0.04533, worst: 6.185, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 11.409924628336482, mean: 11.29, std: 0.03904, worst: 11.33, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 14.640499114567003, mean: 14.59, std: 0.01592, worst: 14.61, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 29.078093019377533, mean: 27.84, std: 0.4143, worst: 28.23, n: 3}
-    depth_absrel: {max: 0.17609175315079464, mean: 0.1759, std: 7.948e-05, worst: 0.1759, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.059560680177678224, mean: 0.05878, std: 0.0002595, worst: 0.05908, n: 3}
-    depth_absrel[1-2m]: {max: 0.11711160369546764, mean: 0.1168, std: 0.0001151, worst: 0.1169, n: 3}
-    depth_absrel[2-3m]: {max: 0.15664091554809761, mean: 0.152, std: 0.001562, worst: 0.1531, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.28663127277149725, mean: 0.278, std: 0.002888, worst: 0.2805, n: 3}
-    depth_delta1.25_pct: {min: 65.24458053964777, mean: 65.63, std: 0.1274, worst: 65.52, n: 3}
-    depth_rmse_m: {max: 1.086756635133313, mean: 1.084, std: 0.001034, worst: 1.085, n: 3}
-    epe_px: {max: 2.96705218110772, mean: 2.955, std: 0.003896, worst: 2.96, n: 3}
-    epe_px[0.3-1m]: {max: 2.7776671378615894, mean: 2.734, std: 0.01441, worst: 2.751, n: 3}
-    epe_px[1-2m]: {max: 2.8816115469050474, mean: 2.876, std: 0.002035, worst: 2.878, n: 3}
-    epe_px[2-3m]: {max: 2.8377352846292427, mean: 2.751, std: 0.02906, worst: 2.774, n: 3}
-    epe_px[3-4.5m]: {max: 3.5218533712629068, mean: 3.369, std: 0.05108, worst: 3.411, n: 3}
+    bad0.5_pct: {max: 100.00499676974403, mean: 99.98, std: 0.006702, worst: 99.99, n: 3}
+    bad1_pct: {max: 99.98676178030519, mean: 99.96, std: 0.007826, worst: 99.97, n: 3}
+    bad2_pct: {max: 99.8915330827802, mean: 99.67, std: 0.07339, worst: 99.76, n: 3}
+    bad2_pct[0.3-1m]: {max: 99.78460620438108, mean: 99.13, std: 0.2186, worst: 99.38, n: 3}
+    bad2_pct[1-2m]: {max: 99.96317408756713, mean: 99.95, std: 0.003148, worst: 99.96, n: 3}
+    bad2_pct[2-3m]: {max: 99.87149047836795, mean: 99.75, std: 0.04045, worst: 99.79, n: 3}
+    bad2_pct[3-4.5m]: {max: 99.77575050268338, mean: 99.54, std: 0.07883, worst: 99.63, n: 3}
+    bad3_pct: {max: 44.47332186670934, mean: 43.14, std: 0.4445, worst: 43.64, n: 3}
+    d1_pct: {max: 44.47332186670934, mean: 43.14, std: 0.4445, worst: 43.64, n: 3}
+    density_pct: {min: 94.05098655483256, mean: 94.33, std: 0.0944, worst: 94.23, n: 3}
+    density_pct[0.3-1m]: {min: 92.48812867913065, mean: 92.54, std: 0.01827, worst: 92.53, n: 3}
+    density_pct[1-2m]: {min: 96.6186960536044, mean: 96.75, std: 0.04216, worst: 96.72, n: 3}
+    density_pct[2-3m]: {min: 97.37356721575824, mean: 97.85, std: 0.1601, worst: 97.7, n: 3}
+    density_pct[3-4.5m]: {min: 71.49556914136303, mean: 73.35, std: 0.6172, worst: 72.77, n: 3}
+    depth_abs_bias_pct: {max: 14.221394160479687, mean: 14.2, std: 0.006103, worst: 14.21, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 6.038567328950151, mean: 5.959, std: 0.02657, worst: 5.979, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 11.53069581731866, mean: 11.43, std: 0.03432, worst: 11.47, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 14.760079783980219, mean: 14.73, std: 0.008765, worst: 14.74, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 26.539190639774535, mean: 25.87, std: 0.2214, worst: 26.07, n: 3}
+    depth_absrel: {max: 0.3813006878889469, mean: 0.2221, std: 0.05307, worst: 0.2831, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.39709738013765356, mean: 0.1179, std: 0.09305, worst: 0.2254, n: 3}
+    depth_absrel[1-2m]: {max: 0.5135362312972102, mean: 0.207, std: 0.1022, worst: 0.3242, n: 3}
+    depth_absrel[2-3m]: {max: 0.2395439745200344, mean: 0.1953, std: 0.01473, worst: 0.2059, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.4609448314024982, mean: 0.3301, std: 0.0436, worst: 0.3778, n: 3}
+    depth_delta1.25_pct: {min: 63.56436538223301, mean: 63.9, std: 0.1132, worst: 63.78, n: 3}
+    depth_rmse_m: {max: 59.8888576536699, mean: 12.11, std: 15.93, worst: 30.48, n: 3}
+    epe_px: {max: 3.092406427047656, mean: 3.053, std: 0.01304, worst: 3.064, n: 3}
+    epe_px[0.3-1m]: {max: 3.007297590804985, mean: 2.923, std: 0.02818, worst: 2.94, n: 3}
+    epe_px[1-2m]: {max: 2.9734522791575224, mean: 2.944, std: 0.009892, worst: 2.952, n: 3}
+    epe_px[2-3m]: {max: 3.1141053939849344, mean: 3.033, std: 0.02688, worst: 3.056, n: 3}
+    epe_px[3-4.5m]: {max: 3.4743572133274885, mean: 3.393, std: 0.02723, worst: 3.424, n: 3}
     occ_iou: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    occ_precision: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    occ_recall: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
+    occ_precision: {min: 0.0006383826070414306, mean: 0.002195, std: 0.0005188, worst: 0.001601, n: 3}
+    occ_recall: {min: 0.019396210508530846, mean: 0.07527, std: 0.01862, worst: 0.06452, n: 3}
   box-2m-v0/v0/stereo@camera_yaw=0.01:
-    bad0.5_pct: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad1_pct: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad2_pct: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad2_pct[0.3-1m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad2_pct[1-2m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
+    bad0.5_pct: {max: 100.00265720746741, mean: 100.0, std: 0.001097, worst: 100.0, n: 3}
+    bad1_pct: {max: 100.00499195230314, mean: 100.0, std: 0.002244, worst: 100.0, n: 3}
+    bad2_pct: {max: 100.00473154291794, mean: 99.99, std: 0.004743, worst: 100.0, n: 3}
+    bad2_pct[0.3-1m]: {max: 100.00317543483612, mean: 100.0, std: 0.001588, worst: 100.0, n: 3}
+    bad2_pct[1-2m]: {max: 100.00606882050292, mean: 100.0, std: 0.002505, worst: 100.0, n: 3}
     bad2_pct[2-3m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad2_pct[3-4.5m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad3_pct: {max: 100.05595204442712, mean: 99.9, std: 0.05139, worst: 99.96, n: 3}
-    d1_pct: {max: 100.05595204442712, mean: 99.9, std: 0.05139, worst: 99.96, n: 3}
-    density_pct: {min: 96.35265515534621, mean: 96.38, std: 0.007464, worst: 96.37, n: 3}
-    density_pct[0.3-1m]: {min: 93.01625977195386, mean: 93.04, std: 0.007376, worst: 93.03, n: 3}
-    density_pct[1-2m]: {min: 97.04024314887474, mean: 97.08, std: 0.01314, worst: 97.07, n: 3}
-    density_pct[2-3m]: {min: 98.75388136749594, mean: 98.78, std: 0.0103, worst: 98.77, n: 3}
-    density_pct[3-4.5m]: {min: 86.03058835970677, mean: 86.7, std: 0.2246, worst: 86.5, n: 3}
-    depth_abs_bias_pct: {max: 24.996445216980877, mean: 24.93, std: 0.02224, worst: 24.96, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 11.640059042068843, mean: 11.51, std: 0.04385, worst: 11.54, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 21.047411077398326, mean: 21.0, std: 0.01465, worst: 21.02, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 25.40145846396882, mean: 25.35, std: 0.01828, worst: 25.37, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 44.32646427376951, mean: 43.0, std: 0.4409, worst: 43.27, n: 3}
-    depth_absrel: {max: 0.2828722552010195, mean: 0.2825, std: 0.0001208, worst: 0.2826, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.11320672468168148, mean: 0.1122, std: 0.0003257, worst: 0.1126, n: 3}
-    depth_absrel[1-2m]: {max: 0.2102157932014023, mean: 0.2097, std: 0.0001788, worst: 0.2098, n: 3}
-    depth_absrel[2-3m]: {max: 0.2707988868049237, mean: 0.2673, std: 0.001167, worst: 0.2683, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.4359537701147754, mean: 0.4276, std: 0.002798, worst: 0.4294, n: 3}
-    depth_delta1.25_pct: {min: 39.23378037954003, mean: 39.29, std: 0.01779, worst: 39.27, n: 3}
-    depth_rmse_m: {max: 1.6011755623956703, mean: 1.599, std: 0.0006473, worst: 1.6, n: 3}
-    epe_px: {max: 5.929665706604356, mean: 5.91, std: 0.006678, worst: 5.917, n: 3}
-    epe_px[0.3-1m]: {max: 5.612086712977847, mean: 5.549, std: 0.02108, worst: 5.573, n: 3}
-    epe_px[1-2m]: {max: 5.804048767209642, mean: 5.788, std: 0.005398, worst: 5.792, n: 3}
-    epe_px[2-3m]: {max: 5.672960105571772, mean: 5.581, std: 0.03076, worst: 5.609, n: 3}
-    epe_px[3-4.5m]: {max: 6.811934991905601, mean: 6.573, std: 0.07962, worst: 6.624, n: 3}
+    bad2_pct[3-4.5m]: {max: 100.0747063585431, mean: 99.81, std: 0.08838, worst: 99.91, n: 3}
+    bad3_pct: {max: 100.0092538382317, mean: 99.98, std: 0.008863, worst: 99.99, n: 3}
+    d1_pct: {max: 100.0092538382317, mean: 99.98, std: 0.008863, worst: 99.99, n: 3}
+    density_pct: {min: 93.52057113418833, mean: 93.93, std: 0.1361, worst: 93.77, n: 3}
+    density_pct[0.3-1m]: {min: 92.09126402377092, mean: 92.25, std: 0.05206, worst: 92.19, n: 3}
+    density_pct[1-2m]: {min: 96.1611753156535, mean: 96.46, std: 0.09906, worst: 96.35, n: 3}
+    density_pct[2-3m]: {min: 96.7396312160383, mean: 97.3, std: 0.1882, worst: 97.09, n: 3}
+    density_pct[3-4.5m]: {min: 68.37932468826631, mean: 70.85, std: 0.8233, worst: 69.97, n: 3}
+    depth_abs_bias_pct: {max: 24.946474429160048, mean: 24.94, std: 0.002593, worst: 24.94, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 11.318700460926394, mean: 11.17, std: 0.04923, worst: 11.21, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 21.172940940210285, mean: 21.14, std: 0.009357, worst: 21.15, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 25.429037135750285, mean: 25.4, std: 0.01087, worst: 25.4, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 41.84817284811289, mean: 41.28, std: 0.1892, worst: 41.39, n: 3}
+    depth_absrel: {max: 0.289749669932525, mean: 0.2837, std: 0.002002, worst: 0.286, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.1281264335778252, mean: 0.1193, std: 0.002942, worst: 0.1226, n: 3}
+    depth_absrel[1-2m]: {max: 0.22270156085710924, mean: 0.2153, std: 0.002464, worst: 0.217, n: 3}
+    depth_absrel[2-3m]: {max: 0.2924156503114746, mean: 0.2782, std: 0.004735, worst: 0.2837, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.43509730369316174, mean: 0.4276, std: 0.002506, worst: 0.4299, n: 3}
+    depth_delta1.25_pct: {min: 38.64015535348253, mean: 38.74, std: 0.03357, worst: 38.71, n: 3}
+    depth_rmse_m: {max: 2.0849538587313345, mean: 1.697, std: 0.1294, worst: 1.845, n: 3}
+    epe_px: {max: 5.9844553555777775, mean: 5.954, std: 0.01015, worst: 5.965, n: 3}
+    epe_px[0.3-1m]: {max: 5.6864536122122455, mean: 5.608, std: 0.02599, worst: 5.638, n: 3}
+    epe_px[1-2m]: {max: 5.839740397104203, mean: 5.832, std: 0.002638, worst: 5.834, n: 3}
+    epe_px[2-3m]: {max: 5.874923573194564, mean: 5.831, std: 0.0147, worst: 5.84, n: 3}
+    epe_px[3-4.5m]: {max: 6.614426757876943, mean: 6.488, std: 0.04213, worst: 6.517, n: 3}
     occ_iou: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    occ_precision: {min: 0.007628777636360745, mean: 0.01098, std: 0.001118, worst: 0.009901, n: 3}
-    occ_recall: {min: 0.0625, mean: 0.1562, std: 0.03125, worst: 0.125, n: 3}
+    occ_precision: {min: 0.003416508922248232, mean: 0.003614, std: 6.588e-05, worst: 0.003571, n: 3}
+    occ_recall: {min: 0.029206745596805903, mean: 0.08333, std: 0.01804, worst: 0.0625, n: 3}
   box-2m-v0/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.7402229439725265, mean: 3.55, std: 0.06327, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.5313478423097324, mean: 3.378, std: 0.05119, worst: 3.41, n: 3}
   box-2m-v0/v1/stereo:
-    bad0.5_pct: {max: 25.224318120123364, mean: 16.73, std: 2.831, worst: 18.57, n: 3}
-    bad1_pct: {max: 18.92135976768321, mean: 12.21, std: 2.237, worst: 13.7, n: 3}
-    bad2_pct: {max: 8.819964895599806, mean: 6.036, std: 0.928, worst: 6.603, n: 3}
-    bad2_pct[0.3-1m]: {max: 18.49247703428221, mean: 12.04, std: 2.15, worst: 13.57, n: 3}
-    bad2_pct[1-2m]: {max: 3.1856494898539283, mean: 2.655, std: 0.1769, worst: 2.857, n: 3}
-    bad2_pct[2-3m]: {max: 6.004966362096836, mean: 2.613, std: 1.131, worst: 3.91, n: 3}
-    bad2_pct[3-4.5m]: {max: 13.622853107159312, mean: 12.69, std: 0.3116, worst: 12.95, n: 3}
-    bad3_pct: {max: 4.844809800077411, mean: 4.108, std: 0.2456, worst: 4.265, n: 3}
-    confidence_auc: {min: 0.3891598251578445, mean: 0.4934, std: 0.03476, worst: 0.4534, n: 3}
-    d1_pct: {max: 4.844809800077411, mean: 4.108, std: 0.2456, worst: 4.265, n: 3}
-    density_pct: {min: 96.17603450331902, mean: 96.28, std: 0.03604, worst: 96.24, n: 3}
-    density_pct[0.3-1m]: {min: 92.83761972707096, mean: 92.86, std: 0.006343, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 96.81936520106898, mean: 97.35, std: 0.1758, worst: 97.15, n: 3}
-    density_pct[2-3m]: {min: 96.87163421942634, mean: 98.15, std: 0.4267, worst: 97.85, n: 3}
-    density_pct[3-4.5m]: {min: 85.98305747173178, mean: 87.97, std: 0.662, worst: 87.22, n: 3}
-    depth_abs_bias_pct: {max: 0.059121142954606354, mean: 0.01819, std: 0.01364, worst: 0.03133, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.043807407620056305, mean: 0.03035, std: 0.004486, worst: 0.03508,
+    bad0.5_pct: {max: 8.267004807220768, mean: 7.364, std: 0.301, worst: 7.561, n: 3}
+    bad1_pct: {max: 7.317514679802581, mean: 6.678, std: 0.2132, worst: 6.897, n: 3}
+    bad2_pct: {max: 7.210581911964044, mean: 6.513, std: 0.2324, worst: 6.772, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.984412307335098, mean: 7.797, std: 0.06238, worst: 7.851, n: 3}
+    bad2_pct[1-2m]: {max: 3.6850112104410644, mean: 3.142, std: 0.1811, worst: 3.348, n: 3}
+    bad2_pct[2-3m]: {max: 7.190694510975649, mean: 4.566, std: 0.8748, worst: 5.361, n: 3}
+    bad2_pct[3-4.5m]: {max: 43.98492990077648, mean: 32.44, std: 3.848, worst: 36.5, n: 3}
+    bad3_pct: {max: 7.186224916268082, mean: 6.482, std: 0.2347, worst: 6.743, n: 3}
+    d1_pct: {max: 7.186224916268082, mean: 6.482, std: 0.2347, worst: 6.743, n: 3}
+    density_pct: {min: 93.86381571679756, mean: 94.46, std: 0.1972, worst: 94.24, n: 3}
+    density_pct[0.3-1m]: {min: 92.60398513907487, mean: 92.75, std: 0.04954, worst: 92.72, n: 3}
+    density_pct[1-2m]: {min: 96.8355199563024, mean: 97.34, std: 0.1685, worst: 97.15, n: 3}
+    density_pct[2-3m]: {min: 95.5167368370198, mean: 96.9, std: 0.4626, worst: 96.4, n: 3}
+    density_pct[3-4.5m]: {min: 64.02792039227234, mean: 73.53, std: 3.167, worst: 70.07, n: 3}
+    depth_abs_bias_pct: {max: 0.026292260704830532, mean: 0.008588, std: 0.005902, worst: 0.01366, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.00952179005032238, mean: 0.00491, std: 0.001537, worst: 0.006102,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.06780035292739067, mean: 0.01776, std: 0.01668, worst: 0.03345,
+    depth_abs_bias_pct[1-2m]: {max: 0.050054261699053915, mean: 0.01516, std: 0.01163, worst: 0.02633,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.7752552920345658, mean: 0.2276, std: 0.1825, worst: 0.431, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.3911523512632444, mean: 0.4344, std: 0.3189, worst: 0.7244, n: 3}
-    depth_absrel: {max: 0.02285989850061764, mean: 0.01542, std: 0.002478, worst: 0.01733, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.014920139959470283, mean: 0.00869, std: 0.002077, worst: 0.009975, n: 3}
-    depth_absrel[1-2m]: {max: 0.0068898557370414715, mean: 0.004103, std: 0.0009289, worst: 0.005, n: 3}
-    depth_absrel[2-3m]: {max: 0.0634965276846817, mean: 0.03012, std: 0.01113, worst: 0.04269, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.07575048084659769, mean: 0.04539, std: 0.01012, worst: 0.05526, n: 3}
-    depth_delta1.25_pct: {min: 94.66616028719766, mean: 95.3, std: 0.21, worst: 95.1, n: 3}
-    depth_rmse_m: {max: 0.2360483400608203, mean: 0.1857, std: 0.01679, worst: 0.2022, n: 3}
-    epe_px: {max: 0.4100583405831165, mean: 0.2544, std: 0.05188, worst: 0.2878, n: 3}
-    epe_px[0.3-1m]: {max: 0.746249154247518, mean: 0.4382, std: 0.1027, worst: 0.5005, n: 3}
-    epe_px[1-2m]: {max: 0.13804940924534623, mean: 0.08263, std: 0.01847, worst: 0.1004, n: 3}
-    epe_px[2-3m]: {max: 0.7468775343703867, mean: 0.3731, std: 0.1246, worst: 0.5109, n: 3}
-    epe_px[3-4.5m]: {max: 0.7117889848701892, mean: 0.4148, std: 0.09899, worst: 0.5106, n: 3}
-    occ_iou: {min: 0.24046512678148996, mean: 0.3061, std: 0.02189, worst: 0.2841, n: 3}
-    occ_precision: {min: 0.36734693877551017, mean: 0.5816, std: 0.07143, worst: 0.5, n: 3}
-    occ_recall: {min: 0.888357614005286, mean: 0.982, std: 0.03121, worst: 0.9459, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.10699229388965331, mean: 0.03398, std: 0.02434, worst: 0.04854,
+      n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.33482442961500036, mean: 0.1071, std: 0.07589, worst: 0.1529,
+      n: 3}
+    depth_absrel: {max: 0.5319925909579606, mean: 0.1842, std: 0.1159, worst: 0.2996, n: 3}
+    depth_absrel[0.3-1m]: {max: 1.5708039485848666, mean: 0.44, std: 0.3769, worst: 0.8082, n: 3}
+    depth_absrel[1-2m]: {max: 0.12897579502748602, mean: 0.05375, std: 0.02507, worst: 0.07806, n: 3}
+    depth_absrel[2-3m]: {max: 0.2800496515186176, mean: 0.1011, std: 0.05963, worst: 0.1484, n: 3}
+    depth_absrel[3-4.5m]: {max: 1.6156609861620255, mean: 0.6228, std: 0.3309, worst: 0.9442, n: 3}
+    depth_delta1.25_pct: {min: 92.81457567482542, mean: 93.51, std: 0.2315, worst: 93.25, n: 3}
+    depth_rmse_m: {max: 173.87828945042315, mean: 62.22, std: 37.22, worst: 88.61, n: 3}
+    epe_px: {max: 0.2602479063848788, mean: 0.2383, std: 0.007316, worst: 0.2466, n: 3}
+    epe_px[0.3-1m]: {max: 0.35518990048974186, mean: 0.3121, std: 0.01435, worst: 0.3287, n: 3}
+    epe_px[1-2m]: {max: 0.18201699694169124, mean: 0.1645, std: 0.005836, worst: 0.1685, n: 3}
+    epe_px[2-3m]: {max: 0.3250391229045843, mean: 0.2373, std: 0.02923, worst: 0.2555, n: 3}
+    epe_px[3-4.5m]: {max: 1.0151609224005642, mean: 0.7237, std: 0.09717, worst: 0.8255, n: 3}
+    occ_iou: {min: 0.16991660824453642, mean: 0.4225, std: 0.0842, worst: 0.3654, n: 3}
+    occ_precision: {min: 0.7719711481710827, mean: 0.8842, std: 0.0374, worst: 0.8485, n: 3}
+    occ_recall: {min: 0.8594179396965301, mean: 0.9611, std: 0.03391, worst: 0.9375, n: 3}
   box-2m-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.605634918610404, mean: 3.606, std: 0.0, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4744259576919205, mean: 3.427, std: 0.01565, worst: 3.446, n: 3}
   box-2m-v0/v2/stereo:
-    bad0.5_pct: {max: 23.84988246822641, mean: 15.95, std: 2.632, worst: 17.53, n: 3}
-    bad1_pct: {max: 17.593725922637883, mean: 11.36, std: 2.077, worst: 12.76, n: 3}
-    bad2_pct: {max: 8.868235648377816, mean: 5.659, std: 1.07, worst: 6.483, n: 3}
-    bad2_pct[0.3-1m]: {max: 18.3268991339512, mean: 11.31, std: 2.34, worst: 13.38, n: 3}
-    bad2_pct[1-2m]: {max: 3.263577593001384, mean: 2.812, std: 0.1507, worst: 2.916, n: 3}
-    bad2_pct[2-3m]: {max: 3.1312551984382146, mean: 1.744, std: 0.4623, worst: 2.266, n: 3}
-    bad2_pct[3-4.5m]: {max: 14.415763277145361, mean: 12.71, std: 0.5702, worst: 13.16, n: 3}
-    bad3_pct: {max: 4.926584551212112, mean: 4.06, std: 0.2889, worst: 4.34, n: 3}
-    confidence_auc: {min: 0.36481103531594344, mean: 0.4837, std: 0.03964, worst: 0.4393, n: 3}
-    d1_pct: {max: 4.926584551212112, mean: 4.06, std: 0.2889, worst: 4.34, n: 3}
-    density_pct: {min: 96.1937002197854, mean: 96.28, std: 0.02755, worst: 96.25, n: 3}
-    density_pct[0.3-1m]: {min: 92.84118376697167, mean: 92.86, std: 0.00524, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 96.75692265733691, mean: 97.19, std: 0.1455, worst: 97.1, n: 3}
-    density_pct[2-3m]: {min: 97.55917067962774, mean: 98.53, std: 0.3248, worst: 98.16, n: 3}
-    density_pct[3-4.5m]: {min: 85.84431052576191, mean: 87.73, std: 0.6276, worst: 87.12, n: 3}
-    depth_abs_bias_pct: {max: 0.03949971881810384, mean: 0.00902, std: 0.01016, worst: 0.02072, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.06619131724357175, mean: 0.03366, std: 0.01084, worst: 0.04108,
+    bad0.5_pct: {max: 8.116477759728904, mean: 7.426, std: 0.23, worst: 7.653, n: 3}
+    bad1_pct: {max: 7.522337081117026, mean: 6.67, std: 0.284, worst: 6.995, n: 3}
+    bad2_pct: {max: 7.3645426962072085, mean: 6.51, std: 0.2848, worst: 6.833, n: 3}
+    bad2_pct[0.3-1m]: {max: 8.065885922287313, mean: 7.802, std: 0.08792, worst: 7.903, n: 3}
+    bad2_pct[1-2m]: {max: 3.762839491776574, mean: 3.325, std: 0.146, worst: 3.423, n: 3}
+    bad2_pct[2-3m]: {max: 7.762705219330455, mean: 3.766, std: 1.332, worst: 5.301, n: 3}
+    bad2_pct[3-4.5m]: {max: 39.61265790006164, mean: 31.82, std: 2.598, worst: 34.31, n: 3}
+    bad3_pct: {max: 7.339421134320037, mean: 6.477, std: 0.2875, worst: 6.804, n: 3}
+    d1_pct: {max: 7.339421134320037, mean: 6.477, std: 0.2875, worst: 6.804, n: 3}
+    density_pct: {min: 93.90689793699107, mean: 94.5, std: 0.1965, worst: 94.27, n: 3}
+    density_pct[0.3-1m]: {min: 92.59198714421686, mean: 92.72, std: 0.04262, worst: 92.67, n: 3}
+    density_pct[1-2m]: {min: 96.7767266234773, mean: 97.18, std: 0.1336, worst: 97.08, n: 3}
+    density_pct[2-3m]: {min: 95.3403329509079, mean: 97.61, std: 0.7554, worst: 96.73, n: 3}
+    density_pct[3-4.5m]: {min: 70.04817760497042, mean: 74.75, std: 1.568, worst: 73.0, n: 3}
+    depth_abs_bias_pct: {max: 0.01502932720493513, mean: 0.004634, std: 0.003465, worst: 0.008554, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009639030433033284, mean: 0.00653, std: 0.001036, worst: 0.007702,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.019481822745803595, mean: 0.006615, std: 0.004289, worst: 0.011,
+    depth_abs_bias_pct[1-2m]: {max: 0.028079458731950134, mean: 0.007826, std: 0.006751, worst: 0.01441,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.5146727454107013, mean: 0.1119, std: 0.1343, worst: 0.2622, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.4020249450973574, mean: 0.4008, std: 0.3337, worst: 0.5994, n: 3}
-    depth_absrel: {max: 0.022130834385090163, mean: 0.01464, std: 0.002497, worst: 0.01614, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.014206195151832648, mean: 0.007863, std: 0.002114, worst: 0.009691,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.00594235503106965, mean: 0.004139, std: 0.000601, worst: 0.004808, n: 3}
-    depth_absrel[2-3m]: {max: 0.050810997524342774, mean: 0.02445, std: 0.008787, worst: 0.032, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.05941855173341269, mean: 0.04102, std: 0.006133, worst: 0.04476, n: 3}
-    depth_delta1.25_pct: {min: 94.49835653044155, mean: 95.4, std: 0.299, worst: 95.22, n: 3}
-    depth_rmse_m: {max: 0.2573312774830451, mean: 0.1752, std: 0.02738, worst: 0.1942, n: 3}
-    epe_px: {max: 0.3914944227014838, mean: 0.2377, std: 0.05127, worst: 0.2732, n: 3}
-    epe_px[0.3-1m]: {max: 0.7144536555547386, mean: 0.3963, std: 0.1061, worst: 0.4884, n: 3}
-    epe_px[1-2m]: {max: 0.11675283122201453, mean: 0.08291, std: 0.01128, worst: 0.09508, n: 3}
-    epe_px[2-3m]: {max: 0.6248352987362531, mean: 0.317, std: 0.1026, worst: 0.3997, n: 3}
-    epe_px[3-4.5m]: {max: 0.5573517950727876, mean: 0.3706, std: 0.06226, worst: 0.4105, n: 3}
-    occ_iou: {min: 0.11729222276467854, mean: 0.3145, std: 0.06575, worst: 0.2386, n: 3}
-    occ_precision: {min: 0.22769888155529583, mean: 0.5629, std: 0.1118, worst: 0.4342, n: 3}
-    occ_recall: {min: 0.9645288988285603, mean: 0.9726, std: 0.002676, worst: 0.9697, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.10436579590106229, mean: 0.03544, std: 0.02298, worst: 0.0612, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.3772548729824404, mean: 0.103, std: 0.0914, worst: 0.2042, n: 3}
+    depth_absrel: {max: 0.17634457554619087, mean: 0.07371, std: 0.03421, worst: 0.1114, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.16135235436164155, mean: 0.07201, std: 0.02978, worst: 0.1011, n: 3}
+    depth_absrel[1-2m]: {max: 0.2821343765518941, mean: 0.08015, std: 0.06733, worst: 0.1554, n: 3}
+    depth_absrel[2-3m]: {max: 0.11863332856034761, mean: 0.04429, std: 0.02478, worst: 0.06746, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.7254023031233381, mean: 0.4936, std: 0.07726, worst: 0.5753, n: 3}
+    depth_delta1.25_pct: {min: 92.66770503100956, mean: 93.52, std: 0.2828, worst: 93.19, n: 3}
+    depth_rmse_m: {max: 61.48537743954943, mean: 17.55, std: 14.65, worst: 34.34, n: 3}
+    epe_px: {max: 0.29410961954139103, mean: 0.2363, std: 0.01926, worst: 0.2581, n: 3}
+    epe_px[0.3-1m]: {max: 0.3906246089747743, mean: 0.2914, std: 0.03306, worst: 0.3283, n: 3}
+    epe_px[1-2m]: {max: 0.19667398407440126, mean: 0.1726, std: 0.008033, worst: 0.1789, n: 3}
+    epe_px[2-3m]: {max: 0.41258728270430545, mean: 0.2248, std: 0.06259, worst: 0.296, n: 3}
+    epe_px[3-4.5m]: {max: 1.2180438825807156, mean: 0.7736, std: 0.1481, worst: 0.8755, n: 3}
+    occ_iou: {min: 0.2513945523600869, mean: 0.4792, std: 0.07592, worst: 0.4118, n: 3}
+    occ_precision: {min: 0.6433986080507892, mean: 0.8889, std: 0.08184, worst: 0.8205, n: 3}
+    occ_recall: {min: 0.8797029707543305, mean: 0.9708, std: 0.03036, worst: 0.9394, n: 3}
   box-4m-v0/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.564213562373094, mean: 5.564, std: 0.0, worst: 5.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.373678722978602, mean: 5.374, std: 0.0, worst: 5.374, n: 3}
   box-4m-v0/v0/stereo:
-    bad0.5_pct: {max: 19.169904364304134, mean: 18.1, std: 0.3556, worst: 18.5, n: 3}
-    bad1_pct: {max: 13.911765116906148, mean: 13.0, std: 0.3053, worst: 13.31, n: 3}
-    bad2_pct: {max: 6.214602515580119, mean: 5.879, std: 0.1117, worst: 6.003, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.260510429943995, mean: 10.94, std: 0.4387, worst: 11.32, n: 3}
-    bad2_pct[1-2m]: {max: 3.9528319138293506, mean: 3.932, std: 0.007002, worst: 3.939, n: 3}
-    bad2_pct[2-3m]: {max: 3.088381703720465, mean: 2.729, std: 0.1198, worst: 2.861, n: 3}
-    bad2_pct[3-4.5m]: {max: 7.84242660177453, mean: 7.013, std: 0.2765, worst: 7.332, n: 3}
-    bad3_pct: {max: 4.202496165682706, mean: 3.99, std: 0.07069, worst: 4.065, n: 3}
-    confidence_auc: {min: 0.42193401039148276, mean: 0.4512, std: 0.009756, worst: 0.44, n: 3}
-    d1_pct: {max: 4.202496165682706, mean: 3.99, std: 0.07069, worst: 4.065, n: 3}
-    density_pct: {min: 96.19948715388692, mean: 96.23, std: 0.008978, worst: 96.22, n: 3}
-    density_pct[0.3-1m]: {min: 92.84751064525669, mean: 92.86, std: 0.003729, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 96.04687213863208, mean: 96.07, std: 0.007288, worst: 96.06, n: 3}
-    density_pct[2-3m]: {min: 97.78403513719657, mean: 97.91, std: 0.04365, worst: 97.86, n: 3}
-    density_pct[3-4.5m]: {min: 92.87758697845155, mean: 93.18, std: 0.1023, worst: 93.07, n: 3}
-    depth_abs_bias_pct: {max: 0.014637413198738751, mean: 0.01176, std: 0.00096, worst: 0.01253, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04463112991544194, mean: 0.0336, std: 0.003678, worst: 0.03784,
+    bad0.5_pct: {max: 7.745159430664424, mean: 7.133, std: 0.204, worst: 7.357, n: 3}
+    bad1_pct: {max: 7.0751563701823725, mean: 6.475, std: 0.2001, worst: 6.698, n: 3}
+    bad2_pct: {max: 6.818125759262152, mean: 6.228, std: 0.1966, worst: 6.447, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.988995836451739, mean: 7.752, std: 0.07897, worst: 7.838, n: 3}
+    bad2_pct[1-2m]: {max: 4.727949355306505, mean: 4.659, std: 0.02307, worst: 4.685, n: 3}
+    bad2_pct[2-3m]: {max: 5.19028612436421, mean: 4.752, std: 0.1459, worst: 4.913, n: 3}
+    bad2_pct[3-4.5m]: {max: 22.503110295989472, mean: 19.17, std: 1.111, worst: 20.37, n: 3}
+    bad3_pct: {max: 6.720846061769292, mean: 6.13, std: 0.197, worst: 6.349, n: 3}
+    d1_pct: {max: 6.720846061769292, mean: 6.13, std: 0.197, worst: 6.349, n: 3}
+    density_pct: {min: 94.06748701513074, mean: 94.46, std: 0.1294, worst: 94.31, n: 3}
+    density_pct[0.3-1m]: {min: 92.40040686106212, mean: 92.73, std: 0.1083, worst: 92.6, n: 3}
+    density_pct[1-2m]: {min: 95.95430457562956, mean: 96.0, std: 0.01493, worst: 95.98, n: 3}
+    density_pct[2-3m]: {min: 95.47938906590551, mean: 96.26, std: 0.2589, worst: 95.98, n: 3}
+    density_pct[3-4.5m]: {min: 81.70321859953637, mean: 83.12, std: 0.4709, worst: 82.62, n: 3}
+    depth_abs_bias_pct: {max: 0.004432972614467025, mean: 0.002834, std: 0.000533, worst: 0.003368, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.010902549986586227, mean: 0.006036, std: 0.001622, worst: 0.00706,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.005470402474064169, mean: 0.002073, std: 0.001132, worst: 0.00319,
+    depth_abs_bias_pct[1-2m]: {max: 0.014456607321001907, mean: 0.008277, std: 0.00206, worst: 0.01004,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 4.234136046269286, mean: 1.571, std: 0.8877, worst: 2.589, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.4814739109034864, mean: 0.3495, std: 0.04399, worst: 0.3819, n: 3}
-    depth_absrel: {max: 0.019494378475504066, mean: 0.01802, std: 0.0004907, worst: 0.01853, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008357877665162758, mean: 0.007907, std: 0.0001504, worst: 0.008003,
+    depth_abs_bias_pct[2-3m]: {max: 0.1131277856127365, mean: 0.05708, std: 0.01868, worst: 0.07854, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.18505182005772797, mean: 0.1594, std: 0.00856, worst: 0.1652,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.005510262306713506, mean: 0.004293, std: 0.0004058, worst: 0.004703, n: 3}
-    depth_absrel[2-3m]: {max: 0.06097526012200763, mean: 0.04656, std: 0.004806, worst: 0.05205, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.035676925858655444, mean: 0.03265, std: 0.001008, worst: 0.03382, n: 3}
-    depth_delta1.25_pct: {min: 94.88534772206859, mean: 95.02, std: 0.04544, worst: 94.99, n: 3}
-    depth_rmse_m: {max: 0.2132449078016714, mean: 0.2053, std: 0.00266, worst: 0.2082, n: 3}
-    epe_px: {max: 0.2770274659287797, mean: 0.2647, std: 0.004122, worst: 0.2682, n: 3}
-    epe_px[0.3-1m]: {max: 0.4249084355886909, mean: 0.3989, std: 0.008671, worst: 0.4042, n: 3}
-    epe_px[1-2m]: {max: 0.1095491160346374, mean: 0.09011, std: 0.006479, worst: 0.09674, n: 3}
-    epe_px[2-3m]: {max: 0.7422832471743849, mean: 0.5663, std: 0.05865, worst: 0.6322, n: 3}
-    epe_px[3-4.5m]: {max: 0.32913981996650066, mean: 0.2974, std: 0.01058, worst: 0.3095, n: 3}
-    occ_iou: {min: 0.11009456006395812, mean: 0.2189, std: 0.03626, worst: 0.178, n: 3}
-    occ_precision: {min: 0.3013029052390123, mean: 0.5776, std: 0.09208, worst: 0.4771, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    depth_absrel: {max: 0.1683657454803137, mean: 0.05414, std: 0.03807, worst: 0.0971, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.47452268183908736, mean: 0.09595, std: 0.1262, worst: 0.2407, n: 3}
+    depth_absrel[1-2m]: {max: 0.06565319176071835, mean: 0.03544, std: 0.01007, worst: 0.04527, n: 3}
+    depth_absrel[2-3m]: {max: 0.07439425669311918, mean: 0.03143, std: 0.01432, worst: 0.0469, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.31465648437585303, mean: 0.1382, std: 0.0588, worst: 0.1737, n: 3}
+    depth_delta1.25_pct: {min: 93.1217807527715, mean: 93.72, std: 0.2006, worst: 93.5, n: 3}
+    depth_rmse_m: {max: 41.51322938095548, mean: 12.91, std: 9.536, worst: 22.17, n: 3}
+    epe_px: {max: 0.2076860397646062, mean: 0.1942, std: 0.004488, worst: 0.1994, n: 3}
+    epe_px[0.3-1m]: {max: 0.29288820436953605, mean: 0.2656, std: 0.009095, worst: 0.2717, n: 3}
+    epe_px[1-2m]: {max: 0.22799174205851264, mean: 0.2101, std: 0.005951, worst: 0.2148, n: 3}
+    epe_px[2-3m]: {max: 0.30397838014231915, mean: 0.2247, std: 0.02642, worst: 0.254, n: 3}
+    epe_px[3-4.5m]: {max: 0.5013408547726717, mean: 0.3179, std: 0.06116, worst: 0.385, n: 3}
+    occ_iou: {min: 0.30873929734193784, mean: 0.3514, std: 0.01424, worst: 0.3385, n: 3}
+    occ_precision: {min: 0.7630547687431536, mean: 0.8854, std: 0.04077, worst: 0.8421, n: 3}
+    occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
   box-4m-v0/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.740222943972527, mean: 5.55, std: 0.06327, worst: 5.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.479021524941387, mean: 5.349, std: 0.04326, worst: 5.375, n: 3}
   box-4m-v0/v1/stereo:
-    bad0.5_pct: {max: 28.166159322394684, mean: 18.61, std: 3.185, worst: 20.9, n: 3}
-    bad1_pct: {max: 20.940417073183802, mean: 13.38, std: 2.521, worst: 15.24, n: 3}
-    bad2_pct: {max: 9.199732603126613, mean: 6.231, std: 0.9895, worst: 6.921, n: 3}
-    bad2_pct[0.3-1m]: {max: 18.49247703428221, mean: 12.04, std: 2.15, worst: 13.57, n: 3}
-    bad2_pct[1-2m]: {max: 3.933180580490215, mean: 3.922, std: 0.003812, worst: 3.925, n: 3}
-    bad2_pct[2-3m]: {max: 6.637435101057502, mean: 3.171, std: 1.156, worst: 4.467, n: 3}
-    bad2_pct[3-4.5m]: {max: 7.506175430502166, mean: 6.717, std: 0.2631, worst: 6.887, n: 3}
-    bad3_pct: {max: 4.957411137576474, mean: 4.141, std: 0.2722, worst: 4.314, n: 3}
-    confidence_auc: {min: 0.34086146527352457, mean: 0.4602, std: 0.03977, worst: 0.4144, n: 3}
-    d1_pct: {max: 4.957411137576474, mean: 4.141, std: 0.2722, worst: 4.314, n: 3}
-    density_pct: {min: 96.14920877630931, mean: 96.26, std: 0.03691, worst: 96.22, n: 3}
-    density_pct[0.3-1m]: {min: 92.83761972707096, mean: 92.86, std: 0.006343, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 96.0643779823615, mean: 96.08, std: 0.005684, worst: 96.08, n: 3}
-    density_pct[2-3m]: {min: 97.76393433863025, mean: 97.9, std: 0.04512, worst: 97.85, n: 3}
-    density_pct[3-4.5m]: {min: 92.36352466858098, mean: 93.58, std: 0.4063, worst: 93.11, n: 3}
-    depth_abs_bias_pct: {max: 0.03513757626159543, mean: 0.01281, std: 0.007442, worst: 0.01957, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.043807407620056305, mean: 0.03035, std: 0.004486, worst: 0.03508,
+    bad0.5_pct: {max: 7.600396190499161, mean: 6.849, std: 0.2506, worst: 7.099, n: 3}
+    bad1_pct: {max: 6.888053099687027, mean: 6.191, std: 0.2324, worst: 6.444, n: 3}
+    bad2_pct: {max: 6.686291091535951, mean: 5.955, std: 0.2437, worst: 6.224, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.984412307335098, mean: 7.797, std: 0.06238, worst: 7.851, n: 3}
+    bad2_pct[1-2m]: {max: 4.759349406463575, mean: 4.641, std: 0.03932, worst: 4.668, n: 3}
+    bad2_pct[2-3m]: {max: 6.081625938353328, mean: 4.528, std: 0.5179, worst: 5.124, n: 3}
+    bad2_pct[3-4.5m]: {max: 23.881151372771683, mean: 17.13, std: 2.252, worst: 19.61, n: 3}
+    bad3_pct: {max: 6.550548467104033, mean: 5.85, std: 0.2336, worst: 6.106, n: 3}
+    d1_pct: {max: 6.550548467104033, mean: 5.85, std: 0.2336, worst: 6.106, n: 3}
+    density_pct: {min: 94.17809256158614, mean: 94.79, std: 0.2038, worst: 94.57, n: 3}
+    density_pct[0.3-1m]: {min: 92.60398513907487, mean: 92.75, std: 0.04954, worst: 92.72, n: 3}
+    density_pct[1-2m]: {min: 95.92343037430513, mean: 96.07, std: 0.04962, worst: 96.02, n: 3}
+    density_pct[2-3m]: {min: 94.97185224152587, mean: 96.47, std: 0.4996, worst: 95.89, n: 3}
+    density_pct[3-4.5m]: {min: 79.95038834548791, mean: 85.5, std: 1.849, worst: 83.41, n: 3}
+    depth_abs_bias_pct: {max: 0.008532433504531436, mean: 0.002739, std: 0.001931, worst: 0.004811, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.00952179005032238, mean: 0.00491, std: 0.001537, worst: 0.006102,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.02625284719295905, mean: 0.01097, std: 0.005095, worst: 0.01684,
+    depth_abs_bias_pct[1-2m]: {max: 0.03491491012597706, mean: 0.009975, std: 0.008313, worst: 0.01632,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 5.989173850973833, mean: 1.634, std: 1.452, worst: 3.238, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.6479828137045025, mean: 0.3552, std: 0.0976, worst: 0.4504, n: 3}
-    depth_absrel: {max: 0.0274314599442797, mean: 0.01843, std: 0.002999, worst: 0.02085, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.014920139959470283, mean: 0.00869, std: 0.002077, worst: 0.009975, n: 3}
-    depth_absrel[1-2m]: {max: 0.009247720138935944, mean: 0.005161, std: 0.001362, worst: 0.00631, n: 3}
-    depth_absrel[2-3m]: {max: 0.08638005433448456, mean: 0.04409, std: 0.0141, worst: 0.0571, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.053075124549666404, mean: 0.0332, std: 0.006624, worst: 0.03901, n: 3}
-    depth_delta1.25_pct: {min: 94.33328362000516, mean: 95.03, std: 0.2339, worst: 94.8, n: 3}
-    depth_rmse_m: {max: 0.26874978448023923, mean: 0.2072, std: 0.02053, worst: 0.2265, n: 3}
-    epe_px: {max: 0.4529265806348927, mean: 0.279, std: 0.05799, worst: 0.3199, n: 3}
-    epe_px[0.3-1m]: {max: 0.746249154247518, mean: 0.4382, std: 0.1027, worst: 0.5005, n: 3}
-    epe_px[1-2m]: {max: 0.18572465006914018, mean: 0.1068, std: 0.0263, worst: 0.1284, n: 3}
-    epe_px[2-3m]: {max: 1.0318656917902678, mean: 0.5349, std: 0.1657, worst: 0.6817, n: 3}
-    epe_px[3-4.5m]: {max: 0.49819131755564394, mean: 0.3022, std: 0.06534, worst: 0.3601, n: 3}
-    occ_iou: {min: 0.20532364772334663, mean: 0.2545, std: 0.01638, worst: 0.2371, n: 3}
-    occ_precision: {min: 0.5123199363562446, mean: 0.5538, std: 0.01384, worst: 0.5402, n: 3}
-    occ_recall: {min: 0.8940828645691175, mean: 0.9829, std: 0.02961, worst: 0.9487, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.12825255457434628, mean: 0.0504, std: 0.02595, worst: 0.08021, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.21987048522328356, mean: 0.1492, std: 0.02356, worst: 0.1718,
+      n: 3}
+    depth_absrel: {max: 0.5333624308030723, mean: 0.1845, std: 0.1163, worst: 0.3001, n: 3}
+    depth_absrel[0.3-1m]: {max: 1.5708039485848666, mean: 0.44, std: 0.3769, worst: 0.8082, n: 3}
+    depth_absrel[1-2m]: {max: 0.1780565926457571, mean: 0.07828, std: 0.03326, worst: 0.1073, n: 3}
+    depth_absrel[2-3m]: {max: 0.36570715612123667, mean: 0.1233, std: 0.08081, worst: 0.1834, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.7196947724187137, mean: 0.2842, std: 0.1452, worst: 0.4178, n: 3}
+    depth_delta1.25_pct: {min: 93.24560074402662, mean: 93.97, std: 0.2425, worst: 93.71, n: 3}
+    depth_rmse_m: {max: 174.2110388678205, mean: 62.34, std: 37.29, worst: 88.75, n: 3}
+    epe_px: {max: 0.2328973354534068, mean: 0.2135, std: 0.006466, worst: 0.2209, n: 3}
+    epe_px[0.3-1m]: {max: 0.35518990048974186, mean: 0.3121, std: 0.01435, worst: 0.3287, n: 3}
+    epe_px[1-2m]: {max: 0.26547038963192277, mean: 0.2242, std: 0.01376, worst: 0.2387, n: 3}
+    epe_px[2-3m]: {max: 0.2503697591023832, mean: 0.2242, std: 0.008724, worst: 0.231, n: 3}
+    epe_px[3-4.5m]: {max: 0.4615858918173698, mean: 0.341, std: 0.04019, worst: 0.3777, n: 3}
+    occ_iou: {min: 0.21084861510755926, mean: 0.3686, std: 0.05259, worst: 0.3117, n: 3}
+    occ_precision: {min: 0.6060964717495236, mean: 0.8112, std: 0.06838, worst: 0.7353, n: 3}
+    occ_recall: {min: 0.8621080971768118, mean: 0.9621, std: 0.03332, worst: 0.9375, n: 3}
   box-4m-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.605634918610407, mean: 5.606, std: 6.28e-16, worst: 5.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.438716781443896, mean: 5.395, std: 0.01465, worst: 5.412, n: 3}
   box-4m-v0/v2/stereo:
-    bad0.5_pct: {max: 26.153733350590194, mean: 17.34, std: 2.938, worst: 19.37, n: 3}
-    bad1_pct: {max: 19.146380133201777, mean: 12.32, std: 2.274, worst: 13.91, n: 3}
-    bad2_pct: {max: 9.047298444149325, mean: 5.824, std: 1.074, worst: 6.65, n: 3}
-    bad2_pct[0.3-1m]: {max: 18.3268991339512, mean: 11.31, std: 2.34, worst: 13.38, n: 3}
-    bad2_pct[1-2m]: {max: 3.9812039197948903, mean: 3.933, std: 0.01596, worst: 3.949, n: 3}
-    bad2_pct[2-3m]: {max: 3.7317227959180665, mean: 2.669, std: 0.3542, worst: 2.969, n: 3}
-    bad2_pct[3-4.5m]: {max: 6.855640665867852, mean: 6.615, std: 0.08027, worst: 6.664, n: 3}
-    bad3_pct: {max: 4.915303903009304, mean: 4.074, std: 0.2803, worst: 4.35, n: 3}
-    confidence_auc: {min: 0.3654795066732375, mean: 0.4586, std: 0.03106, worst: 0.4233, n: 3}
-    d1_pct: {max: 4.915303903009304, mean: 4.074, std: 0.2803, worst: 4.35, n: 3}
-    density_pct: {min: 96.1690889621763, mean: 96.25, std: 0.02771, worst: 96.22, n: 3}
-    density_pct[0.3-1m]: {min: 92.84118376697167, mean: 92.86, std: 0.00524, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 96.04819023737274, mean: 96.08, std: 0.01027, worst: 96.07, n: 3}
-    density_pct[2-3m]: {min: 97.8546186957611, mean: 97.9, std: 0.0162, worst: 97.89, n: 3}
-    density_pct[3-4.5m]: {min: 92.93240099184175, mean: 93.6, std: 0.2225, worst: 93.34, n: 3}
-    depth_abs_bias_pct: {max: 0.03904457568980266, mean: 0.01174, std: 0.009103, worst: 0.0211, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.06619131724357175, mean: 0.03366, std: 0.01084, worst: 0.04108,
+    bad0.5_pct: {max: 7.618489193374727, mean: 6.857, std: 0.2539, worst: 7.137, n: 3}
+    bad1_pct: {max: 6.86251543363081, mean: 6.111, std: 0.2504, worst: 6.395, n: 3}
+    bad2_pct: {max: 6.62558520407574, mean: 5.864, std: 0.2539, worst: 6.155, n: 3}
+    bad2_pct[0.3-1m]: {max: 8.065885922287313, mean: 7.802, std: 0.08792, worst: 7.903, n: 3}
+    bad2_pct[1-2m]: {max: 4.838200547141666, mean: 4.647, std: 0.06367, worst: 4.705, n: 3}
+    bad2_pct[2-3m]: {max: 5.755948403267609, mean: 4.489, std: 0.4224, worst: 4.956, n: 3}
+    bad2_pct[3-4.5m]: {max: 21.567897706032753, mean: 16.12, std: 1.816, worst: 17.95, n: 3}
+    bad3_pct: {max: 6.499488601865999, mean: 5.751, std: 0.2495, worst: 6.039, n: 3}
+    d1_pct: {max: 6.499488601865999, mean: 5.751, std: 0.2495, worst: 6.039, n: 3}
+    density_pct: {min: 94.38382631725233, mean: 94.9, std: 0.171, worst: 94.7, n: 3}
+    density_pct[0.3-1m]: {min: 92.59198714421686, mean: 92.72, std: 0.04262, worst: 92.67, n: 3}
+    density_pct[1-2m]: {min: 95.96503108989663, mean: 96.06, std: 0.03009, worst: 96.02, n: 3}
+    density_pct[2-3m]: {min: 95.83973225449341, mean: 96.77, std: 0.3096, worst: 96.41, n: 3}
+    density_pct[3-4.5m]: {min: 82.94141395270692, mean: 86.56, std: 1.206, worst: 85.23, n: 3}
+    depth_abs_bias_pct: {max: 0.007120438247212818, mean: 0.002279, std: 0.001614, worst: 0.00372, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009639030433033284, mean: 0.00653, std: 0.001036, worst: 0.007702,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.007754854442393355, mean: 0.002069, std: 0.001895, worst: 0.003992,
+    depth_abs_bias_pct[1-2m]: {max: 0.019574328713324974, mean: 0.008587, std: 0.003663, worst: 0.01145,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 4.469600033379585, mean: 1.314, std: 1.052, worst: 2.414, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.7273886771248308, mean: 0.2962, std: 0.1437, worst: 0.3906, n: 3}
-    depth_absrel: {max: 0.025336915899304768, mean: 0.01731, std: 0.002675, worst: 0.01896, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.014206195151832648, mean: 0.007863, std: 0.002114, worst: 0.009691,
+    depth_abs_bias_pct[2-3m]: {max: 0.08612436721597985, mean: 0.0496, std: 0.01217, worst: 0.05893, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.24066890783011935, mean: 0.09121, std: 0.04982, worst: 0.1451,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.007257818395460018, mean: 0.004576, std: 0.000894, worst: 0.005197, n: 3}
-    depth_absrel[2-3m]: {max: 0.07886340114926275, mean: 0.04029, std: 0.01286, worst: 0.05021, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.039752057984620365, mean: 0.03064, std: 0.003038, worst: 0.03243, n: 3}
-    depth_delta1.25_pct: {min: 94.3243576200223, mean: 95.15, std: 0.2758, worst: 94.99, n: 3}
-    depth_rmse_m: {max: 0.2614058369277793, mean: 0.1976, std: 0.02125, worst: 0.2111, n: 3}
-    epe_px: {max: 0.4208266828018886, mean: 0.2567, std: 0.0547, worst: 0.2965, n: 3}
-    epe_px[0.3-1m]: {max: 0.7144536555547386, mean: 0.3963, std: 0.1061, worst: 0.4884, n: 3}
-    epe_px[1-2m]: {max: 0.1480692699904334, mean: 0.09529, std: 0.01759, worst: 0.1083, n: 3}
-    epe_px[2-3m]: {max: 0.984045440514204, mean: 0.5012, std: 0.161, worst: 0.6275, n: 3}
-    epe_px[3-4.5m]: {max: 0.3675453946565931, mean: 0.2739, std: 0.03122, worst: 0.2922, n: 3}
-    occ_iou: {min: 0.16916447123599848, mean: 0.2673, std: 0.03271, worst: 0.2336, n: 3}
-    occ_precision: {min: 0.30887132073882184, mean: 0.5364, std: 0.07586, worst: 0.449, n: 3}
-    occ_recall: {min: 0.9483653964774448, mean: 0.9917, std: 0.01443, worst: 0.975, n: 3}
+    depth_absrel: {max: 0.17495484924581597, mean: 0.07325, std: 0.0339, worst: 0.1105, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.16135235436164155, mean: 0.07201, std: 0.02978, worst: 0.1011, n: 3}
+    depth_absrel[1-2m]: {max: 0.4308236323279754, mean: 0.116, std: 0.1049, worst: 0.234, n: 3}
+    depth_absrel[2-3m]: {max: 0.12950667256481618, mean: 0.05499, std: 0.02484, worst: 0.07271, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.32891530589605666, mean: 0.2213, std: 0.03587, worst: 0.2608, n: 3}
+    depth_delta1.25_pct: {min: 93.32460156854803, mean: 94.06, std: 0.2463, worst: 93.78, n: 3}
+    depth_rmse_m: {max: 61.525391968347336, mean: 17.56, std: 14.65, worst: 34.37, n: 3}
+    epe_px: {max: 0.25650496371156967, mean: 0.2105, std: 0.01532, worst: 0.2282, n: 3}
+    epe_px[0.3-1m]: {max: 0.3906246089747743, mean: 0.2914, std: 0.03306, worst: 0.3283, n: 3}
+    epe_px[1-2m]: {max: 0.24699554384741024, mean: 0.2199, std: 0.009032, worst: 0.2253, n: 3}
+    epe_px[2-3m]: {max: 0.33466451687911214, mean: 0.2575, std: 0.02573, worst: 0.2838, n: 3}
+    epe_px[3-4.5m]: {max: 0.5294565427746831, mean: 0.3541, std: 0.05847, worst: 0.3884, n: 3}
+    occ_iou: {min: 0.23505262481352548, mean: 0.4082, std: 0.05771, worst: 0.3418, n: 3}
+    occ_precision: {min: 0.44557006780247294, mean: 0.8049, std: 0.1198, worst: 0.6667, n: 3}
+    occ_recall: {min: 0.9321789211177584, mean: 0.9812, std: 0.01634, worst: 0.9706, n: 3}
   calib-session-v0/v0/calibration:
     baseline_err_rel: {max: 0.0006797927232319783, mean: 0.0001918, std: 0.0001627, worst: 0.0003502,
       n: 3}
@@ -821,281 +819,269 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.174097117868951, mean: 5.174, std: 0.0, worst: 5.174, n: 3}
   cluttered-room-v0/v0/stereo:
-    bad0.5_pct: {max: 15.890193081316086, mean: 15.51, std: 0.1266, worst: 15.61, n: 3}
-    bad1_pct: {max: 12.402282637183248, mean: 11.83, std: 0.1893, worst: 12.02, n: 3}
-    bad2_pct: {max: 7.968091443946695, mean: 7.402, std: 0.1887, worst: 7.606, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.259889063850231, mean: 10.94, std: 0.4386, worst: 11.32, n: 3}
-    bad2_pct[1-2m]: {max: 2.327689369374262, mean: 2.314, std: 0.004662, worst: 2.317, n: 3}
-    bad2_pct[2-3m]: {max: 3.6202231394393176, mean: 2.975, std: 0.2152, worst: 3.186, n: 3}
-    bad2_pct[3-4.5m]: {max: 37.283988370958745, mean: 34.0, std: 1.096, worst: 35.21, n: 3}
-    bad3_pct: {max: 6.299974157999382, mean: 6.153, std: 0.04906, worst: 6.197, n: 3}
-    confidence_auc: {min: 0.6184063281683929, mean: 0.7501, std: 0.04389, worst: 0.7209, n: 3}
-    d1_pct: {max: 6.299974157999382, mean: 6.153, std: 0.04906, worst: 6.197, n: 3}
-    density_pct: {min: 93.44255135844078, mean: 95.02, std: 0.5243, worst: 94.7, n: 3}
-    density_pct[0.3-1m]: {min: 92.8481234440023, mean: 92.86, std: 0.003567, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 97.79073260201831, mean: 97.81, std: 0.00548, worst: 97.8, n: 3}
-    density_pct[2-3m]: {min: 97.07892019771525, mean: 97.59, std: 0.1688, worst: 97.48, n: 3}
-    density_pct[3-4.5m]: {min: 60.928649966800535, mean: 78.66, std: 5.911, worst: 75.23, n: 3}
-    depth_abs_bias_pct: {max: 0.004791529195101894, mean: 0.00118, std: 0.001204, worst: 0.002439, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.044664208456056835, mean: 0.03361, std: 0.003686, worst: 0.03786,
+    bad0.5_pct: {max: 10.062262282438633, mean: 9.699, std: 0.1209, worst: 9.836, n: 3}
+    bad1_pct: {max: 8.873848332718241, mean: 8.584, std: 0.09677, worst: 8.69, n: 3}
+    bad2_pct: {max: 8.537502894075503, mean: 8.272, std: 0.08838, worst: 8.372, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.875894921139335, mean: 7.701, std: 0.0582, worst: 7.761, n: 3}
+    bad2_pct[1-2m]: {max: 2.9441323164245627, mean: 2.854, std: 0.02999, worst: 2.889, n: 3}
+    bad2_pct[2-3m]: {max: 5.157265219844906, mean: 4.689, std: 0.1563, worst: 4.856, n: 3}
+    bad2_pct[3-4.5m]: {max: 50.42305833617408, mean: 46.41, std: 1.339, worst: 47.92, n: 3}
+    bad3_pct: {max: 8.35942515114103, mean: 8.103, std: 0.08563, worst: 8.199, n: 3}
+    d1_pct: {max: 8.35942515114103, mean: 8.103, std: 0.08563, worst: 8.199, n: 3}
+    density_pct: {min: 92.79836340434939, mean: 93.17, std: 0.124, worst: 93.1, n: 3}
+    density_pct[0.3-1m]: {min: 92.52066160602588, mean: 92.78, std: 0.0858, worst: 92.68, n: 3}
+    density_pct[1-2m]: {min: 97.36887382281711, mean: 97.49, std: 0.03872, worst: 97.44, n: 3}
+    density_pct[2-3m]: {min: 96.4157542187927, mean: 96.87, std: 0.1524, worst: 96.7, n: 3}
+    density_pct[3-4.5m]: {min: 57.87670022550415, mean: 62.21, std: 1.446, worst: 60.86, n: 3}
+    depth_abs_bias_pct: {max: 0.005567560368182703, mean: 0.002737, std: 0.0009437, worst: 0.003644, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.010915354757410074, mean: 0.006062, std: 0.001618, worst: 0.007107,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.005002146128632123, mean: 0.002099, std: 0.0009678, worst: 0.003207,
+    depth_abs_bias_pct[1-2m]: {max: 0.006282169318475205, mean: 0.004058, std: 0.0007413, worst: 0.004799,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.05345037795424322, mean: 0.03733, std: 0.005374, worst: 0.04318,
+    depth_abs_bias_pct[2-3m]: {max: 0.016041665125196447, mean: 0.00612, std: 0.003307, worst: 0.00886,
       n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.2553268293192001, mean: 0.6583, std: 0.199, worst: 0.8817, n: 3}
-    depth_absrel: {max: 0.12863942199126774, mean: 0.0324, std: 0.03208, worst: 0.06944, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008358453258347123, mean: 0.007907, std: 0.0001505, worst: 0.008004,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.0029737044913057975, mean: 0.002897, std: 2.566e-05, worst: 0.002912,
-      n: 3}
-    depth_absrel[2-3m]: {max: 0.02178077732425316, mean: 0.01535, std: 0.002144, worst: 0.0177, n: 3}
-    depth_absrel[3-4.5m]: {max: 1.035798643250944, mean: 0.2446, std: 0.2637, worst: 0.5491, n: 3}
-    depth_delta1.25_pct: {min: 93.37103978535522, mean: 93.61, std: 0.07838, worst: 93.52, n: 3}
-    depth_rmse_m: {max: 95.98869441287171, mean: 15.7, std: 26.76, worst: 46.6, n: 3}
-    epe_px: {max: 0.3558980901578552, mean: 0.3026, std: 0.01775, worst: 0.323, n: 3}
-    epe_px[0.3-1m]: {max: 0.42492885744698317, mean: 0.3989, std: 0.008676, worst: 0.4043, n: 3}
-    epe_px[1-2m]: {max: 0.07302426357259023, mean: 0.06984, std: 0.001063, worst: 0.0708, n: 3}
-    epe_px[2-3m]: {max: 0.22877958040900587, mean: 0.2038, std: 0.008333, worst: 0.2134, n: 3}
-    epe_px[3-4.5m]: {max: 2.433984735154883, mean: 1.645, std: 0.2631, worst: 1.949, n: 3}
-    occ_iou: {min: 0.28215122588531183, mean: 0.3857, std: 0.03452, worst: 0.3462, n: 3}
-    occ_precision: {min: 0.46043125065364304, mean: 0.7176, std: 0.08573, worst: 0.6188, n: 3}
-    occ_recall: {min: 0.83767723590034, mean: 0.8784, std: 0.01358, worst: 0.8706, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.24059640488294753, mean: 0.2001, std: 0.0135, worst: 0.2093, n: 3}
+    depth_absrel: {max: 0.1676895213752866, mean: 0.05564, std: 0.03735, worst: 0.09846, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.4741180957522396, mean: 0.09588, std: 0.1261, worst: 0.2405, n: 3}
+    depth_absrel[1-2m]: {max: 0.04113434012733921, mean: 0.0266, std: 0.004843, worst: 0.03155, n: 3}
+    depth_absrel[2-3m]: {max: 0.06111168067561713, mean: 0.03349, std: 0.009208, worst: 0.04009, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.550422552765923, mean: 0.2117, std: 0.1129, worst: 0.3236, n: 3}
+    depth_delta1.25_pct: {min: 91.41013169431342, mean: 91.72, std: 0.1023, worst: 91.6, n: 3}
+    depth_rmse_m: {max: 38.098280426968, mean: 9.695, std: 9.468, worst: 20.62, n: 3}
+    epe_px: {max: 0.29303196346602267, mean: 0.2646, std: 0.009469, worst: 0.2755, n: 3}
+    epe_px[0.3-1m]: {max: 0.2962772954042098, mean: 0.2665, std: 0.00992, worst: 0.2742, n: 3}
+    epe_px[1-2m]: {max: 0.11759462752784636, mean: 0.1066, std: 0.003681, worst: 0.1107, n: 3}
+    epe_px[2-3m]: {max: 0.23247154553004173, mean: 0.2251, std: 0.002468, worst: 0.2273, n: 3}
+    epe_px[3-4.5m]: {max: 1.596943601036057, mean: 1.168, std: 0.1431, worst: 1.302, n: 3}
+    occ_iou: {min: 0.3358551008245865, mean: 0.4297, std: 0.0313, worst: 0.4062, n: 3}
+    occ_precision: {min: 0.600855675538533, mean: 0.7576, std: 0.05224, worst: 0.7214, n: 3}
+    occ_recall: {min: 0.9411764705882347, mean: 0.9412, std: 1.36e-16, worst: 0.9412, n: 3}
   cluttered-room-v0/v0/stereo@camera_yaw=0:
-    bad0.5_pct: {max: 16.626971109021135, mean: 15.64, std: 0.3306, worst: 15.9, n: 3}
-    bad1_pct: {max: 13.141861504992715, mean: 12.01, std: 0.3787, worst: 12.35, n: 3}
-    bad2_pct: {max: 8.254906398427222, mean: 7.599, std: 0.2186, worst: 7.837, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.413322495882328, mean: 10.85, std: 0.5201, worst: 11.34, n: 3}
-    bad2_pct[1-2m]: {max: 2.2469625341733237, mean: 2.235, std: 0.003967, worst: 2.238, n: 3}
-    bad2_pct[2-3m]: {max: 4.123618444415716, mean: 3.25, std: 0.2911, worst: 3.502, n: 3}
-    bad2_pct[3-4.5m]: {max: 37.28559829301188, mean: 34.23, std: 1.02, worst: 35.39, n: 3}
-    bad3_pct: {max: 6.5354160915913875, mean: 6.355, std: 0.06011, worst: 6.39, n: 3}
-    confidence_auc: {min: 0.6019887560661029, mean: 0.7771, std: 0.05838, worst: 0.7408, n: 3}
-    d1_pct: {max: 6.5354160915913875, mean: 6.355, std: 0.06011, worst: 6.39, n: 3}
-    density_pct: {min: 92.18417320127237, mean: 95.33, std: 1.049, worst: 94.71, n: 3}
-    density_pct[0.3-1m]: {min: 92.8561215203937, mean: 92.86, std: 0.002222, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 97.9769714544667, mean: 98.0, std: 0.00672, worst: 97.99, n: 3}
-    density_pct[2-3m]: {min: 96.5596581201901, mean: 97.57, std: 0.338, worst: 97.36, n: 3}
-    density_pct[3-4.5m]: {min: 46.63461206444228, mean: 82.0, std: 11.79, worst: 75.16, n: 3}
-    depth_abs_bias_pct: {max: 0.013703578415141918, mean: 0.003221, std: 0.003494, worst: 0.006991, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04560142472537323, mean: 0.03535, std: 0.003417, worst: 0.0382,
+    bad0.5_pct: {max: 10.153616107913706, mean: 9.818, std: 0.1119, worst: 9.943, n: 3}
+    bad1_pct: {max: 8.94036967422335, mean: 8.7, std: 0.08021, worst: 8.792, n: 3}
+    bad2_pct: {max: 8.637370854211452, mean: 8.394, std: 0.08114, worst: 8.488, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.95726692691583, mean: 7.677, std: 0.09358, worst: 7.783, n: 3}
+    bad2_pct[1-2m]: {max: 2.7203336283996613, mean: 2.616, std: 0.03489, worst: 2.655, n: 3}
+    bad2_pct[2-3m]: {max: 5.428034926699082, mean: 4.969, std: 0.1531, worst: 5.099, n: 3}
+    bad2_pct[3-4.5m]: {max: 48.223693144103414, mean: 46.05, std: 0.7235, worst: 46.89, n: 3}
+    bad3_pct: {max: 8.469409366201136, mean: 8.222, std: 0.08246, worst: 8.317, n: 3}
+    d1_pct: {max: 8.469409366201136, mean: 8.222, std: 0.08246, worst: 8.317, n: 3}
+    density_pct: {min: 92.71400986264962, mean: 93.22, std: 0.1674, worst: 93.1, n: 3}
+    density_pct[0.3-1m]: {min: 92.48378771886753, mean: 92.82, std: 0.1104, worst: 92.69, n: 3}
+    density_pct[1-2m]: {min: 97.56200327064373, mean: 97.77, std: 0.06932, worst: 97.72, n: 3}
+    density_pct[2-3m]: {min: 96.165235658076, mean: 96.8, std: 0.211, worst: 96.63, n: 3}
+    density_pct[3-4.5m]: {min: 57.523217556323374, mean: 64.19, std: 2.223, worst: 61.66, n: 3}
+    depth_abs_bias_pct: {max: 0.008717770926803085, mean: 0.006844, std: 0.0006246, worst: 0.007342, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.007880275211461937, mean: 0.006103, std: 0.0005923, worst: 0.006562,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.00943540737894226, mean: 0.00421, std: 0.001742, worst: 0.00582,
+    depth_abs_bias_pct[1-2m]: {max: 0.006023975074187985, mean: 0.002579, std: 0.001148, worst: 0.003672,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.1791641536172541, mean: 0.1496, std: 0.009848, worst: 0.161, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.7137087461679106, mean: 0.7511, std: 0.3209, worst: 1.118, n: 3}
-    depth_absrel: {max: 0.2468579643305279, mean: 0.05272, std: 0.06471, worst: 0.1274, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008793650546669403, mean: 0.007816, std: 0.000326, worst: 0.008054,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.003354232455176218, mean: 0.003173, std: 6.025e-05, worst: 0.003229, n: 3}
-    depth_absrel[2-3m]: {max: 0.032205186948859335, mean: 0.01798, std: 0.004741, worst: 0.02339, n: 3}
-    depth_absrel[3-4.5m]: {max: 1.9628050940230386, mean: 0.3944, std: 0.5228, worst: 0.9981, n: 3}
-    depth_delta1.25_pct: {min: 93.17347280572159, mean: 93.4, std: 0.07462, worst: 93.31, n: 3}
-    depth_rmse_m: {max: 136.02197746128326, mean: 22.19, std: 37.94, worst: 66.0, n: 3}
-    epe_px: {max: 0.4842600659808193, mean: 0.3574, std: 0.04228, worst: 0.4061, n: 3}
-    epe_px[0.3-1m]: {max: 0.44738949898462754, mean: 0.3937, std: 0.01789, worst: 0.4064, n: 3}
-    epe_px[1-2m]: {max: 0.08329973526800247, mean: 0.07774, std: 0.001855, worst: 0.07961, n: 3}
-    epe_px[2-3m]: {max: 0.26012985280541323, mean: 0.2397, std: 0.006823, worst: 0.2471, n: 3}
-    epe_px[3-4.5m]: {max: 3.71589628369018, mean: 1.856, std: 0.62, worst: 2.572, n: 3}
-    occ_iou: {min: 0.2645270494119323, mean: 0.3792, std: 0.03823, worst: 0.3571, n: 3}
-    occ_precision: {min: 0.5310125235230085, mean: 0.7042, std: 0.05774, worst: 0.6552, n: 3}
-    occ_recall: {min: 0.8169138262324501, mean: 0.8795, std: 0.02087, worst: 0.8675, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.1451108041328102, mean: 0.127, std: 0.006037, worst: 0.1336, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.2732099652955326, mean: 0.2026, std: 0.02353, worst: 0.221, n: 3}
+    depth_absrel: {max: 0.07951430647855563, mean: 0.04411, std: 0.0118, worst: 0.05356, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.14942738946128883, mean: 0.04228, std: 0.03572, worst: 0.06462, n: 3}
+    depth_absrel[1-2m]: {max: 0.05139195310764426, mean: 0.02579, std: 0.008534, worst: 0.03486, n: 3}
+    depth_absrel[2-3m]: {max: 0.08400741171278153, mean: 0.03555, std: 0.01615, worst: 0.04736, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.9073240059949659, mean: 0.3083, std: 0.1997, worst: 0.4953, n: 3}
+    depth_delta1.25_pct: {min: 91.29780930363223, mean: 91.6, std: 0.102, worst: 91.49, n: 3}
+    depth_rmse_m: {max: 12.21085196460857, mean: 6.817, std: 1.798, worst: 8.817, n: 3}
+    epe_px: {max: 0.3298168844623058, mean: 0.2843, std: 0.01516, worst: 0.3008, n: 3}
+    epe_px[0.3-1m]: {max: 0.30676856161590527, mean: 0.2692, std: 0.01252, worst: 0.2836, n: 3}
+    epe_px[1-2m]: {max: 0.1408411357616602, mean: 0.1096, std: 0.01041, worst: 0.1215, n: 3}
+    epe_px[2-3m]: {max: 0.2780359998600603, mean: 0.2552, std: 0.007622, worst: 0.2639, n: 3}
+    epe_px[3-4.5m]: {max: 1.9375215777014636, mean: 1.313, std: 0.208, worst: 1.465, n: 3}
+    occ_iou: {min: 0.3604615312006606, mean: 0.4373, std: 0.02562, worst: 0.4172, n: 3}
+    occ_precision: {min: 0.6105918403084337, mean: 0.7758, std: 0.05508, worst: 0.7402, n: 3}
+    occ_recall: {min: 0.9397590361445783, mean: 0.9398, std: 0.0, worst: 0.9398, n: 3}
   cluttered-room-v0/v0/stereo@camera_yaw=0.002:
-    bad0.5_pct: {max: 97.29578882279345, mean: 96.93, std: 0.1233, worst: 97.05, n: 3}
-    bad1_pct: {max: 90.92863468743873, mean: 89.11, std: 0.6057, worst: 89.81, n: 3}
-    bad2_pct: {max: 9.717705661779156, mean: 8.962, std: 0.2518, worst: 9.118, n: 3}
-    bad2_pct[0.3-1m]: {max: 15.277834085812188, mean: 13.23, std: 0.6815, worst: 13.73, n: 3}
-    bad2_pct[1-2m]: {max: 2.4608828975682187, mean: 2.402, std: 0.01963, worst: 2.425, n: 3}
-    bad2_pct[2-3m]: {max: 3.461646330904205, mean: 3.196, std: 0.08851, worst: 3.277, n: 3}
-    bad2_pct[3-4.5m]: {max: 46.62283870320213, mean: 39.21, std: 2.47, worst: 42.05, n: 3}
-    bad3_pct: {max: 6.771402615099837, mean: 6.567, std: 0.06828, worst: 6.645, n: 3}
-    confidence_auc: {min: 0.7311742830341548, mean: 0.8003, std: 0.02304, worst: 0.7848, n: 3}
-    d1_pct: {max: 6.771402615099837, mean: 6.567, std: 0.06828, worst: 6.645, n: 3}
-    density_pct: {min: 93.17171079298036, mean: 95.09, std: 0.6382, worst: 94.69, n: 3}
-    density_pct[0.3-1m]: {min: 92.81682355047921, mean: 92.84, std: 0.007786, worst: 92.83, n: 3}
-    density_pct[1-2m]: {min: 97.89047463830276, mean: 97.98, std: 0.03044, worst: 97.95, n: 3}
-    density_pct[2-3m]: {min: 95.60484319045501, mean: 97.82, std: 0.74, worst: 97.4, n: 3}
-    density_pct[3-4.5m]: {min: 62.35279973827682, mean: 80.84, std: 6.161, worst: 77.28, n: 3}
-    depth_abs_bias_pct: {max: 4.629967410002326, mean: 4.597, std: 0.011, worst: 4.609, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 2.7385697709457637, mean: 2.704, std: 0.0116, worst: 2.714, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 4.641655505379447, mean: 4.622, std: 0.006436, worst: 4.63, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 7.332645448683973, mean: 7.313, std: 0.006564, worst: 7.32, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 14.420995045279486, mean: 12.93, std: 0.4983, worst: 13.5, n: 3}
-    depth_absrel: {max: 0.5078981344425643, mean: 0.137, std: 0.1236, worst: 0.2798, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.027726267484937478, mean: 0.02643, std: 0.0004331, worst: 0.02683, n: 3}
-    depth_absrel[1-2m]: {max: 0.05128727312806817, mean: 0.04871, std: 0.0008601, worst: 0.0497, n: 3}
-    depth_absrel[2-3m]: {max: 2.869758436439041, mean: 0.524, std: 0.7819, worst: 1.427, n: 3}
-    depth_absrel[3-4.5m]: {max: 1.3674373670603508, mean: 0.3672, std: 0.3334, worst: 0.7522, n: 3}
-    depth_delta1.25_pct: {min: 92.01842095088791, mean: 92.23, std: 0.07012, worst: 92.15, n: 3}
-    depth_rmse_m: {max: 49.1246907571004, mean: 8.288, std: 13.61, worst: 24.01, n: 3}
-    epe_px: {max: 1.4704962128411412, mean: 1.36, std: 0.03695, worst: 1.402, n: 3}
-    epe_px[0.3-1m]: {max: 1.256011768944132, mean: 1.187, std: 0.02303, worst: 1.209, n: 3}
-    epe_px[1-2m]: {max: 1.2629118353737232, mean: 1.259, std: 0.001406, worst: 1.26, n: 3}
-    epe_px[2-3m]: {max: 1.417341494440063, mean: 1.157, std: 0.08691, worst: 1.257, n: 3}
-    epe_px[3-4.5m]: {max: 3.9947605161949165, mean: 2.596, std: 0.4661, worst: 3.118, n: 3}
-    occ_iou: {min: 0.006931418821307874, mean: 0.02443, std: 0.005833, worst: 0.01875, n: 3}
-    occ_precision: {min: 0.14289454270554025, mean: 0.1981, std: 0.01842, worst: 0.177, n: 3}
-    occ_recall: {min: 0.46987951807228906, mean: 0.5422, std: 0.0241, worst: 0.5181, n: 3}
+    bad0.5_pct: {max: 99.68023381544201, mean: 99.51, std: 0.05789, worst: 99.57, n: 3}
+    bad1_pct: {max: 92.10613050786732, mean: 90.84, std: 0.4204, worst: 91.19, n: 3}
+    bad2_pct: {max: 8.868557400755018, mean: 8.762, std: 0.03565, worst: 8.801, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.935604547654876, mean: 7.689, std: 0.08212, worst: 7.783, n: 3}
+    bad2_pct[1-2m]: {max: 2.8803668921530865, mean: 2.854, std: 0.008948, worst: 2.864, n: 3}
+    bad2_pct[2-3m]: {max: 5.7256703427020526, mean: 5.133, std: 0.1977, worst: 5.361, n: 3}
+    bad2_pct[3-4.5m]: {max: 47.00080246451378, mean: 45.84, std: 0.3882, worst: 46.26, n: 3}
+    bad3_pct: {max: 8.72629100485912, mean: 8.512, std: 0.07154, worst: 8.594, n: 3}
+    d1_pct: {max: 8.72629100485912, mean: 8.512, std: 0.07154, worst: 8.594, n: 3}
+    density_pct: {min: 92.72974528665817, mean: 92.97, std: 0.08161, worst: 92.9, n: 3}
+    density_pct[0.3-1m]: {min: 92.64229366436794, mean: 92.82, std: 0.05991, worst: 92.75, n: 3}
+    density_pct[1-2m]: {min: 97.53204971971729, mean: 97.67, std: 0.04533, worst: 97.62, n: 3}
+    density_pct[2-3m]: {min: 95.85907809116449, mean: 96.52, std: 0.2209, worst: 96.27, n: 3}
+    density_pct[3-4.5m]: {min: 59.62929463255684, mean: 64.14, std: 1.505, worst: 62.43, n: 3}
+    depth_abs_bias_pct: {max: 4.5577804200959635, mean: 4.539, std: 0.00642, worst: 4.543, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 2.664660275889412, mean: 2.616, std: 0.01621, worst: 2.628, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 4.620381152897307, mean: 4.6, std: 0.006648, worst: 4.606, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 7.326859475811971, mean: 7.311, std: 0.005418, worst: 7.316, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 11.955745292027741, mean: 11.83, std: 0.04152, worst: 11.88, n: 3}
+    depth_absrel: {max: 2.9434589660664114, mean: 0.5534, std: 0.7967, worst: 1.473, n: 3}
+    depth_absrel[0.3-1m]: {max: 10.134390846712472, mean: 1.717, std: 2.806, worst: 4.956, n: 3}
+    depth_absrel[1-2m]: {max: 0.13988824040673126, mean: 0.07145, std: 0.02281, worst: 0.09616, n: 3}
+    depth_absrel[2-3m]: {max: 0.07818948670849739, mean: 0.07786, std: 0.0001096, worst: 0.07796, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.576905944637733, mean: 0.2692, std: 0.1026, worst: 0.3781, n: 3}
+    depth_delta1.25_pct: {min: 90.9574365572404, mean: 91.15, std: 0.06292, worst: 91.07, n: 3}
+    depth_rmse_m: {max: 1221.0033963653195, mean: 200.2, std: 340.3, worst: 593.1, n: 3}
+    epe_px: {max: 1.4271584399514756, mean: 1.395, std: 0.01078, worst: 1.406, n: 3}
+    epe_px[0.3-1m]: {max: 1.4747660595831347, mean: 1.402, std: 0.02427, worst: 1.418, n: 3}
+    epe_px[1-2m]: {max: 1.2938888915050084, mean: 1.279, std: 0.00486, worst: 1.283, n: 3}
+    epe_px[2-3m]: {max: 1.2340389707773063, mean: 1.21, std: 0.007887, worst: 1.216, n: 3}
+    epe_px[3-4.5m]: {max: 2.4685197184970824, mean: 2.104, std: 0.1216, worst: 2.226, n: 3}
+    occ_iou: {min: 0.032063524232790755, mean: 0.04861, std: 0.005514, worst: 0.04365, n: 3}
+    occ_precision: {min: 0.25687821828102686, mean: 0.2728, std: 0.005293, worst: 0.2667, n: 3}
+    occ_recall: {min: 0.6016218778204552, mean: 0.6225, std: 0.006956, worst: 0.6145, n: 3}
   cluttered-room-v0/v0/stereo@camera_yaw=0.005:
-    bad0.5_pct: {max: 99.95043838221467, mean: 99.65, std: 0.09878, worst: 99.76, n: 3}
-    bad1_pct: {max: 99.50092105326961, mean: 99.08, std: 0.1397, worst: 99.22, n: 3}
-    bad2_pct: {max: 96.73401060957076, mean: 96.43, std: 0.1022, worst: 96.54, n: 3}
-    bad2_pct[0.3-1m]: {max: 89.8725898963962, mean: 88.78, std: 0.3659, worst: 89.08, n: 3}
-    bad2_pct[1-2m]: {max: 99.86395161025786, mean: 99.82, std: 0.0151, worst: 99.84, n: 3}
-    bad2_pct[2-3m]: {max: 98.30894946547764, mean: 97.59, std: 0.2386, worst: 97.75, n: 3}
-    bad2_pct[3-4.5m]: {max: 100.28730417690376, mean: 99.61, std: 0.2255, worst: 99.79, n: 3}
-    bad3_pct: {max: 52.020869556953215, mean: 50.5, std: 0.5086, worst: 51.04, n: 3}
-    confidence_auc: {min: 0.25674739103705835, mean: 0.2975, std: 0.01358, worst: 0.2836, n: 3}
-    d1_pct: {max: 52.020869556953215, mean: 50.5, std: 0.5086, worst: 51.04, n: 3}
-    density_pct: {min: 94.83329068787326, mean: 94.85, std: 0.004529, worst: 94.84, n: 3}
-    density_pct[0.3-1m]: {min: 92.98800359441543, mean: 93.02, std: 0.01129, worst: 93.01, n: 3}
-    density_pct[1-2m]: {min: 98.03055668723835, mean: 98.07, std: 0.0134, worst: 98.06, n: 3}
-    density_pct[2-3m]: {min: 97.44277330846062, mean: 97.44, std: 0.0, worst: 97.44, n: 3}
-    density_pct[3-4.5m]: {min: 79.5282802839478, mean: 79.53, std: 0.0, worst: 79.53, n: 3}
-    depth_abs_bias_pct: {max: 10.706144548907, mean: 10.68, std: 0.008589, worst: 10.69, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 6.289476846430544, mean: 6.153, std: 0.04533, worst: 6.185, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 10.787943752334762, mean: 10.76, std: 0.01074, worst: 10.77, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 16.81747996955351, mean: 16.78, std: 0.0111, worst: 16.8, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 27.961049656787463, mean: 26.86, std: 0.3682, worst: 27.26, n: 3}
-    depth_absrel: {max: 0.13731117216631894, mean: 0.1358, std: 0.0005038, worst: 0.1364, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.05956037403760201, mean: 0.05878, std: 0.0002594, worst: 0.05908, n: 3}
-    depth_absrel[1-2m]: {max: 0.11136004354674363, mean: 0.1111, std: 8.992e-05, worst: 0.1112, n: 3}
-    depth_absrel[2-3m]: {max: 0.17125597335962828, mean: 0.1704, std: 0.0002806, worst: 0.1707, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.324037187206628, mean: 0.3082, std: 0.005276, worst: 0.3133, n: 3}
-    depth_delta1.25_pct: {min: 80.95825281710803, mean: 81.03, std: 0.02485, worst: 81.01, n: 3}
-    depth_rmse_m: {max: 0.7243493508782488, mean: 0.7037, std: 0.006875, worst: 0.7117, n: 3}
-    epe_px: {max: 3.1087337135148645, mean: 3.062, std: 0.01544, worst: 3.08, n: 3}
-    epe_px[0.3-1m]: {max: 2.7776550589176643, mean: 2.734, std: 0.0144, worst: 2.751, n: 3}
-    epe_px[1-2m]: {max: 3.104914773306761, mean: 3.096, std: 0.003132, worst: 3.099, n: 3}
-    epe_px[2-3m]: {max: 2.851400872704094, mean: 2.835, std: 0.005609, worst: 2.84, n: 3}
-    epe_px[3-4.5m]: {max: 4.727827114862966, mean: 4.265, std: 0.1542, worst: 4.379, n: 3}
-    occ_iou: {min: -0.002681522137595073, mean: 0.009339, std: 0.004007, worst: 0.006849, n: 3}
-    occ_precision: {min: 0.06718278411192422, mean: 0.0813, std: 0.004706, worst: 0.07738, n: 3}
-    occ_recall: {min: 0.14485930885025783, mean: 0.254, std: 0.03637, worst: 0.2143, n: 3}
+    bad0.5_pct: {max: 100.0052931894582, mean: 99.99, std: 0.004757, worst: 99.99, n: 3}
+    bad1_pct: {max: 99.9973354320521, mean: 99.98, std: 0.006764, worst: 99.98, n: 3}
+    bad2_pct: {max: 99.8652875486719, mean: 99.69, std: 0.05686, worst: 99.76, n: 3}
+    bad2_pct[0.3-1m]: {max: 99.77845723590468, mean: 99.13, std: 0.2154, worst: 99.38, n: 3}
+    bad2_pct[1-2m]: {max: 99.9705455764262, mean: 99.94, std: 0.01009, worst: 99.95, n: 3}
+    bad2_pct[2-3m]: {max: 99.9713284802338, mean: 99.94, std: 0.01139, worst: 99.95, n: 3}
+    bad2_pct[3-4.5m]: {max: 100.21814606328462, mean: 99.55, std: 0.2238, worst: 99.78, n: 3}
+    bad3_pct: {max: 50.0760941340259, mean: 48.56, std: 0.5051, worst: 49.14, n: 3}
+    d1_pct: {max: 50.0760941340259, mean: 48.56, std: 0.5051, worst: 49.14, n: 3}
+    density_pct: {min: 92.73244077876227, mean: 92.97, std: 0.07757, worst: 92.9, n: 3}
+    density_pct[0.3-1m]: {min: 92.50487193039623, mean: 92.56, std: 0.01794, worst: 92.54, n: 3}
+    density_pct[1-2m]: {min: 97.4181413350905, mean: 97.65, std: 0.0758, worst: 97.56, n: 3}
+    density_pct[2-3m]: {min: 95.94259097083972, mean: 96.54, std: 0.1978, worst: 96.31, n: 3}
+    density_pct[3-4.5m]: {min: 60.69886289812107, mean: 63.1, std: 0.799, worst: 62.48, n: 3}
+    depth_abs_bias_pct: {max: 10.619466421447742, mean: 10.62, std: 0.001467, worst: 10.62, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 6.038487712273204, mean: 5.959, std: 0.02658, worst: 5.979, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 10.75988494103944, mean: 10.75, std: 0.003669, worst: 10.75, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 16.852660788934614, mean: 16.83, std: 0.006026, worst: 16.84, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 25.853661446630714, mean: 25.56, std: 0.09845, worst: 25.66, n: 3}
+    depth_absrel: {max: 0.22620568358665138, mean: 0.1522, std: 0.02468, worst: 0.1806, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.39704115421027764, mean: 0.1179, std: 0.09304, worst: 0.2253, n: 3}
+    depth_absrel[1-2m]: {max: 0.12782120345763737, mean: 0.1146, std: 0.004423, worst: 0.1197, n: 3}
+    depth_absrel[2-3m]: {max: 0.17710058806102688, mean: 0.1766, std: 0.000161, worst: 0.1768, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.418536838747739, mean: 0.3148, std: 0.03457, worst: 0.3541, n: 3}
+    depth_delta1.25_pct: {min: 80.07554417337708, mean: 80.24, std: 0.05331, worst: 80.18, n: 3}
+    depth_rmse_m: {max: 34.65507061580227, mean: 6.873, std: 9.261, worst: 17.57, n: 3}
+    epe_px: {max: 3.1395599381092625, mean: 3.104, std: 0.01195, worst: 3.117, n: 3}
+    epe_px[0.3-1m]: {max: 3.009765467628443, mean: 2.923, std: 0.02898, worst: 2.94, n: 3}
+    epe_px[1-2m]: {max: 3.1079354852342127, mean: 3.09, std: 0.00599, worst: 3.095, n: 3}
+    epe_px[2-3m]: {max: 2.954108379869479, mean: 2.945, std: 0.002905, worst: 2.947, n: 3}
+    epe_px[3-4.5m]: {max: 3.9098580127205267, mean: 3.786, std: 0.04132, worst: 3.816, n: 3}
+    occ_iou: {min: 0.0017802613507363462, mean: 0.006207, std: 0.001475, worst: 0.004644, n: 3}
+    occ_precision: {min: 0.054456008404927606, mean: 0.065, std: 0.003516, worst: 0.06195, n: 3}
+    occ_recall: {min: 0.24922161737021173, mean: 0.2698, std: 0.006873, worst: 0.2619, n: 3}
   cluttered-room-v0/v0/stereo@camera_yaw=0.01:
-    bad0.5_pct: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad1_pct: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad2_pct: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad2_pct[0.3-1m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad2_pct[1-2m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
+    bad0.5_pct: {max: 100.01279176838688, mean: 100.0, std: 0.00528, worst: 100.0, n: 3}
+    bad1_pct: {max: 100.01871966105396, mean: 100.0, std: 0.007727, worst: 100.0, n: 3}
+    bad2_pct: {max: 100.01975363435565, mean: 100.0, std: 0.008245, worst: 100.0, n: 3}
+    bad2_pct[0.3-1m]: {max: 100.00317543483612, mean: 100.0, std: 0.001588, worst: 100.0, n: 3}
+    bad2_pct[1-2m]: {max: 100.04195086458117, mean: 99.99, std: 0.01732, worst: 100.0, n: 3}
     bad2_pct[2-3m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
     bad2_pct[3-4.5m]: {max: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    bad3_pct: {max: 100.05255659408377, mean: 99.91, std: 0.04828, worst: 99.96, n: 3}
-    d1_pct: {max: 100.05255659408377, mean: 99.91, std: 0.04828, worst: 99.96, n: 3}
-    density_pct: {min: 94.69991420392724, mean: 94.78, std: 0.02521, worst: 94.75, n: 3}
-    density_pct[0.3-1m]: {min: 93.01625977195386, mean: 93.04, std: 0.007376, worst: 93.03, n: 3}
-    density_pct[1-2m]: {min: 97.56062171071794, mean: 97.72, std: 0.05272, worst: 97.68, n: 3}
-    density_pct[2-3m]: {min: 97.51174354841879, mean: 97.51, std: 0.0, worst: 97.51, n: 3}
-    density_pct[3-4.5m]: {min: 82.92635564833245, mean: 82.93, std: 0.0, worst: 82.93, n: 3}
-    depth_abs_bias_pct: {max: 19.49356904755175, mean: 19.43, std: 0.02124, worst: 19.45, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 11.640059042068843, mean: 11.51, std: 0.04385, worst: 11.54, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 19.623313836316974, mean: 19.54, std: 0.02814, worst: 19.57, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 28.737542051742004, mean: 28.72, std: 0.007505, worst: 28.72, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 42.683531991550524, mean: 41.78, std: 0.2998, worst: 42.12, n: 3}
-    depth_absrel: {max: 0.22838318626510315, mean: 0.227, std: 0.0004757, worst: 0.2275, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.11320646981995827, mean: 0.1122, std: 0.0003257, worst: 0.1126, n: 3}
-    depth_absrel[1-2m]: {max: 0.20041942002333846, mean: 0.1999, std: 0.0001835, worst: 0.2, n: 3}
-    depth_absrel[2-3m]: {max: 0.29032145008606663, mean: 0.2898, std: 0.0001619, worst: 0.29, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.4589679662815937, mean: 0.4475, std: 0.003809, worst: 0.4508, n: 3}
-    depth_delta1.25_pct: {min: 51.4412061367581, mean: 52.36, std: 0.3054, worst: 52.05, n: 3}
-    depth_rmse_m: {max: 1.0294616287886507, mean: 1.014, std: 0.005079, worst: 1.02, n: 3}
-    epe_px: {max: 6.062604940341621, mean: 6.001, std: 0.02049, worst: 6.023, n: 3}
-    epe_px[0.3-1m]: {max: 5.612075466148275, mean: 5.549, std: 0.02108, worst: 5.573, n: 3}
-    epe_px[1-2m]: {max: 6.209587278252721, mean: 6.188, std: 0.007073, worst: 6.193, n: 3}
-    epe_px[2-3m]: {max: 5.602758111061921, mean: 5.589, std: 0.004604, worst: 5.594, n: 3}
-    epe_px[3-4.5m]: {max: 7.767598017653345, mean: 7.285, std: 0.1609, worst: 7.396, n: 3}
-    occ_iou: {min: 0.007332130299144909, mean: 0.01048, std: 0.001049, worst: 0.009772, n: 3}
-    occ_precision: {min: 0.06168499409789585, mean: 0.07673, std: 0.005014, worst: 0.07103, n: 3}
-    occ_recall: {min: 0.2117647058823529, mean: 0.2471, std: 0.01176, worst: 0.2353, n: 3}
+    bad3_pct: {max: 100.02285933874697, mean: 99.99, std: 0.01166, worst: 100.0, n: 3}
+    d1_pct: {max: 100.02285933874697, mean: 99.99, std: 0.01166, worst: 100.0, n: 3}
+    density_pct: {min: 92.37951162501734, mean: 92.66, std: 0.09188, worst: 92.58, n: 3}
+    density_pct[0.3-1m]: {min: 92.10361119343092, mean: 92.26, std: 0.05297, worst: 92.2, n: 3}
+    density_pct[1-2m]: {min: 96.96955459429697, mean: 97.14, std: 0.05831, worst: 97.08, n: 3}
+    density_pct[2-3m]: {min: 95.71701605582348, mean: 96.39, std: 0.2246, worst: 96.24, n: 3}
+    density_pct[3-4.5m]: {min: 58.179512502137264, mean: 63.57, std: 1.797, worst: 62.27, n: 3}
+    depth_abs_bias_pct: {max: 19.390667187498032, mean: 19.34, std: 0.0162, worst: 19.35, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 11.31923063827601, mean: 11.17, std: 0.0495, worst: 11.21, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 19.614023577043877, mean: 19.54, std: 0.02516, worst: 19.57, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 28.81058990298198, mean: 28.8, std: 0.003455, worst: 28.8, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 40.83352983240517, mean: 40.63, std: 0.0683, worst: 40.69, n: 3}
+    depth_absrel: {max: 0.2288905798572872, mean: 0.2256, std: 0.001091, worst: 0.2269, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.1279738401799593, mean: 0.1194, std: 0.002872, worst: 0.1226, n: 3}
+    depth_absrel[1-2m]: {max: 0.20023395842884448, mean: 0.1998, std: 0.0001425, worst: 0.2, n: 3}
+    depth_absrel[2-3m]: {max: 0.293765676405357, mean: 0.2934, std: 0.0001342, worst: 0.2935, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.4360114362311547, mean: 0.4333, std: 0.0009085, worst: 0.4341, n: 3}
+    depth_delta1.25_pct: {min: 51.01295656985927, mean: 51.87, std: 0.2842, worst: 51.54, n: 3}
+    depth_rmse_m: {max: 1.0672207368230053, mean: 1.018, std: 0.01654, worst: 1.037, n: 3}
+    epe_px: {max: 6.071744955752319, mean: 6.033, std: 0.01297, worst: 6.048, n: 3}
+    epe_px[0.3-1m]: {max: 5.686053812290463, mean: 5.609, std: 0.02581, worst: 5.638, n: 3}
+    epe_px[1-2m]: {max: 6.1917713858765255, mean: 6.18, std: 0.00392, worst: 6.183, n: 3}
+    epe_px[2-3m]: {max: 5.736958006913188, mean: 5.72, std: 0.005795, worst: 5.726, n: 3}
+    epe_px[3-4.5m]: {max: 6.847529228202222, mean: 6.695, std: 0.05075, worst: 6.742, n: 3}
+    occ_iou: {min: 0.00794432337779737, mean: 0.008082, std: 4.592e-05, worst: 0.008039, n: 3}
+    occ_precision: {min: 0.05704276435698293, mean: 0.06249, std: 0.001817, worst: 0.06122, n: 3}
+    occ_recall: {min: 0.1835445003031113, mean: 0.2039, std: 0.006792, worst: 0.2, n: 3}
   cluttered-room-v0/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.281370849898478, mean: 5.281, std: 6.28e-16, worst: 5.281, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.107484662254864, mean: 5.057, std: 0.01683, worst: 5.07, n: 3}
   cluttered-room-v0/v1/stereo:
-    bad0.5_pct: {max: 17.566693403728518, mean: 15.6, std: 0.6544, worst: 16.36, n: 3}
-    bad1_pct: {max: 13.099526547928285, mean: 11.6, std: 0.4982, worst: 12.17, n: 3}
-    bad2_pct: {max: 7.760238941727559, mean: 7.226, std: 0.1782, worst: 7.341, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.686346835106892, mean: 10.93, std: 0.5841, worst: 11.61, n: 3}
-    bad2_pct[1-2m]: {max: 9.809811095324731, mean: 8.025, std: 0.5949, worst: 8.689, n: 3}
-    bad2_pct[2-3m]: {max: 0.7797250393903227, mean: 0.1433, std: 0.2122, worst: 0.3881, n: 3}
-    bad2_pct[3-4.5m]: {max: 17.185583759267615, mean: 9.848, std: 2.446, worst: 12.66, n: 3}
-    bad3_pct: {max: 6.012511299635334, mean: 5.829, std: 0.06107, worst: 5.886, n: 3}
-    confidence_auc: {min: 0.5697193536908282, mean: 0.661, std: 0.03042, worst: 0.6268, n: 3}
-    d1_pct: {max: 6.012511299635334, mean: 5.829, std: 0.06107, worst: 5.886, n: 3}
-    density_pct: {min: 94.54503666011473, mean: 94.74, std: 0.06471, worst: 94.68, n: 3}
-    density_pct[0.3-1m]: {min: 92.8322752637198, mean: 92.86, std: 0.00821, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 91.48630770188295, mean: 92.2, std: 0.2384, worst: 91.99, n: 3}
-    density_pct[2-3m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    density_pct[3-4.5m]: {min: 98.99087390094041, mean: 99.56, std: 0.1906, worst: 99.36, n: 3}
-    depth_abs_bias_pct: {max: 0.014173080787473426, mean: 0.00912, std: 0.001684, worst: 0.01012, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04000447814548461, mean: 0.02961, std: 0.003464, worst: 0.03207,
+    bad0.5_pct: {max: 10.511423717242202, mean: 9.879, std: 0.2109, worst: 10.09, n: 3}
+    bad1_pct: {max: 8.748251672716357, mean: 8.558, std: 0.06348, worst: 8.628, n: 3}
+    bad2_pct: {max: 8.360193505598556, mean: 8.193, std: 0.05568, worst: 8.243, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.765738108193853, mean: 7.727, std: 0.01291, worst: 7.742, n: 3}
+    bad2_pct[1-2m]: {max: 9.722611568992622, mean: 8.982, std: 0.2468, worst: 9.236, n: 3}
+    bad2_pct[2-3m]: {max: 1.9409865261952026, mean: 1.428, std: 0.1709, worst: 1.615, n: 3}
+    bad2_pct[3-4.5m]: {max: 24.623834684715327, mean: 17.68, std: 2.314, worst: 20.06, n: 3}
+    bad3_pct: {max: 8.352934762957936, mean: 8.045, std: 0.1026, worst: 8.129, n: 3}
+    d1_pct: {max: 8.352934762957936, mean: 8.045, std: 0.1026, worst: 8.129, n: 3}
+    density_pct: {min: 92.87243562722607, mean: 93.14, std: 0.09075, worst: 93.04, n: 3}
+    density_pct[0.3-1m]: {min: 92.66278038820187, mean: 92.79, std: 0.04325, worst: 92.75, n: 3}
+    density_pct[1-2m]: {min: 91.21210833636073, mean: 91.79, std: 0.1941, worst: 91.59, n: 3}
+    density_pct[2-3m]: {min: 98.8759359978064, mean: 99.32, std: 0.1467, worst: 99.15, n: 3}
+    density_pct[3-4.5m]: {min: 80.48020078907571, mean: 88.36, std: 2.626, worst: 85.42, n: 3}
+    depth_abs_bias_pct: {max: 0.007412365781121159, mean: 0.001569, std: 0.001948, worst: 0.003809, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009053817289936992, mean: 0.005247, std: 0.001269, worst: 0.006512,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.013242672864864562, mean: 0.007067, std: 0.002058, worst: 0.008987,
+    depth_abs_bias_pct[1-2m]: {max: 0.0036850149465932017, mean: 0.001587, std: 0.0006993, worst: 0.002069,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.14281093428074282, mean: 0.04606, std: 0.03225, worst: 0.08236,
-      n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.8902212588851482, mean: 0.5269, std: 0.1211, worst: 0.6369, n: 3}
-    depth_absrel: {max: 0.015133872299506447, mean: 0.01233, std: 0.000934, worst: 0.01339, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008878659132822228, mean: 0.007748, std: 0.0003767, worst: 0.008071,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.0061640080058567165, mean: 0.003511, std: 0.0008842, worst: 0.00453, n: 3}
-    depth_absrel[2-3m]: {max: 0.014608271438838397, mean: 0.01164, std: 0.0009903, worst: 0.01251, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.09129929565712681, mean: 0.06181, std: 0.009831, worst: 0.07188, n: 3}
-    depth_delta1.25_pct: {min: 93.76533316342211, mean: 93.92, std: 0.05126, worst: 93.88, n: 3}
-    depth_rmse_m: {max: 0.21096513752549434, mean: 0.1753, std: 0.01188, worst: 0.1856, n: 3}
-    epe_px: {max: 0.2805620918865249, mean: 0.2304, std: 0.01672, worst: 0.2497, n: 3}
-    epe_px[0.3-1m]: {max: 0.44745578466755553, mean: 0.3916, std: 0.01861, worst: 0.4085, n: 3}
-    epe_px[1-2m]: {max: 0.1420009265717386, mean: 0.07893, std: 0.02102, worst: 0.1032, n: 3}
-    epe_px[2-3m]: {max: 0.1918599326590988, mean: 0.1515, std: 0.01345, worst: 0.1602, n: 3}
-    epe_px[3-4.5m]: {max: 1.3527419140021515, mean: 0.775, std: 0.1926, worst: 0.9707, n: 3}
-    occ_iou: {min: 0.22931155699213177, mean: 0.3406, std: 0.0371, worst: 0.3155, n: 3}
-    occ_precision: {min: 0.3439534731955582, mean: 0.5976, std: 0.08455, worst: 0.5258, n: 3}
-    occ_recall: {min: 0.8445108972380477, mean: 0.9287, std: 0.02805, worst: 0.9114, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.204521228748099, mean: 0.04686, std: 0.05255, worst: 0.1067, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.3359698258935374, mean: 0.1945, std: 0.04716, worst: 0.225, n: 3}
+    depth_absrel: {max: 0.3799520719156389, mean: 0.1015, std: 0.09281, worst: 0.2087, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.12315949441446802, mean: 0.062, std: 0.02039, worst: 0.08544, n: 3}
+    depth_absrel[1-2m]: {max: 0.8893984060559565, mean: 0.1959, std: 0.2312, worst: 0.4628, n: 3}
+    depth_absrel[2-3m]: {max: 0.011914980894859028, mean: 0.008751, std: 0.001055, worst: 0.009955, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.05827560121324917, mean: 0.04462, std: 0.004553, worst: 0.04833, n: 3}
+    depth_delta1.25_pct: {min: 91.78835605035385, mean: 91.88, std: 0.02937, worst: 91.85, n: 3}
+    depth_rmse_m: {max: 143.60344132205773, mean: 27.92, std: 38.56, worst: 72.43, n: 3}
+    epe_px: {max: 0.2778663041932944, mean: 0.2688, std: 0.003007, worst: 0.2708, n: 3}
+    epe_px[0.3-1m]: {max: 0.3385597471530526, mean: 0.2933, std: 0.01508, worst: 0.3107, n: 3}
+    epe_px[1-2m]: {max: 0.282076835865435, mean: 0.2298, std: 0.01741, worst: 0.2485, n: 3}
+    epe_px[2-3m]: {max: 0.1919463827972378, mean: 0.1328, std: 0.01971, worst: 0.1544, n: 3}
+    epe_px[3-4.5m]: {max: 0.6138162269574484, mean: 0.5123, std: 0.03385, worst: 0.5514, n: 3}
+    occ_iou: {min: 0.3201907340980019, mean: 0.449, std: 0.04295, worst: 0.4125, n: 3}
+    occ_precision: {min: 0.602605119997545, mean: 0.7882, std: 0.06188, worst: 0.7468, n: 3}
+    occ_recall: {min: 0.9350516603371689, mean: 0.9789, std: 0.01462, worst: 0.962, n: 3}
   cluttered-room-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.538023886700076, mean: 5.323, std: 0.07174, worst: 5.406, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.523909169000638, mean: 5.137, std: 0.1291, worst: 5.286, n: 3}
   cluttered-room-v0/v2/stereo:
-    bad0.5_pct: {max: 16.36548187765873, mean: 14.87, std: 0.4992, worst: 15.4, n: 3}
-    bad1_pct: {max: 12.593794165116853, mean: 10.97, std: 0.5411, worst: 11.58, n: 3}
-    bad2_pct: {max: 8.421858488841117, mean: 7.011, std: 0.4702, worst: 7.552, n: 3}
-    bad2_pct[0.3-1m]: {max: 14.056483171609605, mean: 10.97, std: 1.029, worst: 11.99, n: 3}
-    bad2_pct[1-2m]: {max: 9.94300764361841, mean: 6.405, std: 1.179, worst: 7.16, n: 3}
-    bad2_pct[2-3m]: {max: 2.6655741477017916, mean: 0.7936, std: 0.624, worst: 1.256, n: 3}
-    bad2_pct[3-4.5m]: {max: 77.92537438602844, mean: 13.37, std: 21.52, worst: 38.22, n: 3}
-    bad3_pct: {max: 6.815833741401624, mean: 5.76, std: 0.3519, worst: 6.129, n: 3}
-    confidence_auc: {min: 0.5969983236569685, mean: 0.6739, std: 0.02563, worst: 0.6459, n: 3}
-    d1_pct: {max: 6.815833741401624, mean: 5.76, std: 0.3519, worst: 6.129, n: 3}
-    density_pct: {min: 94.5435170365493, mean: 94.76, std: 0.07325, worst: 94.68, n: 3}
-    density_pct[0.3-1m]: {min: 92.83884128036722, mean: 92.86, std: 0.00632, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 90.0569109316421, mean: 93.6, std: 1.18, worst: 92.84, n: 3}
-    density_pct[2-3m]: {min: 97.89280875955009, mean: 99.66, std: 0.589, worst: 98.98, n: 3}
-    density_pct[3-4.5m]: {min: 49.57177276001471, mean: 91.61, std: 14.01, worst: 75.43, n: 3}
-    depth_abs_bias_pct: {max: 0.02028508491128983, mean: 0.005466, std: 0.00494, worst: 0.01046, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.048188343345472714, mean: 0.03174, std: 0.005483, worst: 0.03632,
+    bad0.5_pct: {max: 10.414007019172285, mean: 9.951, std: 0.1542, worst: 10.12, n: 3}
+    bad1_pct: {max: 8.894502907404643, mean: 8.678, std: 0.0721, worst: 8.761, n: 3}
+    bad2_pct: {max: 8.489880402310936, mean: 8.3, std: 0.06344, worst: 8.362, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.936605189327785, mean: 7.767, std: 0.05664, worst: 7.824, n: 3}
+    bad2_pct[1-2m]: {max: 11.172989907805174, mean: 7.409, std: 1.255, worst: 8.228, n: 3}
+    bad2_pct[2-3m]: {max: 5.465153410309779, mean: 2.964, std: 0.8337, worst: 3.844, n: 3}
+    bad2_pct[3-4.5m]: {max: 76.36448258583268, mean: 26.66, std: 16.57, worst: 45.59, n: 3}
+    bad3_pct: {max: 8.263174570759945, mean: 8.1, std: 0.05424, worst: 8.134, n: 3}
+    d1_pct: {max: 8.263174570759945, mean: 8.1, std: 0.05424, worst: 8.134, n: 3}
+    density_pct: {min: 92.58209465397091, mean: 93.05, std: 0.1561, worst: 92.9, n: 3}
+    density_pct[0.3-1m]: {min: 92.62019231105349, mean: 92.75, std: 0.04324, worst: 92.7, n: 3}
+    density_pct[1-2m]: {min: 90.07313584352208, mean: 93.15, std: 1.026, worst: 92.4, n: 3}
+    density_pct[2-3m]: {min: 95.55928245866436, mean: 98.07, std: 0.836, worst: 97.19, n: 3}
+    density_pct[3-4.5m]: {min: 33.11811657348414, mean: 78.77, std: 15.22, worst: 61.27, n: 3}
+    depth_abs_bias_pct: {max: 0.007420030613822637, mean: 0.001617, std: 0.001934, worst: 0.003789, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.010475349506462981, mean: 0.006453, std: 0.001341, worst: 0.007917,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.007493852934181455, mean: 0.00522, std: 0.0007579, worst: 0.005966,
+    depth_abs_bias_pct[1-2m]: {max: 0.0036503727554599427, mean: 0.00124, std: 0.0008034, worst: 0.001869,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.1102757322033856, mean: 0.03759, std: 0.02423, worst: 0.05729, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 2.9391309352951867, mean: 0.6262, std: 0.771, worst: 1.515, n: 3}
-    depth_absrel: {max: 0.013546940755355136, mean: 0.01138, std: 0.0007236, worst: 0.01189, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.009817092477449598, mean: 0.007541, std: 0.0007587, worst: 0.008281,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.00309532806463515, mean: 0.002764, std: 0.0001104, worst: 0.002841, n: 3}
-    depth_absrel[2-3m]: {max: 0.017926704560309044, mean: 0.01199, std: 0.001978, worst: 0.01419, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.15875988507770325, mean: 0.05021, std: 0.03618, worst: 0.09196, n: 3}
-    depth_delta1.25_pct: {min: 93.34328491273995, mean: 94.02, std: 0.2252, worst: 93.81, n: 3}
-    depth_rmse_m: {max: 0.3411341669117567, mean: 0.187, std: 0.05137, worst: 0.2422, n: 3}
-    epe_px: {max: 0.2539749537696233, mean: 0.2116, std: 0.01414, worst: 0.227, n: 3}
-    epe_px[0.3-1m]: {max: 0.4976938231554266, mean: 0.3806, std: 0.03904, worst: 0.419, n: 3}
-    epe_px[1-2m]: {max: 0.07514379511655701, mean: 0.06412, std: 0.003675, worst: 0.06646, n: 3}
-    epe_px[2-3m]: {max: 0.21893192479688417, mean: 0.1545, std: 0.02149, worst: 0.1781, n: 3}
-    epe_px[3-4.5m]: {max: 1.9132544844944044, mean: 0.5349, std: 0.4594, worst: 1.065, n: 3}
-    occ_iou: {min: 0.29597908281862484, mean: 0.4049, std: 0.03629, worst: 0.372, n: 3}
-    occ_precision: {min: 0.5784216075288064, mean: 0.7052, std: 0.04225, worst: 0.6691, n: 3}
-    occ_recall: {min: 0.819564847419366, mean: 0.9428, std: 0.04107, worst: 0.8953, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.1786443631402162, mean: 0.04423, std: 0.0448, worst: 0.09552, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.16375628544073792, mean: 0.1287, std: 0.0117, worst: 0.1393, n: 3}
+    depth_absrel: {max: 0.09996141350050135, mean: 0.06398, std: 0.01199, worst: 0.07412, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.1789169252956458, mean: 0.143, std: 0.01196, worst: 0.1526, n: 3}
+    depth_absrel[1-2m]: {max: 0.10453785861717088, mean: 0.03175, std: 0.02426, worst: 0.05155, n: 3}
+    depth_absrel[2-3m]: {max: 0.03205352893205056, mean: 0.01352, std: 0.006177, worst: 0.02065, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.29333091716138165, mean: 0.08307, std: 0.07009, worst: 0.1639, n: 3}
+    depth_delta1.25_pct: {min: 91.50419201439699, mean: 91.72, std: 0.07183, worst: 91.65, n: 3}
+    depth_rmse_m: {max: 17.006432670251304, mean: 10.5, std: 2.168, worst: 12.02, n: 3}
+    epe_px: {max: 0.3402119805768785, mean: 0.2689, std: 0.02376, worst: 0.2868, n: 3}
+    epe_px[0.3-1m]: {max: 0.35735999912648164, mean: 0.29, std: 0.02247, worst: 0.3048, n: 3}
+    epe_px[1-2m]: {max: 0.3467769913996235, mean: 0.1642, std: 0.06085, worst: 0.218, n: 3}
+    epe_px[2-3m]: {max: 0.18583244239566135, mean: 0.1677, std: 0.006039, worst: 0.1739, n: 3}
+    epe_px[3-4.5m]: {max: 1.308521338368213, mean: 0.7064, std: 0.2007, worst: 0.9329, n: 3}
+    occ_iou: {min: 0.3825757456354395, mean: 0.4435, std: 0.02029, worst: 0.4211, n: 3}
+    occ_precision: {min: 0.6816328102873633, mean: 0.7973, std: 0.03855, worst: 0.7667, n: 3}
+    occ_recall: {min: 0.848523208904228, mean: 0.9618, std: 0.03774, worst: 0.9186, n: 3}
   corridor-gap-v0/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1151,222 +1137,215 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
   corridor-gap-v0/v0/stereo:
-    bad0.5_pct: {max: 16.175395759613306, mean: 14.99, std: 0.394, worst: 15.24, n: 3}
-    bad1_pct: {max: 10.142949327360089, mean: 9.902, std: 0.08039, worst: 9.992, n: 3}
-    bad2_pct: {max: 6.146103442811191, mean: 6.061, std: 0.02844, worst: 6.086, n: 3}
-    bad2_pct[0.3-1m]: {max: 10.963791376263934, mean: 10.62, std: 0.1154, worst: 10.72, n: 3}
-    bad2_pct[1-2m]: {max: 8.49002066711626, mean: 8.367, std: 0.04115, worst: 8.408, n: 3}
-    bad2_pct[2-3m]: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    bad2_pct[3-4.5m]: {max: 27.94144531946394, mean: 22.96, std: 1.661, worst: 24.52, n: 3}
-    bad3_pct: {max: 5.204156008081375, mean: 5.199, std: 0.001672, worst: 5.201, n: 3}
-    confidence_auc: {min: 0.5568029148099973, mean: 0.6628, std: 0.03532, worst: 0.6222, n: 3}
-    d1_pct: {max: 5.204156008081375, mean: 5.199, std: 0.001672, worst: 5.201, n: 3}
-    density_pct: {min: 95.09198605755414, mean: 95.15, std: 0.01772, worst: 95.13, n: 3}
-    density_pct[0.3-1m]: {min: 92.82949584061555, mean: 92.86, std: 0.009435, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 91.50997933288373, mean: 91.63, std: 0.04115, worst: 91.59, n: 3}
-    density_pct[2-3m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    density_pct[3-4.5m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    depth_abs_bias_pct: {max: 0.0286389234834337, mean: 0.02221, std: 0.002142, worst: 0.02362, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.0420882405932956, mean: 0.03103, std: 0.003686, worst: 0.0341,
+    bad0.5_pct: {max: 8.015718010776157, mean: 7.766, std: 0.08322, worst: 7.861, n: 3}
+    bad1_pct: {max: 6.581036877161049, mean: 6.469, std: 0.03751, worst: 6.494, n: 3}
+    bad2_pct: {max: 6.4520422090575185, mean: 6.362, std: 0.03014, worst: 6.383, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.9112657655078, mean: 7.799, std: 0.03749, worst: 7.842, n: 3}
+    bad2_pct[1-2m]: {max: 9.726576852646742, mean: 9.639, std: 0.02911, worst: 9.659, n: 3}
+    bad2_pct[2-3m]: {max: 0.38493007253865036, mean: 0.2663, std: 0.03953, worst: 0.3115, n: 3}
+    bad2_pct[3-4.5m]: {max: 46.456188105673576, mean: 37.33, std: 3.043, worst: 40.44, n: 3}
+    bad3_pct: {max: 6.4351804434581785, mean: 6.343, std: 0.0307, worst: 6.368, n: 3}
+    d1_pct: {max: 6.4351804434581785, mean: 6.343, std: 0.0307, worst: 6.368, n: 3}
+    density_pct: {min: 94.06931296099583, mean: 94.35, std: 0.09285, worst: 94.25, n: 3}
+    density_pct[0.3-1m]: {min: 92.65901145577645, mean: 92.72, std: 0.0219, worst: 92.71, n: 3}
+    density_pct[1-2m]: {min: 91.01035769186711, mean: 91.51, std: 0.1675, worst: 91.32, n: 3}
+    density_pct[2-3m]: {min: 99.75374389893243, mean: 99.8, std: 0.0162, worst: 99.79, n: 3}
+    density_pct[3-4.5m]: {min: 54.8761403554559, mean: 66.99, std: 4.039, worst: 62.4, n: 3}
+    depth_abs_bias_pct: {max: 0.01987828720158394, mean: 0.01457, std: 0.001768, worst: 0.0166, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.008211816120709215, mean: 0.006271, std: 0.0006469, worst: 0.006747,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.02054263570815988, mean: 0.01447, std: 0.002023, worst: 0.01678,
+    depth_abs_bias_pct[1-2m]: {max: 0.02033120745102801, mean: 0.006022, std: 0.00477, worst: 0.009931,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.08100697323735448, mean: 0.04972, std: 0.01043, worst: 0.05928,
+    depth_abs_bias_pct[2-3m]: {max: 0.07736317559512204, mean: 0.06451, std: 0.004284, worst: 0.06942,
       n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 13.297638842794779, mean: 7.195, std: 2.034, worst: 9.182, n: 3}
-    depth_absrel: {max: 0.010484497974702859, mean: 0.009902, std: 0.0001942, worst: 0.01001, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.007678151529038751, mean: 0.007626, std: 1.727e-05, worst: 0.007643,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.005761278141100216, mean: 0.004918, std: 0.0002812, worst: 0.005242, n: 3}
-    depth_absrel[2-3m]: {max: 0.01224678308595209, mean: 0.01037, std: 0.0006273, worst: 0.01103, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.11769078504365824, mean: 0.105, std: 0.004229, worst: 0.1077, n: 3}
-    depth_delta1.25_pct: {min: 94.72579533664879, mean: 94.74, std: 0.004248, worst: 94.74, n: 3}
-    depth_rmse_m: {max: 0.15775472555900527, mean: 0.1528, std: 0.00164, worst: 0.1547, n: 3}
-    epe_px: {max: 0.20670440193703923, mean: 0.1966, std: 0.003367, worst: 0.1994, n: 3}
-    epe_px[0.3-1m]: {max: 0.38688529140841144, mean: 0.3842, std: 0.0009015, worst: 0.3848, n: 3}
-    epe_px[1-2m]: {max: 0.12137336556676229, mean: 0.1032, std: 0.006046, worst: 0.1102, n: 3}
-    epe_px[2-3m]: {max: 0.15890051335870406, mean: 0.1328, std: 0.008693, worst: 0.142, n: 3}
-    epe_px[3-4.5m]: {max: 1.258316592117044, mean: 1.129, std: 0.04296, worst: 1.166, n: 3}
-    occ_iou: {min: 0.3097249492881, mean: 0.3708, std: 0.02037, worst: 0.3506, n: 3}
-    occ_precision: {min: 0.7417985095110974, mean: 0.8479, std: 0.03537, worst: 0.8176, n: 3}
-    occ_recall: {min: 0.9846153846153847, mean: 0.9846, std: 0.0, worst: 0.9846, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 1.6002646427554508, mean: 0.8382, std: 0.254, worst: 1.117, n: 3}
+    depth_absrel: {max: 0.21825978512737237, mean: 0.1275, std: 0.03025, worst: 0.158, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.2111882367456216, mean: 0.08201, std: 0.04306, worst: 0.1227, n: 3}
+    depth_absrel[1-2m]: {max: 0.49821808360409486, mean: 0.2848, std: 0.07114, worst: 0.3654, n: 3}
+    depth_absrel[2-3m]: {max: 0.008734394256368613, mean: 0.00767, std: 0.0003548, worst: 0.008025, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.06328540372452819, mean: 0.041, std: 0.007428, worst: 0.04847, n: 3}
+    depth_delta1.25_pct: {min: 93.5671541105598, mean: 93.65, std: 0.02786, worst: 93.63, n: 3}
+    depth_rmse_m: {max: 52.46784421580222, mean: 21.45, std: 10.34, worst: 32.61, n: 3}
+    epe_px: {max: 0.3261362003151357, mean: 0.2619, std: 0.02141, worst: 0.2806, n: 3}
+    epe_px[0.3-1m]: {max: 0.29651209234642956, mean: 0.2825, std: 0.004679, worst: 0.2877, n: 3}
+    epe_px[1-2m]: {max: 0.49286683459268654, mean: 0.3542, std: 0.04621, worst: 0.3926, n: 3}
+    epe_px[2-3m]: {max: 0.2431532958311571, mean: 0.1441, std: 0.03301, worst: 0.1813, n: 3}
+    epe_px[3-4.5m]: {max: 0.6846142744889978, mean: 0.434, std: 0.08353, worst: 0.5191, n: 3}
+    occ_iou: {min: 0.39117356995532554, mean: 0.3987, std: 0.002524, worst: 0.3962, n: 3}
+    occ_precision: {min: 0.9053309900696006, mean: 0.9338, std: 0.009485, worst: 0.9236, n: 3}
+    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
   corridor-gap-v0/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
   corridor-gap-v0/v1/stereo:
-    bad0.5_pct: {max: 16.24316955003732, mean: 15.22, std: 0.3409, worst: 15.61, n: 3}
-    bad1_pct: {max: 10.985999834863712, mean: 10.16, std: 0.2744, worst: 10.46, n: 3}
-    bad2_pct: {max: 6.826135636566781, mean: 6.252, std: 0.1915, worst: 6.395, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.769919174399389, mean: 10.8, std: 0.655, worst: 11.32, n: 3}
-    bad2_pct[1-2m]: {max: 8.460489909063801, mean: 8.344, std: 0.03879, worst: 8.378, n: 3}
-    bad2_pct[2-3m]: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    bad2_pct[3-4.5m]: {max: 65.43763684657537, mean: 30.93, std: 11.5, worst: 41.96, n: 3}
-    bad3_pct: {max: 5.606894675503016, mean: 5.32, std: 0.09574, worst: 5.393, n: 3}
-    confidence_auc: {min: 0.6746857877042071, mean: 0.734, std: 0.01976, worst: 0.7158, n: 3}
-    d1_pct: {max: 5.606894675503016, mean: 5.32, std: 0.09574, worst: 5.393, n: 3}
-    density_pct: {min: 95.10958389664403, mean: 95.15, std: 0.012, worst: 95.13, n: 3}
-    density_pct[0.3-1m]: {min: 92.82013695789232, mean: 92.86, std: 0.01187, worst: 92.84, n: 3}
-    density_pct[1-2m]: {min: 91.53951009093619, mean: 91.66, std: 0.03879, worst: 91.62, n: 3}
-    density_pct[2-3m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    density_pct[3-4.5m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    depth_abs_bias_pct: {max: 0.029108660525502664, mean: 0.01592, std: 0.004396, worst: 0.02086, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.039499124367419314, mean: 0.02899, std: 0.003504, worst: 0.03255,
+    bad0.5_pct: {max: 8.22856610691123, mean: 7.714, std: 0.1714, worst: 7.815, n: 3}
+    bad1_pct: {max: 6.5933130496665635, mean: 6.527, std: 0.02205, worst: 6.553, n: 3}
+    bad2_pct: {max: 6.500416918067051, mean: 6.422, std: 0.02629, worst: 6.452, n: 3}
+    bad2_pct[0.3-1m]: {max: 8.13622747936206, mean: 7.813, std: 0.1076, worst: 7.938, n: 3}
+    bad2_pct[1-2m]: {max: 9.84878751544939, mean: 9.705, std: 0.04792, worst: 9.754, n: 3}
+    bad2_pct[2-3m]: {max: 0.506631197243655, mean: 0.2348, std: 0.09061, worst: 0.2891, n: 3}
+    bad2_pct[3-4.5m]: {max: 63.702396490158876, mean: 36.26, std: 9.149, worst: 44.74, n: 3}
+    bad3_pct: {max: 6.476627991027967, mean: 6.405, std: 0.02371, worst: 6.433, n: 3}
+    d1_pct: {max: 6.476627991027967, mean: 6.405, std: 0.02371, worst: 6.433, n: 3}
+    density_pct: {min: 94.12392451235506, mean: 94.3, std: 0.05945, worst: 94.26, n: 3}
+    density_pct[0.3-1m]: {min: 92.31582578175312, mean: 92.67, std: 0.1185, worst: 92.53, n: 3}
+    density_pct[1-2m]: {min: 91.12341792981003, mean: 91.51, std: 0.1273, worst: 91.41, n: 3}
+    density_pct[2-3m]: {min: 99.55627417073312, mean: 99.79, std: 0.07844, worst: 99.72, n: 3}
+    density_pct[3-4.5m]: {min: 39.16537552372942, mean: 67.3, std: 9.378, worst: 59.22, n: 3}
+    depth_abs_bias_pct: {max: 0.01448066929490343, mean: 0.01006, std: 0.001472, worst: 0.01097, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.008442895425936936, mean: 0.006109, std: 0.0007781, worst: 0.006925,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.020645421095704254, mean: 0.01447, std: 0.002059, worst: 0.01587,
+    depth_abs_bias_pct[1-2m]: {max: 0.009368892476041788, mean: 0.003129, std: 0.00208, worst: 0.005305,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.09752207057822376, mean: 0.03257, std: 0.02165, worst: 0.05737,
-      n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 21.913209716952274, mean: 13.1, std: 2.939, worst: 16.12, n: 3}
-    depth_absrel: {max: 0.011061483926657133, mean: 0.01042, std: 0.0002148, worst: 0.0106, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008761636641097607, mean: 0.007775, std: 0.000329, worst: 0.008129,
-      n: 3}
-    depth_absrel[1-2m]: {max: 0.005523294000860699, mean: 0.004945, std: 0.0001928, worst: 0.00513, n: 3}
-    depth_absrel[2-3m]: {max: 0.012287730000691903, mean: 0.0103, std: 0.0006642, worst: 0.01102, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.21756585727347638, mean: 0.1353, std: 0.02741, worst: 0.1592, n: 3}
-    depth_delta1.25_pct: {min: 94.43869336084106, mean: 94.62, std: 0.06135, worst: 94.55, n: 3}
-    depth_rmse_m: {max: 0.19781326072088404, mean: 0.171, std: 0.00893, worst: 0.1812, n: 3}
-    epe_px: {max: 0.22153156346925146, mean: 0.2043, std: 0.005751, worst: 0.2099, n: 3}
-    epe_px[0.3-1m]: {max: 0.44476353078872616, mean: 0.3921, std: 0.01756, worst: 0.4109, n: 3}
-    epe_px[1-2m]: {max: 0.11624432703994786, mean: 0.1046, std: 0.00388, worst: 0.1085, n: 3}
-    epe_px[2-3m]: {max: 0.15892645203141248, mean: 0.1322, std: 0.008904, worst: 0.1419, n: 3}
-    epe_px[3-4.5m]: {max: 2.468641820152243, mean: 1.449, std: 0.3398, worst: 1.743, n: 3}
-    occ_iou: {min: 0.235170632684694, mean: 0.321, std: 0.02861, worst: 0.289, n: 3}
-    occ_precision: {min: 0.5257189203739521, mean: 0.7176, std: 0.06396, worst: 0.6465, n: 3}
-    occ_recall: {min: 0.9687063008954211, mean: 0.9949, std: 0.008748, worst: 0.9848, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.10825024931721798, mean: 0.04975, std: 0.0195, worst: 0.06874, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 1.1352329810916308, mean: 0.6583, std: 0.159, worst: 0.8275, n: 3}
+    depth_absrel: {max: 0.2927330524047233, mean: 0.1538, std: 0.04632, worst: 0.1902, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.18620747383778258, mean: 0.09808, std: 0.02938, worst: 0.1285, n: 3}
+    depth_absrel[1-2m]: {max: 0.7105663976783383, mean: 0.346, std: 0.1215, worst: 0.4255, n: 3}
+    depth_absrel[2-3m]: {max: 0.007579409171196479, mean: 0.007205, std: 0.0001249, worst: 0.007344, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.051639198027221445, mean: 0.03585, std: 0.005262, worst: 0.04145, n: 3}
+    depth_delta1.25_pct: {min: 93.51700054077206, mean: 93.59, std: 0.02386, worst: 93.56, n: 3}
+    depth_rmse_m: {max: 44.54702618265676, mean: 21.75, std: 7.598, worst: 29.01, n: 3}
+    epe_px: {max: 0.27781010731408384, mean: 0.254, std: 0.00794, worst: 0.2591, n: 3}
+    epe_px[0.3-1m]: {max: 0.2895368019732336, mean: 0.273, std: 0.005496, worst: 0.2786, n: 3}
+    epe_px[1-2m]: {max: 0.4739391414793763, mean: 0.3786, std: 0.03177, worst: 0.4142, n: 3}
+    epe_px[2-3m]: {max: 0.1874351409455159, mean: 0.1036, std: 0.02795, worst: 0.1359, n: 3}
+    epe_px[3-4.5m]: {max: 0.5623656782629252, mean: 0.3835, std: 0.05961, worst: 0.4463, n: 3}
+    occ_iou: {min: 0.3720354009570953, mean: 0.3976, std: 0.00853, worst: 0.3879, n: 3}
+    occ_precision: {min: 0.8622337774044891, mean: 0.9122, std: 0.01667, worst: 0.8957, n: 3}
+    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
   corridor-gap-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
   corridor-gap-v0/v2/stereo:
-    bad0.5_pct: {max: 15.729488015141483, mean: 14.92, std: 0.27, worst: 15.23, n: 3}
-    bad1_pct: {max: 10.238987795030008, mean: 10.04, std: 0.06572, worst: 10.1, n: 3}
-    bad2_pct: {max: 6.733785300066463, mean: 6.228, std: 0.1686, worst: 6.348, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.510032099249537, mean: 10.78, std: 0.5756, worst: 11.29, n: 3}
-    bad2_pct[1-2m]: {max: 8.613809719823912, mean: 8.406, std: 0.06929, worst: 8.456, n: 3}
-    bad2_pct[2-3m]: {max: 0.003957217700349226, mean: 0.001069, std: 0.0009629, worst: 0.001869, n: 3}
-    bad2_pct[3-4.5m]: {max: 42.883962892702584, mean: 23.09, std: 6.6, worst: 30.07, n: 3}
-    bad3_pct: {max: 5.550765111891403, mean: 5.279, std: 0.09053, worst: 5.341, n: 3}
-    confidence_auc: {min: 0.5717555746048482, mean: 0.6879, std: 0.03872, worst: 0.6503, n: 3}
-    d1_pct: {max: 5.550765111891403, mean: 5.279, std: 0.09053, worst: 5.341, n: 3}
-    density_pct: {min: 95.0489757814165, mean: 95.12, std: 0.02333, worst: 95.1, n: 3}
-    density_pct[0.3-1m]: {min: 92.84844045606192, mean: 92.86, std: 0.002907, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 91.38619989090071, mean: 91.59, std: 0.06934, worst: 91.54, n: 3}
-    density_pct[2-3m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    density_pct[3-4.5m]: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-    depth_abs_bias_pct: {max: 0.01741028859575478, mean: 0.01186, std: 0.00185, worst: 0.01327, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04571401010683526, mean: 0.02599, std: 0.006574, worst: 0.03345,
+    bad0.5_pct: {max: 7.859535989411106, mean: 7.735, std: 0.04144, worst: 7.761, n: 3}
+    bad1_pct: {max: 6.692531180929971, mean: 6.46, std: 0.07761, worst: 6.511, n: 3}
+    bad2_pct: {max: 6.601215292674849, mean: 6.361, std: 0.08011, worst: 6.414, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.941364149986996, mean: 7.829, std: 0.03745, worst: 7.869, n: 3}
+    bad2_pct[1-2m]: {max: 9.780257462438648, mean: 9.633, std: 0.04893, worst: 9.669, n: 3}
+    bad2_pct[2-3m]: {max: 0.17308820844030268, mean: 0.1319, std: 0.01374, worst: 0.1463, n: 3}
+    bad2_pct[3-4.5m]: {max: 48.38336627645358, mean: 35.0, std: 4.46, worst: 39.61, n: 3}
+    bad3_pct: {max: 6.584708109209917, mean: 6.346, std: 0.07952, worst: 6.401, n: 3}
+    d1_pct: {max: 6.584708109209917, mean: 6.346, std: 0.07952, worst: 6.401, n: 3}
+    density_pct: {min: 94.08627566991933, mean: 94.33, std: 0.08287, worst: 94.27, n: 3}
+    density_pct[0.3-1m]: {min: 92.52452041501053, mean: 92.67, std: 0.04732, worst: 92.62, n: 3}
+    density_pct[1-2m]: {min: 91.28518920459915, mean: 91.52, std: 0.07916, worst: 91.44, n: 3}
+    density_pct[2-3m]: {min: 99.81169924349831, mean: 99.88, std: 0.0236, worst: 99.86, n: 3}
+    density_pct[3-4.5m]: {min: 57.65476767909703, mean: 68.77, std: 3.704, worst: 64.5, n: 3}
+    depth_abs_bias_pct: {max: 0.019974029403988316, mean: 0.01087, std: 0.003034, worst: 0.01375, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.012505454240948358, mean: 0.005628, std: 0.002293, worst: 0.008199,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.019485741531808126, mean: 0.004844, std: 0.00488, worst: 0.009794,
+    depth_abs_bias_pct[1-2m]: {max: 0.009787414373582059, mean: 0.002225, std: 0.002521, worst: 0.005052,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.07471904048977562, mean: 0.03542, std: 0.0131, worst: 0.04849, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 14.200990274584214, mean: 11.21, std: 0.9956, worst: 12.33, n: 3}
-    depth_absrel: {max: 0.010962302441023159, mean: 0.01023, std: 0.0002451, worst: 0.01041, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.009083931128920248, mean: 0.007613, std: 0.0004902, worst: 0.00804,
+    depth_abs_bias_pct[2-3m]: {max: 0.08032854760009807, mean: 0.05387, std: 0.008821, worst: 0.06141,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.005967816840430451, mean: 0.004749, std: 0.0004062, worst: 0.005218, n: 3}
-    depth_absrel[2-3m]: {max: 0.012569966863342379, mean: 0.01043, std: 0.000713, worst: 0.01111, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.15327257105386244, mean: 0.1214, std: 0.01062, worst: 0.1299, n: 3}
-    depth_delta1.25_pct: {min: 94.51336766050302, mean: 94.63, std: 0.03899, worst: 94.59, n: 3}
-    depth_rmse_m: {max: 0.18362101078425683, mean: 0.1649, std: 0.006256, worst: 0.1714, n: 3}
-    epe_px: {max: 0.20313065254675658, mean: 0.1991, std: 0.001335, worst: 0.2006, n: 3}
-    epe_px[0.3-1m]: {max: 0.45989538071513936, mean: 0.3843, std: 0.02521, worst: 0.4058, n: 3}
-    epe_px[1-2m]: {max: 0.12543548501921487, mean: 0.09949, std: 0.00865, worst: 0.1094, n: 3}
-    epe_px[2-3m]: {max: 0.16185180125780196, mean: 0.1337, std: 0.009372, worst: 0.1429, n: 3}
-    epe_px[3-4.5m]: {max: 1.6349173939308521, mean: 1.279, std: 0.1187, worst: 1.384, n: 3}
-    occ_iou: {min: 0.17998344438028258, mean: 0.3353, std: 0.05179, worst: 0.2896, n: 3}
-    occ_precision: {min: 0.4129387473775876, mean: 0.7413, std: 0.1095, worst: 0.6455, n: 3}
-    occ_recall: {min: 0.9687063008954211, mean: 0.9949, std: 0.008748, worst: 0.9848, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.9669671989391175, mean: 0.6154, std: 0.1172, worst: 0.7487, n: 3}
+    depth_absrel: {max: 0.180757597785066, mean: 0.1083, std: 0.02415, worst: 0.1361, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.30539007795771067, mean: 0.06821, std: 0.07906, worst: 0.1591, n: 3}
+    depth_absrel[1-2m]: {max: 0.29504196093065815, mean: 0.241, std: 0.01803, worst: 0.2587, n: 3}
+    depth_absrel[2-3m]: {max: 0.007903227014659484, mean: 0.007234, std: 0.000223, worst: 0.007489, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.06250585061549623, mean: 0.03517, std: 0.009112, worst: 0.04336, n: 3}
+    depth_delta1.25_pct: {min: 93.40736999935761, mean: 93.65, std: 0.07978, worst: 93.59, n: 3}
+    depth_rmse_m: {max: 24.621526399949047, mean: 11.66, std: 4.32, worst: 16.56, n: 3}
+    epe_px: {max: 0.26346063374584494, mean: 0.2468, std: 0.005556, worst: 0.2531, n: 3}
+    epe_px[0.3-1m]: {max: 0.3003873595151162, mean: 0.2837, std: 0.00555, worst: 0.2894, n: 3}
+    epe_px[1-2m]: {max: 0.4611523148969137, mean: 0.3617, std: 0.03314, worst: 0.3892, n: 3}
+    epe_px[2-3m]: {max: 0.15746557152906177, mean: 0.09874, std: 0.01957, worst: 0.1213, n: 3}
+    epe_px[3-4.5m]: {max: 0.6733921123011498, mean: 0.373, std: 0.1001, worst: 0.4589, n: 3}
+    occ_iou: {min: 0.37606976588729374, mean: 0.4044, std: 0.009439, worst: 0.3937, n: 3}
+    occ_precision: {min: 0.8928059549977796, mean: 0.9288, std: 0.01201, worst: 0.9161, n: 3}
+    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
   empty-room-v0/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
   empty-room-v0/v0/stereo:
-    bad0.5_pct: {max: 19.084378152948837, mean: 18.22, std: 0.2884, worst: 18.54, n: 3}
-    bad1_pct: {max: 14.063489966262859, mean: 13.35, std: 0.2384, worst: 13.6, n: 3}
-    bad2_pct: {max: 6.272412421747833, mean: 6.0, std: 0.09065, worst: 6.102, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.260510429943995, mean: 10.94, std: 0.4387, worst: 11.32, n: 3}
-    bad2_pct[1-2m]: {max: 3.9528319138293506, mean: 3.932, std: 0.007002, worst: 3.939, n: 3}
-    bad2_pct[2-3m]: {max: 3.6175017391920714, mean: 2.946, std: 0.2239, worst: 3.194, n: 3}
-    bad2_pct[3-4.5m]: {max: 11.818431973698985, mean: 10.52, std: 0.4344, worst: 11.02, n: 3}
-    bad3_pct: {max: 4.173628183945134, mean: 3.98, std: 0.06461, worst: 4.049, n: 3}
-    confidence_auc: {min: 0.4187729609603721, mean: 0.4377, std: 0.006306, worst: 0.4305, n: 3}
-    d1_pct: {max: 4.173628183945134, mean: 3.98, std: 0.06461, worst: 4.049, n: 3}
-    density_pct: {min: 96.19948715388692, mean: 96.23, std: 0.008978, worst: 96.22, n: 3}
-    density_pct[0.3-1m]: {min: 92.84751064525669, mean: 92.86, std: 0.003729, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 96.04687213863208, mean: 96.07, std: 0.007288, worst: 96.06, n: 3}
-    density_pct[2-3m]: {min: 97.78403513719657, mean: 97.91, std: 0.04365, worst: 97.86, n: 3}
-    density_pct[3-4.5m]: {min: 89.29811510506363, mean: 89.76, std: 0.1537, worst: 89.59, n: 3}
-    depth_abs_bias_pct: {max: 0.03570640523337341, mean: 0.02661, std: 0.003032, worst: 0.02913, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04463112991544194, mean: 0.0336, std: 0.003678, worst: 0.03784,
+    bad0.5_pct: {max: 7.594294930004405, mean: 6.809, std: 0.2618, worst: 7.097, n: 3}
+    bad1_pct: {max: 7.127357793463774, mean: 6.408, std: 0.2398, worst: 6.676, n: 3}
+    bad2_pct: {max: 6.990195060450517, mean: 6.277, std: 0.2378, worst: 6.544, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.988995836451739, mean: 7.752, std: 0.07897, worst: 7.838, n: 3}
+    bad2_pct[1-2m]: {max: 4.727949355306505, mean: 4.659, std: 0.02307, worst: 4.685, n: 3}
+    bad2_pct[2-3m]: {max: 5.19028612436421, mean: 4.752, std: 0.1459, worst: 4.913, n: 3}
+    bad2_pct[3-4.5m]: {max: 36.022737684712226, mean: 30.19, std: 1.943, worst: 32.34, n: 3}
+    bad3_pct: {max: 6.972432791587476, mean: 6.254, std: 0.2394, worst: 6.523, n: 3}
+    d1_pct: {max: 6.972432791587476, mean: 6.254, std: 0.2394, worst: 6.523, n: 3}
+    density_pct: {min: 93.77342372794779, mean: 94.29, std: 0.1712, worst: 94.09, n: 3}
+    density_pct[0.3-1m]: {min: 92.40040686106212, mean: 92.73, std: 0.1083, worst: 92.6, n: 3}
+    density_pct[1-2m]: {min: 95.95430457562956, mean: 96.0, std: 0.01493, worst: 95.98, n: 3}
+    density_pct[2-3m]: {min: 95.47938906590551, mean: 96.26, std: 0.2589, worst: 95.98, n: 3}
+    density_pct[3-4.5m]: {min: 70.24692176232095, mean: 73.22, std: 0.9909, worst: 72.12, n: 3}
+    depth_abs_bias_pct: {max: 0.0076767777817301625, mean: 0.003025, std: 0.00155, worst: 0.004815, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.010902549986586227, mean: 0.006036, std: 0.001622, worst: 0.00706,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.005616891915083888, mean: 0.002093, std: 0.001175, worst: 0.003254,
+    depth_abs_bias_pct[1-2m]: {max: 0.014622803650683261, mean: 0.008254, std: 0.002123, worst: 0.01006,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 8.914514430731284, mean: 2.549, std: 2.122, worst: 4.993, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.667155226406956, mean: 0.4113, std: 0.08529, worst: 0.4877, n: 3}
-    depth_absrel: {max: 0.019645839204002008, mean: 0.01837, std: 0.0004268, worst: 0.01881, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008357877665162758, mean: 0.007907, std: 0.0001504, worst: 0.008003,
+    depth_abs_bias_pct[2-3m]: {max: 0.10732632897051364, mean: 0.06046, std: 0.01562, worst: 0.07834,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.005519591760848515, mean: 0.004309, std: 0.0004035, worst: 0.004713, n: 3}
-    depth_absrel[2-3m]: {max: 0.06510024888079195, mean: 0.05036, std: 0.004913, worst: 0.056, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.04722569646576976, mean: 0.04582, std: 0.0004695, worst: 0.0461, n: 3}
-    depth_delta1.25_pct: {min: 94.75204820845065, mean: 94.89, std: 0.04519, worst: 94.84, n: 3}
-    depth_rmse_m: {max: 0.2191268222321321, mean: 0.2094, std: 0.003233, worst: 0.2131, n: 3}
-    epe_px: {max: 0.27857117848810115, mean: 0.2682, std: 0.003451, worst: 0.2711, n: 3}
-    epe_px[0.3-1m]: {max: 0.4249084355886909, mean: 0.3989, std: 0.008671, worst: 0.4042, n: 3}
-    epe_px[1-2m]: {max: 0.10969862934074147, mean: 0.09038, std: 0.006439, worst: 0.0969, n: 3}
-    epe_px[2-3m]: {max: 0.7884182725561738, mean: 0.6079, std: 0.06018, worst: 0.676, n: 3}
-    epe_px[3-4.5m]: {max: 0.42964767793183567, mean: 0.4172, std: 0.004158, worst: 0.4213, n: 3}
-    occ_iou: {min: -0.025211140170881635, mean: 0.127, std: 0.05075, worst: 0.08163, n: 3}
-    occ_precision: {min: -0.08850473824686589, mean: 0.3863, std: 0.1583, worst: 0.234, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.10663983859893582, mean: 0.05249, std: 0.01805, worst: 0.07186,
+      n: 3}
+    depth_absrel: {max: 0.16764425596346227, mean: 0.05327, std: 0.03812, worst: 0.09628, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.47452268183908736, mean: 0.09595, std: 0.1262, worst: 0.2407, n: 3}
+    depth_absrel[1-2m]: {max: 0.06565284647036596, mean: 0.03544, std: 0.01007, worst: 0.04527, n: 3}
+    depth_absrel[2-3m]: {max: 0.07439959428951272, mean: 0.03143, std: 0.01432, worst: 0.0469, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.5403416178647489, mean: 0.2304, std: 0.1033, worst: 0.2952, n: 3}
+    depth_delta1.25_pct: {min: 93.01392209438451, mean: 93.73, std: 0.2392, worst: 93.46, n: 3}
+    depth_rmse_m: {max: 41.5618811032771, mean: 12.92, std: 9.548, worst: 22.2, n: 3}
+    epe_px: {max: 0.19917854274868185, mean: 0.1863, std: 0.004302, worst: 0.1912, n: 3}
+    epe_px[0.3-1m]: {max: 0.29288820436953605, mean: 0.2656, std: 0.009095, worst: 0.2717, n: 3}
+    epe_px[1-2m]: {max: 0.2279807092753638, mean: 0.2101, std: 0.00595, worst: 0.2148, n: 3}
+    epe_px[2-3m]: {max: 0.30406106544538225, mean: 0.2247, std: 0.02644, worst: 0.2541, n: 3}
+    epe_px[3-4.5m]: {max: 0.7903301704319088, mean: 0.4665, std: 0.108, worst: 0.585, n: 3}
+    occ_iou: {min: 0.08010993077981057, mean: 0.2286, std: 0.04949, worst: 0.2, n: 3}
+    occ_precision: {min: 0.6334402104803712, mean: 0.7778, std: 0.04811, worst: 0.75, n: 3}
+    occ_recall: {min: 0.8333333333333334, mean: 0.8333, std: 0.0, worst: 0.8333, n: 3}
   empty-room-v0/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
   empty-room-v0/v1/stereo:
-    bad0.5_pct: {max: 19.57716551145114, mean: 16.27, std: 1.104, worst: 17.2, n: 3}
-    bad1_pct: {max: 14.110808169561665, mean: 11.7, std: 0.8024, worst: 12.24, n: 3}
-    bad2_pct: {max: 6.6233061155581145, mean: 5.511, std: 0.3707, worst: 5.785, n: 3}
-    bad2_pct[0.3-1m]: {max: 11.04470275227312, mean: 10.22, std: 0.276, worst: 10.53, n: 3}
-    bad2_pct[1-2m]: {max: 3.954413082437276, mean: 3.926, std: 0.009521, worst: 3.935, n: 3}
-    bad2_pct[2-3m]: {max: 4.852570460268945, mean: 2.685, std: 0.7224, worst: 3.515, n: 3}
-    bad2_pct[3-4.5m]: {max: 10.544195749545286, mean: 7.511, std: 1.011, worst: 8.132, n: 3}
-    bad3_pct: {max: 4.423741403774455, mean: 4.068, std: 0.1186, worst: 4.203, n: 3}
-    confidence_auc: {min: 0.3617690804296617, mean: 0.4327, std: 0.02363, worst: 0.4137, n: 3}
-    d1_pct: {max: 4.423741403774455, mean: 4.068, std: 0.1186, worst: 4.203, n: 3}
-    density_pct: {min: 95.66342672558268, mean: 96.01, std: 0.1171, worst: 95.88, n: 3}
-    density_pct[0.3-1m]: {min: 92.84622220364552, mean: 92.86, std: 0.003689, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 96.04862649860621, mean: 96.07, std: 0.008694, worst: 96.07, n: 3}
-    density_pct[2-3m]: {min: 97.01266112884605, mean: 97.74, std: 0.2419, worst: 97.46, n: 3}
-    density_pct[3-4.5m]: {min: 89.48093852516783, mean: 92.5, std: 1.005, worst: 91.87, n: 3}
-    depth_abs_bias_pct: {max: 0.034185813881151425, mean: 0.01876, std: 0.005141, worst: 0.02401, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04175956429042524, mean: 0.0312, std: 0.003521, worst: 0.03387,
+    bad0.5_pct: {max: 7.230434412797138, mean: 6.576, std: 0.2181, worst: 6.793, n: 3}
+    bad1_pct: {max: 6.671292521108024, mean: 6.105, std: 0.1888, worst: 6.258, n: 3}
+    bad2_pct: {max: 6.588142397115893, mean: 6.0, std: 0.1959, worst: 6.161, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.8284841078568, mean: 7.707, std: 0.04048, worst: 7.753, n: 3}
+    bad2_pct[1-2m]: {max: 4.764159006278225, mean: 4.64, std: 0.04123, worst: 4.688, n: 3}
+    bad2_pct[2-3m]: {max: 5.841707118324238, mean: 4.659, std: 0.3941, worst: 5.099, n: 3}
+    bad2_pct[3-4.5m]: {max: 25.748353565501766, mean: 15.28, std: 3.49, worst: 18.62, n: 3}
+    bad3_pct: {max: 6.586728829151656, mean: 5.99, std: 0.1989, worst: 6.151, n: 3}
+    d1_pct: {max: 6.586728829151656, mean: 5.99, std: 0.1989, worst: 6.151, n: 3}
+    density_pct: {min: 94.06017784042362, mean: 94.65, std: 0.1951, worst: 94.45, n: 3}
+    density_pct[0.3-1m]: {min: 92.72825247889685, mean: 92.78, std: 0.01874, worst: 92.77, n: 3}
+    density_pct[1-2m]: {min: 95.87418113651424, mean: 96.07, std: 0.06641, worst: 96.03, n: 3}
+    density_pct[2-3m]: {min: 95.02473219801813, mean: 96.73, std: 0.5698, worst: 96.08, n: 3}
+    density_pct[3-4.5m]: {min: 77.69869770607632, mean: 86.87, std: 3.056, worst: 83.89, n: 3}
+    depth_abs_bias_pct: {max: 0.009934741972330947, mean: 0.005296, std: 0.001546, worst: 0.007053, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009390216565173887, mean: 0.007691, std: 0.0005663, worst: 0.008345,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.016700502531005496, mean: 0.005101, std: 0.003867, worst: 0.009526,
+    depth_abs_bias_pct[1-2m]: {max: 0.016638782056408466, mean: 0.01064, std: 0.002001, worst: 0.01232,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 1.577517230271567, mean: 0.7505, std: 0.2757, worst: 0.9322, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.11619899748496182, mean: 0.05646, std: 0.01991, worst: 0.06885,
+    depth_abs_bias_pct[2-3m]: {max: 0.08001483829651841, mean: 0.02558, std: 0.01814, worst: 0.04277,
       n: 3}
-    depth_absrel: {max: 0.018991986359155895, mean: 0.01502, std: 0.001325, worst: 0.01642, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008258186814255655, mean: 0.007227, std: 0.0003437, worst: 0.007566,
+    depth_abs_bias_pct[3-4.5m]: {max: 0.07918462903464765, mean: 0.03255, std: 0.01554, worst: 0.04337,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.005646329930084346, mean: 0.003893, std: 0.0005846, worst: 0.004557, n: 3}
-    depth_absrel[2-3m]: {max: 0.057910016965328506, mean: 0.03751, std: 0.006799, worst: 0.04245, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.036199755579570135, mean: 0.02159, std: 0.00487, worst: 0.02595, n: 3}
-    depth_delta1.25_pct: {min: 94.36086460102814, mean: 95.1, std: 0.245, worst: 94.93, n: 3}
-    depth_rmse_m: {max: 0.231939074520794, mean: 0.1831, std: 0.01627, worst: 0.1979, n: 3}
-    epe_px: {max: 0.27596338696763745, mean: 0.2258, std: 0.01671, worst: 0.2409, n: 3}
-    epe_px[0.3-1m]: {max: 0.4135187517360077, mean: 0.3647, std: 0.01627, worst: 0.3805, n: 3}
-    epe_px[1-2m]: {max: 0.11401099408083855, mean: 0.0819, std: 0.01071, worst: 0.09393, n: 3}
-    epe_px[2-3m]: {max: 0.6887862526064229, mean: 0.4525, std: 0.07878, worst: 0.5052, n: 3}
-    epe_px[3-4.5m]: {max: 0.32309873359867947, mean: 0.1956, std: 0.04251, worst: 0.2338, n: 3}
-    occ_iou: {min: 0.07446468906366308, mean: 0.186, std: 0.03718, worst: 0.1441, n: 3}
-    occ_precision: {min: 0.15513978247129612, mean: 0.3851, std: 0.07666, worst: 0.3, n: 3}
+    depth_absrel: {max: 0.18283049061707388, mean: 0.07043, std: 0.03747, worst: 0.09979, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.2664479504675925, mean: 0.08033, std: 0.06204, worst: 0.1512, n: 3}
+    depth_absrel[1-2m]: {max: 0.3896890908753522, mean: 0.08395, std: 0.1019, worst: 0.2016, n: 3}
+    depth_absrel[2-3m]: {max: 0.22407975061650845, mean: 0.05325, std: 0.05694, worst: 0.1187, n: 3}
+    depth_absrel[3-4.5m]: {max: 0.7466340504708521, mean: 0.2203, std: 0.1754, worst: 0.4199, n: 3}
+    depth_delta1.25_pct: {min: 93.41998780012271, mean: 94.01, std: 0.1955, worst: 93.85, n: 3}
+    depth_rmse_m: {max: 182.05296257917948, mean: 34.65, std: 49.13, worst: 91.29, n: 3}
+    epe_px: {max: 0.2338347057635661, mean: 0.1996, std: 0.0114, worst: 0.2126, n: 3}
+    epe_px[0.3-1m]: {max: 0.3839555114542835, mean: 0.2818, std: 0.03404, worst: 0.3211, n: 3}
+    epe_px[1-2m]: {max: 0.2590623321724968, mean: 0.2204, std: 0.0129, worst: 0.2326, n: 3}
+    epe_px[2-3m]: {max: 0.3809714133996941, mean: 0.2804, std: 0.03351, worst: 0.3022, n: 3}
+    epe_px[3-4.5m]: {max: 0.44176664012345945, mean: 0.3049, std: 0.04564, worst: 0.3404, n: 3}
+    occ_iou: {min: 0.3909231940723117, mean: 0.4645, std: 0.02451, worst: 0.4444, n: 3}
+    occ_precision: {min: 0.8850846284089716, mean: 0.9709, std: 0.02859, worst: 0.9429, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
   empty-room-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
@@ -1374,44 +1353,44 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
   empty-room-v0/v2/stereo:
-    bad0.5_pct: {max: 25.46310643088083, mean: 18.66, std: 2.269, worst: 21.2, n: 3}
-    bad1_pct: {max: 19.45230540079138, mean: 13.59, std: 1.953, worst: 15.78, n: 3}
-    bad2_pct: {max: 9.012932610793719, mean: 6.432, std: 0.8604, worst: 7.371, n: 3}
-    bad2_pct[0.3-1m]: {max: 15.39995849244173, mean: 12.15, std: 1.083, worst: 13.39, n: 3}
-    bad2_pct[1-2m]: {max: 3.9746978985926984, mean: 3.935, std: 0.01323, worst: 3.95, n: 3}
-    bad2_pct[2-3m]: {max: 6.070282228155568, mean: 3.044, std: 1.009, worst: 4.194, n: 3}
-    bad2_pct[3-4.5m]: {max: 10.772132401396986, mean: 8.85, std: 0.6406, worst: 9.379, n: 3}
-    bad3_pct: {max: 5.28837643162546, mean: 4.267, std: 0.3406, worst: 4.619, n: 3}
-    confidence_auc: {min: 0.37735231718389206, mean: 0.4651, std: 0.02924, worst: 0.4466, n: 3}
-    d1_pct: {max: 5.28837643162546, mean: 4.267, std: 0.3406, worst: 4.619, n: 3}
-    density_pct: {min: 95.79295271346754, mean: 96.16, std: 0.1215, worst: 96.08, n: 3}
-    density_pct[0.3-1m]: {min: 92.84835420713354, mean: 92.86, std: 0.004045, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 96.0552522031934, mean: 96.08, std: 0.00941, worst: 96.08, n: 3}
-    density_pct[2-3m]: {min: 97.80672303242632, mean: 97.87, std: 0.02134, worst: 97.85, n: 3}
-    density_pct[3-4.5m]: {min: 89.92286143109425, mean: 91.58, std: 0.5536, worst: 90.97, n: 3}
-    depth_abs_bias_pct: {max: 0.04575651811349317, mean: 0.02646, std: 0.006431, worst: 0.03327, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.05602645797369536, mean: 0.03873, std: 0.005766, worst: 0.04512,
+    bad0.5_pct: {max: 7.414321070716724, mean: 6.823, std: 0.197, worst: 7.048, n: 3}
+    bad1_pct: {max: 6.645435747773364, mean: 6.178, std: 0.1557, worst: 6.348, n: 3}
+    bad2_pct: {max: 6.4682808779831715, mean: 6.058, std: 0.1366, worst: 6.212, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.94176924319149, mean: 7.795, std: 0.04898, worst: 7.845, n: 3}
+    bad2_pct[1-2m]: {max: 4.803732613455812, mean: 4.637, std: 0.05555, worst: 4.686, n: 3}
+    bad2_pct[2-3m]: {max: 5.564392501474343, mean: 4.56, std: 0.3349, worst: 4.946, n: 3}
+    bad2_pct[3-4.5m]: {max: 31.529287817435986, mean: 19.9, std: 3.878, worst: 24.29, n: 3}
+    bad3_pct: {max: 6.440958900677575, mean: 6.04, std: 0.1337, worst: 6.19, n: 3}
+    d1_pct: {max: 6.440958900677575, mean: 6.04, std: 0.1337, worst: 6.19, n: 3}
+    density_pct: {min: 93.89273261497142, mean: 94.57, std: 0.2271, worst: 94.34, n: 3}
+    density_pct[0.3-1m]: {min: 92.5774019818358, mean: 92.74, std: 0.05576, worst: 92.7, n: 3}
+    density_pct[1-2m]: {min: 96.00177526294138, mean: 96.02, std: 0.007323, worst: 96.02, n: 3}
+    density_pct[2-3m]: {min: 95.60617879752536, mean: 96.47, std: 0.2882, worst: 96.18, n: 3}
+    density_pct[3-4.5m]: {min: 71.10480340493235, mean: 83.09, std: 3.995, worst: 78.48, n: 3}
+    depth_abs_bias_pct: {max: 0.007628131899618689, mean: 0.005177, std: 0.0008169, worst: 0.005824, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.0077100864153288266, mean: 0.007157, std: 0.0001844, worst: 0.007369,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.034982938751359924, mean: 0.01215, std: 0.007612, worst: 0.01992,
+    depth_abs_bias_pct[1-2m]: {max: 0.009727889420859365, mean: 0.008578, std: 0.0003832, worst: 0.009008,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 12.691780460795403, mean: 2.739, std: 3.318, worst: 6.569, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.41459244294042397, mean: 0.1967, std: 0.07262, worst: 0.2612,
+    depth_abs_bias_pct[2-3m]: {max: 0.06752761650025618, mean: 0.03288, std: 0.01155, worst: 0.04043,
       n: 3}
-    depth_absrel: {max: 0.02481600582604273, mean: 0.01806, std: 0.002254, worst: 0.02061, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.01197750139698988, mean: 0.008673, std: 0.001102, worst: 0.009945, n: 3}
-    depth_absrel[1-2m]: {max: 0.009569553125788055, mean: 0.005366, std: 0.001401, worst: 0.006351, n: 3}
-    depth_absrel[2-3m]: {max: 0.08759302894958566, mean: 0.04632, std: 0.01376, worst: 0.06216, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.05045879632514476, mean: 0.03236, std: 0.006034, worst: 0.03807, n: 3}
-    depth_delta1.25_pct: {min: 93.53148750915861, mean: 94.85, std: 0.4402, worst: 94.46, n: 3}
-    depth_rmse_m: {max: 0.2718323804834432, mean: 0.2081, std: 0.02124, worst: 0.2302, n: 3}
-    epe_px: {max: 0.3973754390603739, mean: 0.2771, std: 0.04009, worst: 0.3225, n: 3}
-    epe_px[0.3-1m]: {max: 0.6016281568554804, mean: 0.4374, std: 0.05475, worst: 0.5006, n: 3}
-    epe_px[1-2m]: {max: 0.1844922590439583, mean: 0.1095, std: 0.025, worst: 0.1267, n: 3}
-    epe_px[2-3m]: {max: 1.102265437102329, mean: 0.5749, std: 0.1758, worst: 0.7771, n: 3}
-    epe_px[3-4.5m]: {max: 0.4550296411161367, mean: 0.296, std: 0.053, worst: 0.3409, n: 3}
-    occ_iou: {min: 0.007219759572507686, mean: 0.1002, std: 0.03099, worst: 0.06579, n: 3}
-    occ_precision: {min: 0.0920158454708623, mean: 0.221, std: 0.04298, worst: 0.1757, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.20722946100246714, mean: 0.08728, std: 0.03998, worst: 0.1299,
+      n: 3}
+    depth_absrel: {max: 0.4545238807065485, mean: 0.1391, std: 0.1051, worst: 0.2601, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.28593861236319207, mean: 0.08757, std: 0.06612, worst: 0.1626, n: 3}
+    depth_absrel[1-2m]: {max: 0.39604337862866457, mean: 0.1302, std: 0.08862, worst: 0.2175, n: 3}
+    depth_absrel[2-3m]: {max: 0.10552878583590516, mean: 0.03911, std: 0.02214, worst: 0.06383, n: 3}
+    depth_absrel[3-4.5m]: {max: 4.623232065001933, mean: 0.9374, std: 1.229, worst: 2.344, n: 3}
+    depth_delta1.25_pct: {min: 93.5582991717922, mean: 93.95, std: 0.1319, worst: 93.81, n: 3}
+    depth_rmse_m: {max: 821.6412219117179, mean: 149.9, std: 223.9, worst: 408.3, n: 3}
+    epe_px: {max: 0.24267847149739102, mean: 0.2041, std: 0.01285, worst: 0.2165, n: 3}
+    epe_px[0.3-1m]: {max: 0.3908004902622204, mean: 0.3059, std: 0.0283, worst: 0.3302, n: 3}
+    epe_px[1-2m]: {max: 0.24164230024695318, mean: 0.2123, std: 0.009775, worst: 0.2193, n: 3}
+    epe_px[2-3m]: {max: 0.29818444467745764, mean: 0.2316, std: 0.02218, worst: 0.2473, n: 3}
+    epe_px[3-4.5m]: {max: 0.5685154811381697, mean: 0.3925, std: 0.05868, worst: 0.4566, n: 3}
+    occ_iou: {min: 0.004803317690085462, mean: 0.384, std: 0.1264, worst: 0.2381, n: 3}
+    occ_precision: {min: 0.26280705708118746, mean: 0.8587, std: 0.1986, worst: 0.6316, n: 3}
+    occ_recall: {min: 0.40989024545651126, mean: 0.9048, std: 0.165, worst: 0.7143, n: 3}
   low-light-v0/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1467,123 +1446,121 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4048562501747557, mean: 3.405, std: 0.0, worst: 3.405, n: 3}
   low-light-v0/v0/stereo:
-    bad0.5_pct: {max: 45.46031642305565, mean: 44.68, std: 0.2615, worst: 44.98, n: 3}
-    bad1_pct: {max: 27.209468948538643, mean: 26.79, std: 0.141, worst: 26.93, n: 3}
-    bad2_pct: {max: 13.509087579391972, mean: 13.4, std: 0.03756, worst: 13.43, n: 3}
-    bad2_pct[0.3-1m]: {max: 19.39828017021896, mean: 15.02, std: 1.458, worst: 16.5, n: 3}
-    bad2_pct[1-2m]: {max: 10.068180193511756, mean: 8.411, std: 0.5525, worst: 9.046, n: 3}
-    bad2_pct[2-3m]: {max: 48.78516959214686, mean: 37.64, std: 3.716, worst: 40.11, n: 3}
-    bad2_pct[3-4.5m]: {max: 59.945415431808115, mean: 56.23, std: 1.238, worst: 57.62, n: 3}
-    bad3_pct: {max: 9.042399726469275, mean: 8.557, std: 0.1617, worst: 8.731, n: 3}
-    confidence_auc: {min: 0.8514797544935437, mean: 0.8729, std: 0.007144, worst: 0.8653, n: 3}
-    d1_pct: {max: 9.042399726469275, mean: 8.557, std: 0.1617, worst: 8.731, n: 3}
-    density_pct: {min: 96.41162432176887, mean: 96.54, std: 0.0434, worst: 96.51, n: 3}
-    density_pct[0.3-1m]: {min: 92.86824879212534, mean: 93.08, std: 0.07189, worst: 93.01, n: 3}
-    density_pct[1-2m]: {min: 97.48036237102977, mean: 97.66, std: 0.06032, worst: 97.62, n: 3}
-    density_pct[2-3m]: {min: 97.95429466698164, mean: 99.22, std: 0.4211, worst: 98.74, n: 3}
-    density_pct[3-4.5m]: {min: 87.9153268770381, mean: 88.18, std: 0.08933, worst: 88.12, n: 3}
-    depth_abs_bias_pct: {max: 0.6201697487418067, mean: 0.4933, std: 0.0423, worst: 0.5335, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.9707554901419171, mean: 0.7907, std: 0.06003, worst: 0.8531, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.5099171362800561, mean: 0.3283, std: 0.06053, worst: 0.3891, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.28587384742493444, mean: 0.1026, std: 0.06108, worst: 0.1672, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 29.71779485841921, mean: 18.07, std: 3.884, worst: 22.4, n: 3}
-    depth_absrel: {max: 0.21660393069452943, mean: 0.1299, std: 0.02889, worst: 0.1576, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.022118531561948963, mean: 0.01886, std: 0.001087, worst: 0.01993, n: 3}
-    depth_absrel[1-2m]: {max: 0.2909223528658874, mean: 0.1424, std: 0.04951, worst: 0.1935, n: 3}
-    depth_absrel[2-3m]: {max: 1.2332387557943914, mean: 0.4868, std: 0.2488, worst: 0.6748, n: 3}
-    depth_absrel[3-4.5m]: {max: 1.0288841783562916, mean: 0.4894, std: 0.1798, worst: 0.6969, n: 3}
-    depth_delta1.25_pct: {min: 89.87237318280292, mean: 91.08, std: 0.4042, worst: 90.79, n: 3}
-    depth_rmse_m: {max: 28.32285528499846, mean: 15.2, std: 4.373, worst: 20.22, n: 3}
-    epe_px: {max: 0.8860075872372406, mean: 0.8533, std: 0.0109, worst: 0.8639, n: 3}
-    epe_px[0.3-1m]: {max: 0.994355822895216, mean: 0.838, std: 0.05211, worst: 0.8914, n: 3}
-    epe_px[1-2m]: {max: 0.7227453834051276, mean: 0.6919, std: 0.0103, worst: 0.7035, n: 3}
-    epe_px[2-3m]: {max: 2.7195510703842825, mean: 2.015, std: 0.2347, worst: 2.177, n: 3}
-    epe_px[3-4.5m]: {max: 2.6022252537660937, mean: 2.409, std: 0.06454, worst: 2.448, n: 3}
-    occ_iou: {min: 0.1383240271133428, mean: 0.2057, std: 0.02247, worst: 0.1806, n: 3}
-    occ_precision: {min: 0.2586691911509521, mean: 0.4118, std: 0.05106, worst: 0.3529, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    bad0.5_pct: {max: 42.171533820560455, mean: 41.6, std: 0.1905, worst: 41.81, n: 3}
+    bad1_pct: {max: 32.54193531578214, mean: 31.9, std: 0.2153, worst: 32.12, n: 3}
+    bad2_pct: {max: 19.738841625581028, mean: 19.15, std: 0.1949, worst: 19.35, n: 3}
+    bad2_pct[0.3-1m]: {max: 26.173306859243002, mean: 21.22, std: 1.65, worst: 22.99, n: 3}
+    bad2_pct[1-2m]: {max: 15.239523251853138, mean: 13.17, std: 0.6905, worst: 13.96, n: 3}
+    bad2_pct[2-3m]: {max: 51.42211911908569, mean: 44.99, std: 2.145, worst: 46.85, n: 3}
+    bad2_pct[3-4.5m]: {max: 78.11117898277672, mean: 74.44, std: 1.223, worst: 75.82, n: 3}
+    bad3_pct: {max: 15.828596104835999, mean: 15.43, std: 0.1345, worst: 15.57, n: 3}
+    d1_pct: {max: 15.828596104835999, mean: 15.43, std: 0.1345, worst: 15.57, n: 3}
+    density_pct: {min: 88.35034123834149, mean: 88.77, std: 0.1386, worst: 88.66, n: 3}
+    density_pct[0.3-1m]: {min: 86.40117115007702, mean: 88.12, std: 0.5743, worst: 87.46, n: 3}
+    density_pct[1-2m]: {min: 91.72418223927795, mean: 92.91, std: 0.3965, worst: 92.47, n: 3}
+    density_pct[2-3m]: {min: 68.57255615340905, mean: 71.05, std: 0.8255, worst: 70.51, n: 3}
+    density_pct[3-4.5m]: {min: 50.898061754103644, mean: 53.23, std: 0.7764, worst: 52.37, n: 3}
+    depth_abs_bias_pct: {max: 0.3230081065898605, mean: 0.2479, std: 0.02503, worst: 0.2694, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.7490605032506339, mean: 0.5905, std: 0.05286, worst: 0.6335, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 0.2821711951706251, mean: 0.1335, std: 0.04955, worst: 0.1902, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.07161917853412719, mean: 0.0384, std: 0.01107, worst: 0.04925, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 21.548695790564423, mean: 14.33, std: 2.405, worst: 16.61, n: 3}
+    depth_absrel: {max: 0.8703999076307926, mean: 0.4426, std: 0.1426, worst: 0.5426, n: 3}
+    depth_absrel[0.3-1m]: {max: 2.128349978289592, mean: 0.6764, std: 0.484, worst: 1.222, n: 3}
+    depth_absrel[1-2m]: {max: 1.5290638192073014, mean: 0.588, std: 0.3137, worst: 0.9489, n: 3}
+    depth_absrel[2-3m]: {max: 0.5040221674594926, mean: 0.3041, std: 0.06665, worst: 0.3556, n: 3}
+    depth_absrel[3-4.5m]: {max: 1.1570749270571292, mean: 0.6589, std: 0.1661, worst: 0.8486, n: 3}
+    depth_delta1.25_pct: {min: 84.14552981503428, mean: 84.78, std: 0.2102, worst: 84.53, n: 3}
+    depth_rmse_m: {max: 98.17928712346765, mean: 31.23, std: 22.32, worst: 54.4, n: 3}
+    epe_px: {max: 1.1254220196027631, mean: 1.065, std: 0.02003, worst: 1.079, n: 3}
+    epe_px[0.3-1m]: {max: 1.896250492366124, mean: 1.542, std: 0.118, worst: 1.622, n: 3}
+    epe_px[1-2m]: {max: 0.9574399440874414, mean: 0.8748, std: 0.02755, worst: 0.8907, n: 3}
+    epe_px[2-3m]: {max: 1.7835344894986584, mean: 1.521, std: 0.08736, worst: 1.621, n: 3}
+    epe_px[3-4.5m]: {max: 4.0610080392946495, mean: 3.639, std: 0.1406, worst: 3.788, n: 3}
+    occ_iou: {min: 0.1563679390110007, mean: 0.3113, std: 0.05166, worst: 0.2535, n: 3}
+    occ_precision: {min: 0.34679108549547516, mean: 0.6911, std: 0.1148, worst: 0.5593, n: 3}
+    occ_recall: {min: 0.795641057273186, mean: 0.9111, std: 0.03849, worst: 0.8667, n: 3}
   low-light-v0/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.7402229439725265, mean: 3.55, std: 0.06327, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.5313478423097324, mean: 3.378, std: 0.05119, worst: 3.41, n: 3}
   low-light-v0/v1/stereo:
-    bad0.5_pct: {max: 49.29261591721391, mean: 45.63, std: 1.22, worst: 46.7, n: 3}
-    bad1_pct: {max: 29.199242667206214, mean: 27.5, std: 0.5654, worst: 27.98, n: 3}
-    bad2_pct: {max: 14.19694035313888, mean: 13.68, std: 0.1713, worst: 13.88, n: 3}
-    bad2_pct[0.3-1m]: {max: 18.05619615577821, mean: 15.51, std: 0.8482, worst: 16.08, n: 3}
-    bad2_pct[1-2m]: {max: 10.03884800647656, mean: 9.085, std: 0.318, worst: 9.376, n: 3}
-    bad2_pct[2-3m]: {max: 69.05202666737682, mean: 39.16, std: 9.964, worst: 45.97, n: 3}
-    bad2_pct[3-4.5m]: {max: 62.61539207064673, mean: 56.4, std: 2.071, worst: 58.42, n: 3}
-    bad3_pct: {max: 9.211698432022612, mean: 8.742, std: 0.1566, worst: 8.85, n: 3}
-    confidence_auc: {min: 0.8438080535626877, mean: 0.8678, std: 0.008009, worst: 0.8629, n: 3}
-    d1_pct: {max: 9.211698432022612, mean: 8.742, std: 0.1566, worst: 8.85, n: 3}
-    density_pct: {min: 96.4141926046049, mean: 96.65, std: 0.07763, worst: 96.59, n: 3}
-    density_pct[0.3-1m]: {min: 92.35226731716556, mean: 93.23, std: 0.2938, worst: 93.02, n: 3}
-    density_pct[1-2m]: {min: 97.20170777815123, mean: 97.85, std: 0.2149, worst: 97.6, n: 3}
-    density_pct[2-3m]: {min: 98.52102903883943, mean: 99.18, std: 0.2199, worst: 98.93, n: 3}
-    density_pct[3-4.5m]: {min: 87.44086317793524, mean: 88.27, std: 0.2752, worst: 88.03, n: 3}
-    depth_abs_bias_pct: {max: 0.7718484087406604, mean: 0.5264, std: 0.08181, worst: 0.6008, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 1.2110202758692135, mean: 0.8545, std: 0.1188, worst: 0.9363, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.5978099060992046, mean: 0.342, std: 0.08526, worst: 0.4275, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.939935034754367, mean: 0.2331, std: 0.2356, worst: 0.4832, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 20.373759194296774, mean: 17.34, std: 1.01, worst: 17.96, n: 3}
-    depth_absrel: {max: 0.6045701456153616, mean: 0.2656, std: 0.113, worst: 0.3954, n: 3}
-    depth_absrel[0.3-1m]: {max: 1.538050699382314, mean: 0.2641, std: 0.4246, worst: 0.7545, n: 3}
-    depth_absrel[1-2m]: {max: 0.4545941924699347, mean: 0.2285, std: 0.07535, worst: 0.3113, n: 3}
-    depth_absrel[2-3m]: {max: 2.506915066954048, mean: 1.033, std: 0.4915, worst: 1.379, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.7723477909677889, mean: 0.4753, std: 0.09902, worst: 0.5885, n: 3}
-    depth_delta1.25_pct: {min: 90.54011908521116, mean: 91.04, std: 0.1658, worst: 90.91, n: 3}
-    depth_rmse_m: {max: 48.084088012077515, mean: 37.82, std: 3.423, worst: 39.91, n: 3}
-    epe_px: {max: 1.1337488751054965, mean: 0.9513, std: 0.06083, worst: 0.9903, n: 3}
-    epe_px[0.3-1m]: {max: 1.530225305533039, mean: 0.955, std: 0.1917, worst: 1.172, n: 3}
-    epe_px[1-2m]: {max: 0.8904517416970782, mean: 0.7675, std: 0.04097, worst: 0.8083, n: 3}
-    epe_px[2-3m]: {max: 5.594208237903729, mean: 2.586, std: 1.003, worst: 3.612, n: 3}
-    epe_px[3-4.5m]: {max: 3.2071333274170675, mean: 2.516, std: 0.2303, worst: 2.774, n: 3}
-    occ_iou: {min: 0.08603460072113236, mean: 0.2071, std: 0.04034, worst: 0.1824, n: 3}
-    occ_precision: {min: 0.1985634098725529, mean: 0.4269, std: 0.0761, worst: 0.3812, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    bad0.5_pct: {max: 46.914288041647254, mean: 42.76, std: 1.384, worst: 43.59, n: 3}
+    bad1_pct: {max: 36.35736868946906, mean: 32.92, std: 1.144, worst: 33.7, n: 3}
+    bad2_pct: {max: 22.65979241730905, mean: 19.93, std: 0.9114, worst: 20.63, n: 3}
+    bad2_pct[0.3-1m]: {max: 29.566072051756777, mean: 22.47, std: 2.366, worst: 24.05, n: 3}
+    bad2_pct[1-2m]: {max: 17.384164758114903, mean: 14.1, std: 1.093, worst: 15.36, n: 3}
+    bad2_pct[2-3m]: {max: 85.1078214146365, mean: 49.09, std: 12.01, worst: 58.61, n: 3}
+    bad2_pct[3-4.5m]: {max: 85.38149604673275, mean: 75.15, std: 3.412, worst: 78.3, n: 3}
+    bad3_pct: {max: 17.534155787453823, mean: 15.87, std: 0.5557, worst: 16.23, n: 3}
+    d1_pct: {max: 17.534155787453823, mean: 15.87, std: 0.5557, worst: 16.23, n: 3}
+    density_pct: {min: 88.28823880817313, mean: 88.61, std: 0.1078, worst: 88.54, n: 3}
+    density_pct[0.3-1m]: {min: 84.97585022993547, mean: 87.7, std: 0.909, worst: 86.99, n: 3}
+    density_pct[1-2m]: {min: 89.10792809289266, mean: 92.53, std: 1.142, worst: 91.21, n: 3}
+    density_pct[2-3m]: {min: 42.00795102945274, mean: 67.54, std: 8.51, worst: 61.69, n: 3}
+    density_pct[3-4.5m]: {min: 53.15870237362694, mean: 56.73, std: 1.192, worst: 55.58, n: 3}
+    depth_abs_bias_pct: {max: 0.5496157885801272, mean: 0.3063, std: 0.0811, worst: 0.3941, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 1.0214159085049208, mean: 0.6741, std: 0.1158, worst: 0.7764, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 0.47395072093594304, mean: 0.184, std: 0.09665, worst: 0.2949, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.6570949669905396, mean: 0.1989, std: 0.1527, worst: 0.3726, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 35.60436776511463, mean: 18.4, std: 5.736, worst: 22.65, n: 3}
+    depth_absrel: {max: 2.2268392792935687, mean: 0.8178, std: 0.4697, worst: 1.332, n: 3}
+    depth_absrel[0.3-1m]: {max: 5.50197547069184, mean: 1.856, std: 1.215, worst: 3.158, n: 3}
+    depth_absrel[1-2m]: {max: 1.3710482282815344, mean: 0.6176, std: 0.2512, worst: 0.9043, n: 3}
+    depth_absrel[2-3m]: {max: 1.950790003525538, mean: 0.559, std: 0.4639, worst: 1.094, n: 3}
+    depth_absrel[3-4.5m]: {max: 1.162411446497224, mean: 0.6224, std: 0.18, worst: 0.7869, n: 3}
+    depth_delta1.25_pct: {min: 82.4984296513556, mean: 84.31, std: 0.6024, worst: 83.89, n: 3}
+    depth_rmse_m: {max: 144.93218672441947, mean: 69.01, std: 25.31, worst: 84.54, n: 3}
+    epe_px: {max: 1.3676297717018358, mean: 1.146, std: 0.07388, worst: 1.209, n: 3}
+    epe_px[0.3-1m]: {max: 2.2647867040444924, mean: 1.713, std: 0.1839, worst: 1.854, n: 3}
+    epe_px[1-2m]: {max: 0.9804402290633575, mean: 0.9152, std: 0.02176, worst: 0.9368, n: 3}
+    epe_px[2-3m]: {max: 3.6958007349497066, mean: 1.937, std: 0.5863, worst: 2.413, n: 3}
+    epe_px[3-4.5m]: {max: 5.085456876623819, mean: 3.542, std: 0.5145, worst: 4.09, n: 3}
+    occ_iou: {min: 0.2384894631709473, mean: 0.31, std: 0.02382, worst: 0.2857, n: 3}
+    occ_precision: {min: 0.5069582154615546, mean: 0.6279, std: 0.04031, worst: 0.5862, n: 3}
+    occ_recall: {min: 0.8594179396965301, mean: 0.9611, std: 0.03391, worst: 0.9375, n: 3}
   low-light-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.605634918610404, mean: 3.606, std: 0.0, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4744259576919205, mean: 3.427, std: 0.01565, worst: 3.446, n: 3}
   low-light-v0/v2/stereo:
-    bad0.5_pct: {max: 49.482327746810284, mean: 45.5, std: 1.327, worst: 46.64, n: 3}
-    bad1_pct: {max: 30.45916566806453, mean: 27.46, std: 0.9988, worst: 28.54, n: 3}
-    bad2_pct: {max: 15.711289394502982, mean: 13.85, std: 0.6213, worst: 14.54, n: 3}
-    bad2_pct[0.3-1m]: {max: 17.31748887327463, mean: 15.36, std: 0.6541, worst: 16.07, n: 3}
-    bad2_pct[1-2m]: {max: 9.66233829223129, mean: 9.424, std: 0.07943, worst: 9.514, n: 3}
-    bad2_pct[2-3m]: {max: 59.02517475550102, mean: 32.99, std: 8.678, worst: 42.95, n: 3}
-    bad2_pct[3-4.5m]: {max: 61.7183781348662, mean: 58.39, std: 1.11, worst: 59.46, n: 3}
-    bad3_pct: {max: 10.300211118258726, mean: 9.041, std: 0.4196, worst: 9.524, n: 3}
-    confidence_auc: {min: 0.8636486392568998, mean: 0.8745, std: 0.003602, worst: 0.8707, n: 3}
-    d1_pct: {max: 10.300211118258726, mean: 9.041, std: 0.4196, worst: 9.524, n: 3}
-    density_pct: {min: 96.29792469907656, mean: 96.56, std: 0.08816, worst: 96.49, n: 3}
-    density_pct[0.3-1m]: {min: 92.99774503000201, mean: 93.1, std: 0.03419, worst: 93.07, n: 3}
-    density_pct[1-2m]: {min: 96.4930800273309, mean: 97.54, std: 0.3477, worst: 97.27, n: 3}
-    density_pct[2-3m]: {min: 99.0275987463409, mean: 99.43, std: 0.133, worst: 99.29, n: 3}
-    density_pct[3-4.5m]: {min: 87.03814500176283, mean: 88.18, std: 0.3814, worst: 87.82, n: 3}
-    depth_abs_bias_pct: {max: 0.6598096485881864, mean: 0.4772, std: 0.06088, worst: 0.5169, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 1.1354637094754192, mean: 0.7779, std: 0.1192, worst: 0.8563, n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.5042449576757195, mean: 0.3745, std: 0.04325, worst: 0.3999, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 0.5558030301087726, mean: 0.1772, std: 0.1262, worst: 0.3045, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 34.34401891813389, mean: 18.63, std: 5.238, worst: 21.75, n: 3}
-    depth_absrel: {max: 0.583061505862077, mean: 0.2196, std: 0.1212, worst: 0.3569, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.02187162559035129, mean: 0.0192, std: 0.0008891, worst: 0.02003, n: 3}
-    depth_absrel[1-2m]: {max: 0.8185045960777885, mean: 0.2181, std: 0.2001, worst: 0.4492, n: 3}
-    depth_absrel[2-3m]: {max: 2.944572686251908, mean: 1.02, std: 0.6415, worst: 1.733, n: 3}
-    depth_absrel[3-4.5m]: {max: 1.867528872401682, mean: 0.7346, std: 0.3777, worst: 1.161, n: 3}
-    depth_delta1.25_pct: {min: 90.04569510775903, mean: 90.83, std: 0.2622, worst: 90.58, n: 3}
-    depth_rmse_m: {max: 162.1173401759013, mean: 39.43, std: 40.9, worst: 86.44, n: 3}
-    epe_px: {max: 1.0970200465131714, mean: 0.8988, std: 0.06609, worst: 0.9737, n: 3}
-    epe_px[0.3-1m]: {max: 0.9702912714046141, mean: 0.8572, std: 0.03769, worst: 0.8949, n: 3}
-    epe_px[1-2m]: {max: 0.9077468505396624, mean: 0.7542, std: 0.05119, worst: 0.8109, n: 3}
-    epe_px[2-3m]: {max: 3.534077164129881, mean: 1.973, std: 0.5205, worst: 2.574, n: 3}
-    epe_px[3-4.5m]: {max: 3.133995934776861, mean: 2.543, std: 0.1969, worst: 2.732, n: 3}
-    occ_iou: {min: 0.11379701098698271, mean: 0.2096, std: 0.03194, worst: 0.1754, n: 3}
-    occ_precision: {min: 0.3128064979918753, mean: 0.4233, std: 0.03682, worst: 0.3869, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    bad0.5_pct: {max: 46.957337558086245, mean: 42.56, std: 1.466, worst: 44.08, n: 3}
+    bad1_pct: {max: 36.89266562462785, mean: 32.46, std: 1.477, worst: 34.05, n: 3}
+    bad2_pct: {max: 23.620367347798524, mean: 19.73, std: 1.298, worst: 21.13, n: 3}
+    bad2_pct[0.3-1m]: {max: 26.834733897497188, mean: 22.05, std: 1.594, worst: 23.28, n: 3}
+    bad2_pct[1-2m]: {max: 15.003813106761488, mean: 14.32, std: 0.2279, worst: 14.56, n: 3}
+    bad2_pct[2-3m]: {max: 76.63851709236238, mean: 39.71, std: 12.31, worst: 53.91, n: 3}
+    bad2_pct[3-4.5m]: {max: 85.6309466557361, mean: 74.92, std: 3.572, worst: 79.01, n: 3}
+    bad3_pct: {max: 19.579039908573822, mean: 15.89, std: 1.229, worst: 17.29, n: 3}
+    d1_pct: {max: 19.579039908573822, mean: 15.89, std: 1.229, worst: 17.29, n: 3}
+    density_pct: {min: 85.99947008407958, mean: 88.73, std: 0.9102, worst: 87.7, n: 3}
+    density_pct[0.3-1m]: {min: 85.52357284682266, mean: 87.96, std: 0.8113, worst: 87.26, n: 3}
+    density_pct[1-2m]: {min: 91.55720318480361, mean: 92.18, std: 0.2089, worst: 92.04, n: 3}
+    density_pct[2-3m]: {min: 45.8396738598622, mean: 74.81, std: 9.657, worst: 63.67, n: 3}
+    density_pct[3-4.5m]: {min: 49.07853112670261, mean: 55.71, std: 2.209, worst: 53.21, n: 3}
+    depth_abs_bias_pct: {max: 0.3959927413163604, mean: 0.2843, std: 0.03722, worst: 0.3109, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.866234454332719, mean: 0.6048, std: 0.08716, worst: 0.679, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 0.3389868799929976, mean: 0.2231, std: 0.03863, worst: 0.2616, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.12656541987450157, mean: 0.07924, std: 0.01578, worst: 0.09248,
+      n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 29.821374302860143, mean: 14.6, std: 5.075, worst: 18.26, n: 3}
+    depth_absrel: {max: 2.213405156150339, mean: 0.9524, std: 0.4203, worst: 1.408, n: 3}
+    depth_absrel[0.3-1m]: {max: 7.6536447815997235, mean: 2.407, std: 1.749, worst: 4.37, n: 3}
+    depth_absrel[1-2m]: {max: 1.3201593200678792, mean: 0.5021, std: 0.2727, worst: 0.7549, n: 3}
+    depth_absrel[2-3m]: {max: 3.5033624773356036, mean: 0.7493, std: 0.918, worst: 1.809, n: 3}
+    depth_absrel[3-4.5m]: {max: 1.3183359823464311, mean: 0.6437, std: 0.2249, worst: 0.8817, n: 3}
+    depth_delta1.25_pct: {min: 81.23311515769437, mean: 84.4, std: 1.057, worst: 83.21, n: 3}
+    depth_rmse_m: {max: 883.1847570829692, mean: 193.5, std: 229.9, worst: 456.7, n: 3}
+    epe_px: {max: 1.353618622101054, mean: 1.111, std: 0.08088, worst: 1.204, n: 3}
+    epe_px[0.3-1m]: {max: 1.9345723771553103, mean: 1.624, std: 0.1035, worst: 1.743, n: 3}
+    epe_px[1-2m]: {max: 0.9784404241552944, mean: 0.926, std: 0.01749, worst: 0.944, n: 3}
+    epe_px[2-3m]: {max: 3.0634801206242166, mean: 1.475, std: 0.5295, worst: 2.085, n: 3}
+    epe_px[3-4.5m]: {max: 4.908374404111541, mean: 3.502, std: 0.4687, worst: 4.043, n: 3}
+    occ_iou: {min: 0.05827692507565718, mean: 0.4031, std: 0.115, worst: 0.2973, n: 3}
+    occ_precision: {min: 0.4238591942413913, mean: 0.776, std: 0.1174, worst: 0.6667, n: 3}
+    occ_recall: {min: 0.8745150383333687, mean: 0.9003, std: 0.008604, worst: 0.8919, n: 3}
   textureless-wall-v0/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1639,127 +1616,125 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.8337120820892276, mean: 3.834, std: 5.439e-16, worst: 3.834, n: 3}
   textureless-wall-v0/v0/stereo:
-    bad0.5_pct: {max: 10.825540557915248, mean: 10.33, std: 0.164, worst: 10.5, n: 3}
-    bad1_pct: {max: 8.272537708093527, mean: 7.802, std: 0.1567, worst: 7.961, n: 3}
-    bad2_pct: {max: 4.523685490772557, mean: 4.201, std: 0.1075, worst: 4.312, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.260510429943995, mean: 10.94, std: 0.4387, worst: 11.32, n: 3}
-    bad2_pct[1-2m]: {max: 0.9815807035332086, mean: 0.9759, std: 0.001896, worst: 0.9772, n: 3}
-    bad2_pct[2-3m]: {max: 10.611088529548867, mean: 8.017, std: 0.8646, worst: 8.73, n: 3}
-    bad2_pct[3-4.5m]: {max: 24.04636446905291, mean: 21.16, std: 0.9609, worst: 22.27, n: 3}
-    bad3_pct: {max: 3.4375613840072425, mean: 3.232, std: 0.06836, worst: 3.308, n: 3}
-    confidence_auc: {min: 0.5852643163299923, mean: 0.68, std: 0.03158, worst: 0.6455, n: 3}
-    d1_pct: {max: 3.4375613840072425, mean: 3.232, std: 0.06836, worst: 3.308, n: 3}
-    density_pct: {min: 97.090315511402, mean: 97.11, std: 0.006921, worst: 97.11, n: 3}
-    density_pct[0.3-1m]: {min: 92.84751064525669, mean: 92.86, std: 0.003729, worst: 92.86, n: 3}
-    density_pct[1-2m]: {min: 99.0188077905023, mean: 99.02, std: 0.001812, worst: 99.02, n: 3}
-    density_pct[2-3m]: {min: 92.84516942127239, mean: 93.25, std: 0.1357, worst: 93.1, n: 3}
-    density_pct[3-4.5m]: {min: 78.56255479418608, mean: 79.49, std: 0.3078, worst: 79.15, n: 3}
-    depth_abs_bias_pct: {max: 0.022748543835163434, mean: 0.01132, std: 0.003809, worst: 0.01488, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04463112991544194, mean: 0.0336, std: 0.003678, worst: 0.03784,
+    bad0.5_pct: {max: 56.51613881432594, mean: 56.27, std: 0.08205, worst: 56.36, n: 3}
+    bad1_pct: {max: 56.01822332159181, mean: 55.84, std: 0.05786, worst: 55.91, n: 3}
+    bad2_pct: {max: 55.86629524169085, mean: 55.69, std: 0.05785, worst: 55.75, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.876610678544711, mean: 7.701, std: 0.0584, worst: 7.761, n: 3}
+    bad2_pct[1-2m]: {max: 80.478028982187, mean: 80.45, std: 0.009792, worst: 80.46, n: 3}
+    bad2_pct[2-3m]: {max: 22.008648242021174, mean: 20.24, std: 0.5879, worst: 20.8, n: 3}
+    bad2_pct[3-4.5m]: {max: 42.691031976501925, mean: 38.59, std: 1.368, worst: 39.71, n: 3}
+    bad3_pct: {max: 55.827301804622024, mean: 55.65, std: 0.05814, worst: 55.71, n: 3}
+    d1_pct: {max: 55.827301804622024, mean: 55.65, std: 0.05814, worst: 55.71, n: 3}
+    density_pct: {min: 44.99209664391169, mean: 45.07, std: 0.02746, worst: 45.05, n: 3}
+    density_pct[0.3-1m]: {min: 92.5174975736064, mean: 92.78, std: 0.08669, worst: 92.68, n: 3}
+    density_pct[1-2m]: {min: 19.744920881109472, mean: 19.78, std: 0.01139, worst: 19.77, n: 3}
+    density_pct[2-3m]: {min: 87.4884495848498, mean: 87.64, std: 0.04902, worst: 87.58, n: 3}
+    density_pct[3-4.5m]: {min: 68.65005736502633, mean: 70.69, std: 0.6814, worst: 70.09, n: 3}
+    depth_abs_bias_pct: {max: 0.007695306127714815, mean: 0.002828, std: 0.001622, worst: 0.004222, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.010917530128858224, mean: 0.006061, std: 0.001619, worst: 0.007106,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 0.02775626838244199, mean: 0.01416, std: 0.004532, worst: 0.01731,
+    depth_abs_bias_pct[1-2m]: {max: 0.027142276717964042, mean: 0.01242, std: 0.004909, worst: 0.01766,
       n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 12.700148299080645, mean: 4.398, std: 2.767, worst: 6.065, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.9971468367417298, mean: 0.4583, std: 0.1796, worst: 0.6642, n: 3}
-    depth_absrel: {max: 0.012894203084713183, mean: 0.01255, std: 0.0001164, worst: 0.01264, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008357877665162758, mean: 0.007907, std: 0.0001504, worst: 0.008003,
+    depth_abs_bias_pct[2-3m]: {max: 0.21383126939358932, mean: 0.1281, std: 0.02856, worst: 0.1605, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.43374061202165126, mean: 0.1347, std: 0.09969, worst: 0.2075,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.008597087529900866, mean: 0.008176, std: 0.0001403, worst: 0.008273, n: 3}
-    depth_absrel[2-3m]: {max: 0.09191113806010343, mean: 0.05522, std: 0.01223, worst: 0.06262, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.05187483874313234, mean: 0.04226, std: 0.003205, worst: 0.04505, n: 3}
-    depth_delta1.25_pct: {min: 96.6158524023685, mean: 96.65, std: 0.009861, worst: 96.63, n: 3}
-    depth_rmse_m: {max: 0.2793324784207602, mean: 0.2178, std: 0.02051, worst: 0.2402, n: 3}
-    epe_px: {max: 0.29456647307542944, mean: 0.2731, std: 0.007167, worst: 0.2809, n: 3}
-    epe_px[0.3-1m]: {max: 0.4249084355886909, mean: 0.3989, std: 0.008671, worst: 0.4042, n: 3}
-    epe_px[1-2m]: {max: 0.19082413197223358, mean: 0.1806, std: 0.003392, worst: 0.1829, n: 3}
-    epe_px[2-3m]: {max: 1.1044596660172792, mean: 0.6733, std: 0.1437, worst: 0.7679, n: 3}
-    epe_px[3-4.5m]: {max: 0.49397701682528944, mean: 0.3859, std: 0.03603, worst: 0.4189, n: 3}
-    occ_iou: {min: 0.16442384442742214, mean: 0.318, std: 0.05119, worst: 0.2589, n: 3}
-    occ_precision: {min: 0.19418080397398635, mean: 0.6626, std: 0.1561, worst: 0.4828, n: 3}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
+    depth_absrel: {max: 0.2685455539858303, mean: 0.08522, std: 0.06111, worst: 0.1541, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.4741238114677903, mean: 0.09588, std: 0.1261, worst: 0.2405, n: 3}
+    depth_absrel[1-2m]: {max: 0.08012044502425172, mean: 0.04426, std: 0.01195, worst: 0.05557, n: 3}
+    depth_absrel[2-3m]: {max: 0.27774722423853593, mean: 0.1216, std: 0.05204, worst: 0.1767, n: 3}
+    depth_absrel[3-4.5m]: {max: 1.1767003058035563, mean: 0.5137, std: 0.221, worst: 0.6446, n: 3}
+    depth_delta1.25_pct: {min: 44.15966743602466, mean: 44.34, std: 0.0586, worst: 44.27, n: 3}
+    depth_rmse_m: {max: 52.59258259497342, mean: 16.38, std: 12.07, worst: 28.11, n: 3}
+    epe_px: {max: 0.3863399956377991, mean: 0.3538, std: 0.01083, worst: 0.3661, n: 3}
+    epe_px[0.3-1m]: {max: 0.2963269708451582, mean: 0.2665, std: 0.009941, worst: 0.2742, n: 3}
+    epe_px[1-2m]: {max: 0.2919007588886858, mean: 0.2778, std: 0.004701, worst: 0.2827, n: 3}
+    epe_px[2-3m]: {max: 1.355030266887566, mean: 1.044, std: 0.1038, worst: 1.147, n: 3}
+    epe_px[3-4.5m]: {max: 1.8527800526353109, mean: 1.304, std: 0.1828, worst: 1.485, n: 3}
+    occ_iou: {min: 0.04197983454209392, mean: 0.0717, std: 0.009908, worst: 0.0625, n: 3}
+    occ_precision: {min: 0.40279528912684426, mean: 0.7437, std: 0.1136, worst: 0.6129, n: 3}
+    occ_recall: {min: 0.24074074074074073, mean: 0.2407, std: 0.0, worst: 0.2407, n: 3}
   textureless-wall-v0/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.302382392861048, mean: 4.044, std: 0.08623, worst: 4.113, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 4.016808067601546, mean: 3.765, std: 0.08399, worst: 3.834, n: 3}
   textureless-wall-v0/v1/stereo:
-    bad0.5_pct: {max: 105.27691339108996, mean: 28.49, std: 25.6, worst: 57.76, n: 3}
-    bad1_pct: {max: 93.07429770430468, mean: 21.15, std: 23.98, worst: 48.83, n: 3}
-    bad2_pct: {max: 85.59350161026188, mean: 17.14, std: 22.82, worst: 43.49, n: 3}
-    bad2_pct[0.3-1m]: {max: 12.686346835106892, mean: 10.93, std: 0.5841, worst: 11.61, n: 3}
-    bad2_pct[1-2m]: {max: 126.19522749254989, mean: 21.19, std: 35.0, worst: 61.6, n: 3}
-    bad2_pct[2-3m]: {max: 9.343949641807814, mean: 7.69, std: 0.5513, worst: 8.325, n: 3}
-    bad2_pct[3-4.5m]: {max: 54.83541058914622, mean: 26.22, std: 9.537, worst: 37.24, n: 3}
-    bad3_pct: {max: 74.07770655054208, mean: 14.48, std: 19.87, worst: 37.42, n: 3}
-    confidence_auc: {min: 0.432425876187994, mean: 0.729, std: 0.09886, worst: 0.6614, n: 3}
-    d1_pct: {max: 74.07770655054208, mean: 14.48, std: 19.87, worst: 37.42, n: 3}
-    density_pct: {min: 95.69847860291976, mean: 96.88, std: 0.3928, worst: 96.42, n: 3}
-    density_pct[0.3-1m]: {min: 92.8322752637198, mean: 92.86, std: 0.00821, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 98.15757160619629, mean: 98.88, std: 0.2421, worst: 98.6, n: 3}
-    density_pct[2-3m]: {min: 91.96433822059412, mean: 92.96, std: 0.3313, worst: 92.58, n: 3}
-    density_pct[3-4.5m]: {min: 45.40238542930954, mean: 73.82, std: 9.471, worst: 62.88, n: 3}
-    depth_abs_bias_pct: {max: 5.409544971170842, mean: 0.9945, std: 1.472, worst: 2.693, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.03999766258382764, mean: 0.02961, std: 0.003462, worst: 0.03207,
+    bad0.5_pct: {max: 57.40435569565973, mean: 56.21, std: 0.3967, worst: 56.56, n: 3}
+    bad1_pct: {max: 56.549553726454945, mean: 55.77, std: 0.2585, worst: 55.96, n: 3}
+    bad2_pct: {max: 56.344151313568474, mean: 55.66, std: 0.2281, worst: 55.83, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.765996453116592, mean: 7.727, std: 0.01304, worst: 7.742, n: 3}
+    bad2_pct[1-2m]: {max: 81.24946896354037, mean: 80.56, std: 0.2292, worst: 80.83, n: 3}
+    bad2_pct[2-3m]: {max: 40.18787881542637, mean: 18.32, std: 7.29, worst: 24.37, n: 3}
+    bad2_pct[3-4.5m]: {max: 48.38578160731834, mean: 39.17, std: 3.072, worst: 42.67, n: 3}
+    bad3_pct: {max: 56.30648188066691, mean: 55.64, std: 0.2224, worst: 55.8, n: 3}
+    d1_pct: {max: 56.30648188066691, mean: 55.64, std: 0.2224, worst: 55.8, n: 3}
+    density_pct: {min: 44.59405916744031, mean: 45.13, std: 0.1775, worst: 44.98, n: 3}
+    density_pct[0.3-1m]: {min: 92.66258921024111, mean: 92.79, std: 0.04323, worst: 92.75, n: 3}
+    density_pct[1-2m]: {min: 19.65461429960193, mean: 19.83, std: 0.05734, worst: 19.78, n: 3}
+    density_pct[2-3m]: {min: 73.53958762374637, mean: 88.31, std: 4.924, worst: 83.9, n: 3}
+    density_pct[3-4.5m]: {min: 44.057111852758155, mean: 67.96, std: 7.967, worst: 58.8, n: 3}
+    depth_abs_bias_pct: {max: 0.0039975587687270265, mean: 0.002089, std: 0.0006361, worst: 0.002737,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 34.136450756803285, mean: 5.778, std: 9.453, worst: 16.69, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 2.5274363845266414, mean: 1.405, std: 0.3742, worst: 1.774, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.856523763080827, mean: 0.188, std: 0.2229, worst: 0.4381, n: 3}
-    depth_absrel: {max: 0.3398415744321988, mean: 0.06448, std: 0.09179, worst: 0.1705, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.008878687494108976, mean: 0.007748, std: 0.0003767, worst: 0.008071,
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009050576954449108, mean: 0.005248, std: 0.001268, worst: 0.006512,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.5071568126055874, mean: 0.08907, std: 0.1394, worst: 0.25, n: 3}
-    depth_absrel[2-3m]: {max: 0.05074553137834507, mean: 0.04655, std: 0.001398, worst: 0.04816, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.05248053946157226, mean: 0.03777, std: 0.004904, worst: 0.04242, n: 3}
-    depth_delta1.25_pct: {min: 54.969311001027435, mean: 90.14, std: 11.72, worst: 76.6, n: 3}
-    depth_rmse_m: {max: 0.9154414431630417, mean: 0.2337, std: 0.2272, worst: 0.4961, n: 3}
-    epe_px: {max: 4.856210597498878, mean: 0.9909, std: 1.288, worst: 2.479, n: 3}
-    epe_px[0.3-1m]: {max: 0.4474566635887512, mean: 0.3916, std: 0.01861, worst: 0.4085, n: 3}
-    epe_px[1-2m]: {max: 7.1694014083024395, mean: 1.318, std: 1.951, worst: 3.57, n: 3}
-    epe_px[2-3m]: {max: 0.6052871924182737, mean: 0.5619, std: 0.01445, worst: 0.5766, n: 3}
-    epe_px[3-4.5m]: {max: 0.47919547818165664, mean: 0.3366, std: 0.04753, worst: 0.3831, n: 3}
-    occ_iou: {min: -0.3718485492075307, mean: 0.2813, std: 0.2177, worst: 0.0303, n: 3}
-    occ_precision: {min: 0.13948832826797075, mean: 0.7256, std: 0.1954, worst: 0.5, n: 3}
-    occ_recall: {min: -0.9916204215842747, mean: 0.6786, std: 0.5567, worst: 0.03571, n: 3}
+    depth_abs_bias_pct[1-2m]: {max: 0.03578319902024517, mean: 0.01101, std: 0.008258, worst: 0.01848,
+      n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.3582592769618742, mean: 0.09215, std: 0.0887, worst: 0.1773, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.2749565393948312, mean: 0.1281, std: 0.04896, worst: 0.1791, n: 3}
+    depth_absrel: {max: 0.08492445088183549, mean: 0.06295, std: 0.007325, worst: 0.0708, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.11856676258083124, mean: 0.06126, std: 0.0191, worst: 0.08321, n: 3}
+    depth_absrel[1-2m]: {max: 0.04850584581993409, mean: 0.03951, std: 0.003, worst: 0.04295, n: 3}
+    depth_absrel[2-3m]: {max: 0.9441113998452338, mean: 0.2147, std: 0.2431, worst: 0.4848, n: 3}
+    depth_absrel[3-4.5m]: {max: 1.3704295419222896, mean: 0.3115, std: 0.353, worst: 0.7052, n: 3}
+    depth_delta1.25_pct: {min: 43.56941430111305, mean: 44.39, std: 0.2746, worst: 44.2, n: 3}
+    depth_rmse_m: {max: 42.782981199020725, mean: 12.93, std: 9.953, worst: 23.08, n: 3}
+    epe_px: {max: 0.4796798011072074, mean: 0.3664, std: 0.03776, worst: 0.394, n: 3}
+    epe_px[0.3-1m]: {max: 0.33882060951200554, mean: 0.2932, std: 0.01521, worst: 0.3107, n: 3}
+    epe_px[1-2m]: {max: 0.6141902268349225, mean: 0.3372, std: 0.09235, worst: 0.4437, n: 3}
+    epe_px[2-3m]: {max: 1.822783767734975, mean: 0.9152, std: 0.3025, worst: 1.142, n: 3}
+    epe_px[3-4.5m]: {max: 2.65109915524762, mean: 1.033, std: 0.5394, worst: 1.372, n: 3}
+    occ_iou: {min: 0.00453139470765157, mean: 0.08975, std: 0.0284, worst: 0.05797, n: 3}
+    occ_precision: {min: 0.4603043445627886, mean: 0.7638, std: 0.1012, worst: 0.6471, n: 3}
+    occ_recall: {min: -0.07481032693794598, mean: 0.2202, std: 0.09835, worst: 0.1071, n: 3}
   textureless-wall-v0/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.170678474572611, mean: 4.099, std: 0.02391, worst: 4.113, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.895541273155353, mean: 3.819, std: 0.02552, worst: 3.834, n: 3}
   textureless-wall-v0/v2/stereo:
-    bad0.5_pct: {max: 52.16815319244334, mean: 21.5, std: 10.22, worst: 30.72, n: 3}
-    bad1_pct: {max: 8.402214968803504, mean: 7.257, std: 0.3817, worst: 7.547, n: 3}
-    bad2_pct: {max: 4.83752617154272, mean: 3.965, std: 0.2908, worst: 4.235, n: 3}
-    bad2_pct[0.3-1m]: {max: 14.056765027627634, mean: 10.97, std: 1.029, worst: 11.99, n: 3}
-    bad2_pct[1-2m]: {max: 0.9795346815480479, mean: 0.9747, std: 0.00161, worst: 0.9765, n: 3}
-    bad2_pct[2-3m]: {max: 9.164404646589551, mean: 7.662, std: 0.5007, worst: 8.233, n: 3}
-    bad2_pct[3-4.5m]: {max: 22.75741229451291, mean: 20.76, std: 0.6661, worst: 21.35, n: 3}
-    bad3_pct: {max: 3.387870135172547, mean: 3.051, std: 0.1124, worst: 3.175, n: 3}
-    confidence_auc: {min: 0.5693251650818646, mean: 0.6593, std: 0.03, worst: 0.6265, n: 3}
-    d1_pct: {max: 3.387870135172547, mean: 3.051, std: 0.1124, worst: 3.175, n: 3}
-    density_pct: {min: 97.08107274209868, mean: 97.11, std: 0.009945, worst: 97.1, n: 3}
-    density_pct[0.3-1m]: {min: 92.83924997047896, mean: 92.86, std: 0.006098, worst: 92.85, n: 3}
-    density_pct[1-2m]: {min: 99.02042238915313, mean: 99.03, std: 0.001639, worst: 99.02, n: 3}
-    density_pct[2-3m]: {min: 93.06797213082321, mean: 93.23, std: 0.05492, worst: 93.19, n: 3}
-    density_pct[3-4.5m]: {min: 78.21669075508157, mean: 79.48, std: 0.4214, worst: 79.23, n: 3}
-    depth_abs_bias_pct: {max: 0.3088489078449739, mean: 0.2796, std: 0.009755, worst: 0.2901, n: 3}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.04824452374488315, mean: 0.03175, std: 0.005497, worst: 0.03635,
+    bad0.5_pct: {max: 56.936621996944446, mean: 56.48, std: 0.1525, worst: 56.61, n: 3}
+    bad1_pct: {max: 55.90785931106818, mean: 55.88, std: 0.009354, worst: 55.89, n: 3}
+    bad2_pct: {max: 55.78995640396539, mean: 55.73, std: 0.019, worst: 55.75, n: 3}
+    bad2_pct[0.3-1m]: {max: 7.934150359647118, mean: 7.764, std: 0.05663, worst: 7.821, n: 3}
+    bad2_pct[1-2m]: {max: 80.61055761067304, mean: 80.45, std: 0.05282, worst: 80.51, n: 3}
+    bad2_pct[2-3m]: {max: 23.32778557022446, mean: 20.49, std: 0.9456, worst: 21.36, n: 3}
+    bad2_pct[3-4.5m]: {max: 43.05524644456363, mean: 37.63, std: 1.808, worst: 38.94, n: 3}
+    bad3_pct: {max: 55.798664206264654, mean: 55.7, std: 0.03346, worst: 55.73, n: 3}
+    d1_pct: {max: 55.798664206264654, mean: 55.7, std: 0.03346, worst: 55.73, n: 3}
+    density_pct: {min: 45.03186746146926, mean: 45.11, std: 0.02471, worst: 45.09, n: 3}
+    density_pct[0.3-1m]: {min: 92.63770398193721, mean: 92.76, std: 0.0392, worst: 92.71, n: 3}
+    density_pct[1-2m]: {min: 19.68777549796252, mean: 19.79, std: 0.03505, worst: 19.75, n: 3}
+    density_pct[2-3m]: {min: 85.98531116493835, mean: 87.93, std: 0.6469, worst: 87.47, n: 3}
+    density_pct[3-4.5m]: {min: 68.69518464002924, mean: 72.28, std: 1.193, worst: 71.18, n: 3}
+    depth_abs_bias_pct: {max: 0.010652854030647746, mean: 0.002547, std: 0.002702, worst: 0.005632, n: 3}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.010475753922873251, mean: 0.006455, std: 0.00134, worst: 0.007916,
       n: 3}
-    depth_abs_bias_pct[1-2m]: {max: 1.282147102181137, mean: 0.626, std: 0.2187, worst: 0.8782, n: 3}
-    depth_abs_bias_pct[2-3m]: {max: 9.710399342619228, mean: 2.584, std: 2.376, worst: 5.269, n: 3}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.719196190880335, mean: 0.3407, std: 0.1262, worst: 0.4747, n: 3}
-    depth_absrel: {max: 0.020126474439835198, mean: 0.01401, std: 0.002038, worst: 0.01612, n: 3}
-    depth_absrel[0.3-1m]: {max: 0.009817011920058927, mean: 0.007541, std: 0.0007587, worst: 0.008281,
+    depth_abs_bias_pct[1-2m]: {max: 0.04757605312175061, mean: 0.01545, std: 0.01071, worst: 0.02619,
       n: 3}
-    depth_absrel[1-2m]: {max: 0.023428504468127172, mean: 0.01231, std: 0.003705, worst: 0.01627, n: 3}
-    depth_absrel[2-3m]: {max: 0.07956996457567554, mean: 0.04887, std: 0.01023, worst: 0.05997, n: 3}
-    depth_absrel[3-4.5m]: {max: 0.04584294667841113, mean: 0.03758, std: 0.002753, worst: 0.04029, n: 3}
-    depth_delta1.25_pct: {min: 96.75748591438978, mean: 96.87, std: 0.03914, worst: 96.84, n: 3}
-    depth_rmse_m: {max: 0.20141333257453684, mean: 0.12, std: 0.02713, worst: 0.151, n: 3}
-    epe_px: {max: 0.4352260333972125, mean: 0.3014, std: 0.04461, worst: 0.3413, n: 3}
-    epe_px[0.3-1m]: {max: 0.497691118972416, mean: 0.3806, std: 0.03904, worst: 0.419, n: 3}
-    epe_px[1-2m]: {max: 0.5090016074021702, mean: 0.2724, std: 0.07888, worst: 0.3547, n: 3}
-    epe_px[2-3m]: {max: 0.9418282705075426, mean: 0.59, std: 0.1173, worst: 0.715, n: 3}
-    epe_px[3-4.5m]: {max: 0.4242979933989077, mean: 0.338, std: 0.02875, worst: 0.3679, n: 3}
-    occ_iou: {min: -0.2572185553192299, mean: 0.1469, std: 0.1347, worst: 0.06364, n: 3}
-    occ_precision: {min: 0.5676918209335796, mean: 0.6766, std: 0.0363, worst: 0.6393, n: 3}
-    occ_recall: {min: 0.1433151877730201, mean: 0.7619, std: 0.2062, worst: 0.6429, n: 3}
+    depth_abs_bias_pct[2-3m]: {max: 0.17782774605513013, mean: 0.08598, std: 0.03062, worst: 0.1145, n: 3}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.5590895176654324, mean: 0.1248, std: 0.1448, worst: 0.2918, n: 3}
+    depth_absrel: {max: 0.16619187539695832, mean: 0.124, std: 0.01405, worst: 0.1377, n: 3}
+    depth_absrel[0.3-1m]: {max: 0.16583752570251697, mean: 0.1388, std: 0.009022, worst: 0.1471, n: 3}
+    depth_absrel[1-2m]: {max: 0.20739811345815462, mean: 0.0811, std: 0.0421, worst: 0.1178, n: 3}
+    depth_absrel[2-3m]: {max: 0.8259506348225059, mean: 0.3046, std: 0.1738, worst: 0.4334, n: 3}
+    depth_absrel[3-4.5m]: {max: 1.0547708829538176, mean: 0.5483, std: 0.1688, worst: 0.7099, n: 3}
+    depth_delta1.25_pct: {min: 44.26187650357584, mean: 44.29, std: 0.01061, worst: 44.28, n: 3}
+    depth_rmse_m: {max: 52.628502075160185, mean: 21.22, std: 10.47, worst: 33.31, n: 3}
+    epe_px: {max: 0.4121738288173612, mean: 0.3866, std: 0.00854, worst: 0.3959, n: 3}
+    epe_px[0.3-1m]: {max: 0.36037145936890136, mean: 0.291, std: 0.02313, worst: 0.3075, n: 3}
+    epe_px[1-2m]: {max: 0.37535017378258867, mean: 0.3004, std: 0.02498, worst: 0.3179, n: 3}
+    epe_px[2-3m]: {max: 1.3732390906760579, mean: 1.118, std: 0.08517, worst: 1.214, n: 3}
+    epe_px[3-4.5m]: {max: 1.6026811108344792, mean: 1.355, std: 0.08263, worst: 1.422, n: 3}
+    occ_iou: {min: 0.009415776772437531, mean: 0.08514, std: 0.02524, worst: 0.05682, n: 3}
+    occ_precision: {min: 0.08122771810925422, mean: 0.6852, std: 0.2013, worst: 0.4595, n: 3}
+    occ_recall: {min: 0.2142857142857143, mean: 0.2679, std: 0.01786, worst: 0.25, n: 3}

@@ -56,82 +56,78 @@ jobs:
     time_to_goal_s: {max: 8.070820393249491, mean: 7.4, std: 0.2236, worst: 7.8, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
   box-1m-v0/v0/stereo:
-    bad0.5_pct: {max: 13.418093049013358, mean: 12.18, std: 0.4112, worst: 12.64, n: 5}
-    bad1_pct: {max: 10.152988210364708, mean: 8.96, std: 0.3978, worst: 9.401, n: 5}
-    bad2_pct: {max: 4.956080008794483, mean: 4.549, std: 0.1358, worst: 4.759, n: 5}
-    bad2_pct[0.3-1m]: {max: 4.535771057448453, mean: 3.931, std: 0.2015, worst: 4.182, n: 5}
-    bad2_pct[1-2m]: {max: 8.280681917380967, mean: 8.219, std: 0.02042, worst: 8.25, n: 5}
-    bad2_pct[2-3m]: {max: 7.494871360119583, mean: 5.756, std: 0.5795, worst: 6.449, n: 5}
-    bad2_pct[3-4.5m]: {max: 18.778351278403104, mean: 16.88, std: 0.6312, worst: 17.82, n: 5}
-    bad3_pct: {max: 3.5552438906499604, mean: 3.372, std: 0.06115, worst: 3.468, n: 5}
-    confidence_auc: {min: 0.5976785768149263, mean: 0.6467, std: 0.01636, worst: 0.6252, n: 5}
-    d1_pct: {max: 3.5552438906499604, mean: 3.372, std: 0.06115, worst: 3.468, n: 5}
-    density_pct: {min: 96.74173652421614, mean: 96.76, std: 0.007114, worst: 96.76, n: 5}
-    density_pct[0.3-1m]: {min: 97.36587719511361, mean: 97.37, std: 0.0008176, worst: 97.37, n: 5}
-    density_pct[1-2m]: {min: 91.71685850349303, mean: 91.78, std: 0.02218, worst: 91.75, n: 5}
-    density_pct[2-3m]: {min: 95.40288592799841, mean: 95.6, std: 0.06483, worst: 95.49, n: 5}
-    density_pct[3-4.5m]: {min: 82.71429801491794, mean: 83.54, std: 0.2758, worst: 83.24, n: 5}
-    depth_abs_bias_pct: {max: 0.03103633408677961, mean: 0.02656, std: 0.001492, worst: 0.02874, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.02875849524665924, mean: 0.02455, std: 0.001402, worst: 0.02658,
+    bad0.5_pct: {max: 7.574534472368098, mean: 7.273, std: 0.1005, worst: 7.431, n: 5}
+    bad1_pct: {max: 6.857975998095263, mean: 6.56, std: 0.09926, worst: 6.726, n: 5}
+    bad2_pct: {max: 6.703180069559314, mean: 6.392, std: 0.1038, worst: 6.566, n: 5}
+    bad2_pct[0.3-1m]: {max: 2.9055728359487367, mean: 2.829, std: 0.02546, worst: 2.87, n: 5}
+    bad2_pct[1-2m]: {max: 14.115888182751231, mean: 13.51, std: 0.2017, worst: 13.75, n: 5}
+    bad2_pct[2-3m]: {max: 17.931998145309194, mean: 16.42, std: 0.5047, worst: 17.06, n: 5}
+    bad2_pct[3-4.5m]: {max: 38.042894036242934, mean: 33.75, std: 1.431, worst: 35.93, n: 5}
+    bad3_pct: {max: 6.668976065050685, mean: 6.359, std: 0.1034, worst: 6.533, n: 5}
+    d1_pct: {max: 6.668976065050685, mean: 6.359, std: 0.1034, worst: 6.533, n: 5}
+    density_pct: {min: 94.33653945403051, mean: 94.6, std: 0.08771, worst: 94.48, n: 5}
+    density_pct[0.3-1m]: {min: 97.26684872051449, mean: 97.36, std: 0.0304, worst: 97.3, n: 5}
+    density_pct[1-2m]: {min: 89.05499203244784, mean: 89.49, std: 0.1454, worst: 89.35, n: 5}
+    density_pct[2-3m]: {min: 86.50661040045833, mean: 88.17, std: 0.5533, worst: 87.46, n: 5}
+    density_pct[3-4.5m]: {min: 69.44734837018107, mean: 73.86, std: 1.471, worst: 72.62, n: 5}
+    depth_abs_bias_pct: {max: 0.02045057219077876, mean: 0.01717, std: 0.001095, worst: 0.01812, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.01836950988146355, mean: 0.01608, std: 0.0007648, worst: 0.0169,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.021169590338460657, mean: 0.00863, std: 0.00418, worst: 0.01354,
+    depth_abs_bias_pct[1-2m]: {max: 0.028005238912203377, mean: 0.009612, std: 0.006131, worst: 0.01507,
       n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 10.56695330375465, mean: 3.836, std: 2.244, worst: 6.284, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.087442340648903, mean: 0.5295, std: 0.186, worst: 0.7911, n: 5}
-    depth_absrel: {max: 0.01101158643590023, mean: 0.009779, std: 0.0004108, worst: 0.01015, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.0036677059125344606, mean: 0.003273, std: 0.0001317, worst: 0.003429,
-      n: 5}
-    depth_absrel[1-2m]: {max: 0.007033142753157508, mean: 0.005345, std: 0.0005626, worst: 0.00635, n: 5}
-    depth_absrel[2-3m]: {max: 0.07837149301509334, mean: 0.05379, std: 0.008193, worst: 0.06359, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.054774773077146996, mean: 0.04077, std: 0.004667, worst: 0.04635, n: 5}
-    depth_delta1.25_pct: {min: 96.0327569108091, mean: 96.29, std: 0.0853, worst: 96.22, n: 5}
-    depth_rmse_m: {max: 0.1678767726998358, mean: 0.1367, std: 0.01041, worst: 0.151, n: 5}
-    epe_px: {max: 0.20135761488128465, mean: 0.1794, std: 0.007321, worst: 0.1881, n: 5}
-    epe_px[0.3-1m]: {max: 0.1756556661480852, mean: 0.1546, std: 0.00703, worst: 0.1628, n: 5}
-    epe_px[1-2m]: {max: 0.14332598942316244, mean: 0.1136, std: 0.009896, worst: 0.1313, n: 5}
-    epe_px[2-3m]: {max: 0.955065319962788, mean: 0.6581, std: 0.09898, worst: 0.7857, n: 5}
-    epe_px[3-4.5m]: {max: 0.508270390512211, mean: 0.3695, std: 0.04624, worst: 0.4235, n: 5}
-    occ_iou: {min: 0.20701645906743532, mean: 0.315, std: 0.03601, worst: 0.2571, n: 5}
-    occ_precision: {min: 0.35824759626217306, mean: 0.6677, std: 0.1032, worst: 0.5172, n: 5}
+    depth_abs_bias_pct[2-3m]: {max: 0.2655051400238681, mean: 0.1011, std: 0.05479, worst: 0.1816, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.2602106248045668, mean: 0.08468, std: 0.05851, worst: 0.139, n: 5}
+    depth_absrel: {max: 0.07085241793289032, mean: 0.03831, std: 0.01085, worst: 0.04591, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.05591586694275133, mean: 0.02068, std: 0.01174, worst: 0.03257, n: 5}
+    depth_absrel[1-2m]: {max: 0.19663679865025438, mean: 0.1063, std: 0.0301, worst: 0.1418, n: 5}
+    depth_absrel[2-3m]: {max: 0.2404088370855748, mean: 0.0858, std: 0.05154, worst: 0.1719, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.8170890940213206, mean: 0.3479, std: 0.1564, worst: 0.5996, n: 5}
+    depth_delta1.25_pct: {min: 93.35470347374836, mean: 93.66, std: 0.1003, worst: 93.48, n: 5}
+    depth_rmse_m: {max: 14.208280175135883, mean: 5.585, std: 2.874, worst: 10.67, n: 5}
+    epe_px: {max: 0.3225843214140861, mean: 0.274, std: 0.01619, worst: 0.2997, n: 5}
+    epe_px[0.3-1m]: {max: 0.13508406005285223, mean: 0.1184, std: 0.005564, worst: 0.1256, n: 5}
+    epe_px[1-2m]: {max: 0.7391335281046965, mean: 0.6217, std: 0.03914, worst: 0.6774, n: 5}
+    epe_px[2-3m]: {max: 1.2877373471191098, mean: 0.973, std: 0.1049, worst: 1.135, n: 5}
+    epe_px[3-4.5m]: {max: 2.147851978862625, mean: 1.361, std: 0.2622, worst: 1.767, n: 5}
+    occ_iou: {min: 0.30966923805913543, mean: 0.3464, std: 0.01224, worst: 0.3333, n: 5}
+    occ_precision: {min: 0.7230556242090126, mean: 0.8251, std: 0.03403, worst: 0.7879, n: 5}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
   box-1m-v0/v1/stereo:
-    bad0.5_pct: {max: 19.450134808701783, mean: 13.75, std: 1.9, worst: 15.44, n: 5}
-    bad1_pct: {max: 14.327090265227193, mean: 10.09, std: 1.413, worst: 11.06, n: 5}
-    bad2_pct: {max: 6.9025649970025995, mean: 5.163, std: 0.5799, worst: 5.505, n: 5}
-    bad2_pct[0.3-1m]: {max: 9.52841617916924, mean: 6.233, std: 1.098, worst: 7.384, n: 5}
-    bad2_pct[1-2m]: {max: 4.277450667250027, mean: 2.771, std: 0.5022, worst: 3.576, n: 5}
-    bad2_pct[2-3m]: {max: 15.597835316094534, mean: 6.686, std: 2.971, worst: 11.82, n: 5}
-    bad2_pct[3-4.5m]: {max: 18.6327741807122, mean: 16.55, std: 0.6937, worst: 17.64, n: 5}
-    bad3_pct: {max: 4.179810652524053, mean: 3.623, std: 0.1854, worst: 3.75, n: 5}
-    confidence_auc: {min: 0.5798961114235452, mean: 0.6762, std: 0.03209, worst: 0.6256, n: 5}
-    d1_pct: {max: 4.179810652524053, mean: 3.623, std: 0.1854, worst: 3.75, n: 5}
-    density_pct: {min: 96.72145903551784, mean: 96.78, std: 0.01982, worst: 96.76, n: 5}
-    density_pct[0.3-1m]: {min: 95.6253667911653, mean: 96.47, std: 0.2823, worst: 96.18, n: 5}
-    density_pct[1-2m]: {min: 95.72221457737234, mean: 97.24, std: 0.5043, worst: 96.43, n: 5}
-    density_pct[2-3m]: {min: 95.17574501738775, mean: 95.66, std: 0.1599, worst: 95.47, n: 5}
-    density_pct[3-4.5m]: {min: 82.05233465840502, mean: 84.2, std: 0.716, worst: 83.37, n: 5}
-    depth_abs_bias_pct: {max: 0.03686315450989288, mean: 0.009636, std: 0.009076, worst: 0.02266, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.03875078477963546, mean: 0.0102, std: 0.009515, worst: 0.02548,
+    bad0.5_pct: {max: 8.219643534406497, mean: 7.354, std: 0.2886, worst: 7.675, n: 5}
+    bad1_pct: {max: 7.37015373687701, mean: 6.727, std: 0.2144, worst: 6.98, n: 5}
+    bad2_pct: {max: 7.237958955710165, mean: 6.581, std: 0.2191, worst: 6.847, n: 5}
+    bad2_pct[0.3-1m]: {max: 4.978117691313532, mean: 3.876, std: 0.3672, worst: 4.228, n: 5}
+    bad2_pct[1-2m]: {max: 7.1553079798526875, mean: 4.606, std: 0.8497, worst: 5.966, n: 5}
+    bad2_pct[2-3m]: {max: 21.256854418556667, mean: 17.48, std: 1.259, worst: 19.02, n: 5}
+    bad2_pct[3-4.5m]: {max: 42.5432641823279, mean: 35.06, std: 2.496, worst: 36.44, n: 5}
+    bad3_pct: {max: 7.209829168589012, mean: 6.557, std: 0.2176, worst: 6.821, n: 5}
+    d1_pct: {max: 7.209829168589012, mean: 6.557, std: 0.2176, worst: 6.821, n: 5}
+    density_pct: {min: 93.81632426793072, mean: 94.48, std: 0.2222, worst: 94.2, n: 5}
+    density_pct[0.3-1m]: {min: 95.36690954612472, mean: 96.4, std: 0.3442, worst: 96.09, n: 5}
+    density_pct[1-2m]: {min: 94.45074159820757, mean: 96.43, std: 0.6601, worst: 95.34, n: 5}
+    density_pct[2-3m]: {min: 83.79805185512126, mean: 87.29, std: 1.164, worst: 85.97, n: 5}
+    density_pct[3-4.5m]: {min: 67.70602944232482, mean: 73.32, std: 1.871, worst: 71.64, n: 5}
+    depth_abs_bias_pct: {max: 0.023081585443072275, mean: 0.006634, std: 0.005482, worst: 0.01474, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.024615458116193405, mean: 0.005636, std: 0.006327, worst: 0.01569,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.021213002451198962, mean: 0.008026, std: 0.004396, worst: 0.01194,
+    depth_abs_bias_pct[1-2m]: {max: 0.0192376401810652, mean: 0.006555, std: 0.004228, worst: 0.01172,
       n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 10.837313000479648, mean: 3.58, std: 2.419, worst: 5.965, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 1.0146767972822173, mean: 0.4108, std: 0.2013, worst: 0.6947, n: 5}
-    depth_absrel: {max: 0.016723146329066164, mean: 0.01113, std: 0.001864, worst: 0.01298, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.007585977869851724, mean: 0.004908, std: 0.0008926, worst: 0.005646,
-      n: 5}
-    depth_absrel[1-2m]: {max: 0.004318293441095896, mean: 0.002754, std: 0.0005213, worst: 0.003362, n: 5}
-    depth_absrel[2-3m]: {max: 0.09790644756652334, mean: 0.05379, std: 0.0147, worst: 0.07173, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.0669296706238702, mean: 0.0445, std: 0.007475, worst: 0.05282, n: 5}
-    depth_delta1.25_pct: {min: 95.61705065084493, mean: 96.19, std: 0.19, worst: 95.95, n: 5}
-    depth_rmse_m: {max: 0.3198179149921442, mean: 0.1706, std: 0.04975, worst: 0.2507, n: 5}
-    epe_px: {max: 0.3375292953439084, mean: 0.2166, std: 0.04029, worst: 0.2602, n: 5}
-    epe_px[0.3-1m]: {max: 0.3745942030811192, mean: 0.2387, std: 0.04528, worst: 0.2776, n: 5}
-    epe_px[1-2m]: {max: 0.0962992192495435, mean: 0.06537, std: 0.01031, worst: 0.07659, n: 5}
-    epe_px[2-3m]: {max: 1.1417038089723845, mean: 0.6476, std: 0.1647, worst: 0.8266, n: 5}
-    epe_px[3-4.5m]: {max: 0.6207892421555017, mean: 0.4059, std: 0.07163, worst: 0.4783, n: 5}
-    occ_iou: {min: 0.1147237642846411, mean: 0.2867, std: 0.05731, worst: 0.2222, n: 5}
-    occ_precision: {min: 0.23827958343279987, mean: 0.5733, std: 0.1117, worst: 0.4231, n: 5}
+    depth_abs_bias_pct[2-3m]: {max: 0.22893494707670753, mean: 0.06789, std: 0.05368, worst: 0.1451, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.30667695822162855, mean: 0.1482, std: 0.05284, worst: 0.23, n: 5}
+    depth_absrel: {max: 0.3887358162491172, mean: 0.104, std: 0.09492, worst: 0.2653, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.5873355303529473, mean: 0.1232, std: 0.1547, worst: 0.3862, n: 5}
+    depth_absrel[1-2m]: {max: 0.2401158209946559, mean: 0.05367, std: 0.06215, worst: 0.1621, n: 5}
+    depth_absrel[2-3m]: {max: 0.33894494951142595, mean: 0.1115, std: 0.07582, worst: 0.2276, n: 5}
+    depth_absrel[3-4.5m]: {max: 2.2025671044425508, mean: 0.6642, std: 0.5128, worst: 1.463, n: 5}
+    depth_delta1.25_pct: {min: 92.80782104584182, mean: 93.47, std: 0.2191, worst: 93.2, n: 5}
+    depth_rmse_m: {max: 151.5704226280725, mean: 29.76, std: 40.6, worst: 101.4, n: 5}
+    epe_px: {max: 0.34205645120904693, mean: 0.2905, std: 0.01718, worst: 0.3114, n: 5}
+    epe_px[0.3-1m]: {max: 0.19823599201584327, mean: 0.1648, std: 0.01114, worst: 0.1773, n: 5}
+    epe_px[1-2m]: {max: 0.3241973401451198, mean: 0.2154, std: 0.03628, worst: 0.2644, n: 5}
+    epe_px[2-3m]: {max: 1.3785497489382044, mean: 1.044, std: 0.1114, worst: 1.191, n: 5}
+    epe_px[3-4.5m]: {max: 1.8374057086084594, mean: 1.446, std: 0.1304, worst: 1.645, n: 5}
+    occ_iou: {min: 0.3356270129429102, mean: 0.4238, std: 0.0294, worst: 0.3913, n: 5}
+    occ_precision: {min: 0.8420521858301775, mean: 0.9113, std: 0.02308, worst: 0.8788, n: 5}
     occ_recall: {min: 0.9065672250606138, mean: 0.9879, std: 0.0271, worst: 0.9394, n: 5}
   box-2m-v0/v0/episode-calibrated:
     calib_baseline_err_rel: {max: 0.0004493067743640726, mean: 0.0001369, std: 0.0001041, worst: 0.0002497,
@@ -174,156 +170,152 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     smoothed_length_m: {max: 3.4048562501747566, mean: 3.405, std: 4.965e-16, worst: 3.405, n: 5}
   box-2m-v0/v0/stereo:
-    bad0.5_pct: {max: 17.075396227757146, mean: 15.72, std: 0.4531, worst: 16.12, n: 5}
-    bad1_pct: {max: 12.74416887173766, mean: 11.47, std: 0.4244, worst: 11.9, n: 5}
-    bad2_pct: {max: 5.972623438670576, mean: 5.538, std: 0.1448, worst: 5.758, n: 5}
-    bad2_pct[0.3-1m]: {max: 12.30219672037033, mean: 10.66, std: 0.5464, worst: 11.34, n: 5}
-    bad2_pct[1-2m]: {max: 3.0172103036568596, mean: 2.994, std: 0.007582, worst: 3.007, n: 5}
-    bad2_pct[2-3m]: {max: 2.162572527251035, mean: 1.69, std: 0.1577, worst: 1.919, n: 5}
-    bad2_pct[3-4.5m]: {max: 14.403776606320973, mean: 12.95, std: 0.4844, worst: 13.67, n: 5}
-    bad3_pct: {max: 4.0921527256125225, mean: 3.916, std: 0.05879, worst: 4.007, n: 5}
-    confidence_auc: {min: 0.40074443577523905, mean: 0.4587, std: 0.01931, worst: 0.434, n: 5}
-    d1_pct: {max: 4.0921527256125225, mean: 3.916, std: 0.05879, worst: 4.007, n: 5}
-    density_pct: {min: 96.22846353841797, mean: 96.25, std: 0.00851, worst: 96.25, n: 5}
-    density_pct[0.3-1m]: {min: 92.85557041550605, mean: 92.86, std: 0.002217, worst: 92.86, n: 5}
-    density_pct[1-2m]: {min: 96.98278969634313, mean: 97.01, std: 0.007582, worst: 96.99, n: 5}
-    density_pct[2-3m]: {min: 98.67142733562186, mean: 98.73, std: 0.01938, worst: 98.7, n: 5}
-    density_pct[3-4.5m]: {min: 86.75618016488814, mean: 87.39, std: 0.2113, worst: 87.16, n: 5}
-    depth_abs_bias_pct: {max: 0.06230507307902079, mean: 0.03775, std: 0.008186, worst: 0.04911, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.050406667419474624, mean: 0.03111, std: 0.006431, worst: 0.0382,
+    bad0.5_pct: {max: 7.698087393796391, mean: 7.175, std: 0.1743, worst: 7.444, n: 5}
+    bad1_pct: {max: 6.913978329183174, mean: 6.493, std: 0.1404, worst: 6.714, n: 5}
+    bad2_pct: {max: 6.75397951234332, mean: 6.322, std: 0.1441, worst: 6.543, n: 5}
+    bad2_pct[0.3-1m]: {max: 7.924954386480419, mean: 7.691, std: 0.07813, worst: 7.819, n: 5}
+    bad2_pct[1-2m]: {max: 3.6609812325858346, mean: 3.527, std: 0.04474, worst: 3.576, n: 5}
+    bad2_pct[2-3m]: {max: 3.5451704181625683, mean: 3.051, std: 0.1647, worst: 3.28, n: 5}
+    bad2_pct[3-4.5m]: {max: 31.849137509247324, mean: 29.06, std: 0.93, worst: 30.6, n: 5}
+    bad3_pct: {max: 6.717876297563097, mean: 6.281, std: 0.1458, worst: 6.507, n: 5}
+    d1_pct: {max: 6.717876297563097, mean: 6.281, std: 0.1458, worst: 6.507, n: 5}
+    density_pct: {min: 94.37057786112679, mean: 94.63, std: 0.08485, worst: 94.48, n: 5}
+    density_pct[0.3-1m]: {min: 92.53977159563745, mean: 92.82, std: 0.09235, worst: 92.65, n: 5}
+    density_pct[1-2m]: {min: 96.86529506000043, mean: 97.0, std: 0.04429, worst: 96.95, n: 5}
+    density_pct[2-3m]: {min: 97.52172509610065, mean: 98.01, std: 0.1614, worst: 97.77, n: 5}
+    density_pct[3-4.5m]: {min: 75.25145607128809, mean: 76.59, std: 0.4447, worst: 76.02, n: 5}
+    depth_abs_bias_pct: {max: 0.030372449012383694, mean: 0.01795, std: 0.00414, worst: 0.02338, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009918661104039227, mean: 0.004905, std: 0.001671, worst: 0.006561,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.054783006645434756, mean: 0.03852, std: 0.00542, worst: 0.04579,
+    depth_abs_bias_pct[1-2m]: {max: 0.05035610604908333, mean: 0.02995, std: 0.006802, worst: 0.03713,
       n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 0.20769057802199478, mean: 0.1709, std: 0.01225, worst: 0.1866, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.7124026357591045, mean: 0.5133, std: 0.06635, worst: 0.6104, n: 5}
-    depth_absrel: {max: 0.016188927299368043, mean: 0.01485, std: 0.0004456, worst: 0.0154, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.008767191755440324, mean: 0.007595, std: 0.0003908, worst: 0.008054,
+    depth_abs_bias_pct[2-3m]: {max: 0.11822202262941085, mean: 0.09018, std: 0.009348, worst: 0.1057,
       n: 5}
-    depth_absrel[1-2m]: {max: 0.0042533343171867865, mean: 0.003734, std: 0.000173, worst: 0.004035, n: 5}
-    depth_absrel[2-3m]: {max: 0.029014528027769847, mean: 0.02264, std: 0.002126, worst: 0.0252, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.05216729471054515, mean: 0.04199, std: 0.003394, worst: 0.04584, n: 5}
-    depth_delta1.25_pct: {min: 95.0728286947734, mean: 95.33, std: 0.08735, worst: 95.23, n: 5}
-    depth_rmse_m: {max: 0.19477576556210907, mean: 0.1789, std: 0.005293, worst: 0.1867, n: 5}
-    epe_px: {max: 0.25496951585702576, mean: 0.2335, std: 0.007165, worst: 0.2422, n: 5}
-    epe_px[0.3-1m]: {max: 0.4440331755392631, mean: 0.3824, std: 0.02054, worst: 0.4064, n: 5}
-    epe_px[1-2m]: {max: 0.08469745555227465, mean: 0.07626, std: 0.002814, worst: 0.08113, n: 5}
-    epe_px[2-3m]: {max: 0.3606461237854772, mean: 0.2838, std: 0.0256, worst: 0.3113, n: 5}
-    epe_px[3-4.5m]: {max: 0.483333072484017, mean: 0.3816, std: 0.0339, worst: 0.4203, n: 5}
-    occ_iou: {min: 0.25587355414956364, mean: 0.3491, std: 0.03109, worst: 0.2969, n: 5}
-    occ_precision: {min: 0.464171619797777, mean: 0.7253, std: 0.08703, worst: 0.5849, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.12261251414061773, mean: 0.03997, std: 0.02755, worst: 0.08255,
+      n: 5}
+    depth_absrel: {max: 0.08179021329764932, mean: 0.04391, std: 0.01263, worst: 0.05224, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.15779515660683419, mean: 0.05725, std: 0.03352, worst: 0.09115, n: 5}
+    depth_absrel[1-2m]: {max: 0.06534472854852619, mean: 0.03499, std: 0.01012, worst: 0.04701, n: 5}
+    depth_absrel[2-3m]: {max: 0.061478945377487174, mean: 0.02169, std: 0.01326, worst: 0.0439, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.5822217608244812, mean: 0.246, std: 0.1121, worst: 0.4289, n: 5}
+    depth_delta1.25_pct: {min: 93.27401933058562, mean: 93.71, std: 0.1444, worst: 93.48, n: 5}
+    depth_rmse_m: {max: 15.297586751549193, mean: 6.004, std: 3.098, worst: 11.48, n: 5}
+    epe_px: {max: 0.2623530349812294, mean: 0.228, std: 0.01145, worst: 0.2379, n: 5}
+    epe_px[0.3-1m]: {max: 0.32451134561064127, mean: 0.2779, std: 0.01554, worst: 0.2976, n: 5}
+    epe_px[1-2m]: {max: 0.2187412626551617, mean: 0.1775, std: 0.01375, worst: 0.1976, n: 5}
+    epe_px[2-3m]: {max: 0.2354612110652321, mean: 0.1771, std: 0.01946, worst: 0.1994, n: 5}
+    epe_px[3-4.5m]: {max: 0.9978072500551329, mean: 0.6726, std: 0.1084, worst: 0.8247, n: 5}
+    occ_iou: {min: 0.28965626835532343, mean: 0.3419, std: 0.0174, worst: 0.3208, n: 5}
+    occ_precision: {min: 0.7484876495387752, mean: 0.8203, std: 0.02395, worst: 0.7949, n: 5}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0:
-    bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
-    bad1_pct: {max: 12.490421951085075, mean: 11.01, std: 0.4927, worst: 11.61, n: 5}
-    bad2_pct: {max: 5.8127406980141645, mean: 5.322, std: 0.1634, worst: 5.578, n: 5}
-    bad2_pct[0.3-1m]: {max: 12.235082006094189, mean: 10.59, std: 0.5473, worst: 11.22, n: 5}
-    bad2_pct[1-2m]: {max: 3.9661581301858693, mean: 3.93, std: 0.01208, worst: 3.951, n: 5}
-    bad2_pct[2-3m]: {max: 1.160293807913143, mean: 0.9153, std: 0.08167, worst: 1.053, n: 5}
-    bad2_pct[3-4.5m]: {max: 14.151035013751201, mean: 12.83, std: 0.4394, worst: 13.55, n: 5}
-    bad3_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
-    confidence_auc: {min: 0.37713496937021257, mean: 0.4321, std: 0.01831, worst: 0.4175, n: 5}
-    d1_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
-    density_pct: {min: 96.22767214078127, mean: 96.26, std: 0.009851, worst: 96.25, n: 5}
-    density_pct[0.3-1m]: {min: 92.84831979304998, mean: 92.87, std: 0.008068, worst: 92.86, n: 5}
-    density_pct[1-2m]: {min: 96.03384186981411, mean: 96.07, std: 0.01208, worst: 96.05, n: 5}
-    density_pct[2-3m]: {min: 99.1519973917116, mean: 99.2, std: 0.01554, worst: 99.18, n: 5}
-    density_pct[3-4.5m]: {min: 86.76370785126852, mean: 87.32, std: 0.1867, worst: 87.14, n: 5}
-    depth_abs_bias_pct: {max: 0.058139875373057086, mean: 0.03501, std: 0.007711, worst: 0.04498, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.055828187741021364, mean: 0.03155, std: 0.008094, worst: 0.04174,
+    bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
+    bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
+    bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
+    bad2_pct[0.3-1m]: {max: 7.859943683247042, mean: 7.681, std: 0.05975, worst: 7.778, n: 5}
+    bad2_pct[1-2m]: {max: 4.811183707234452, mean: 4.633, std: 0.05923, worst: 4.705, n: 5}
+    bad2_pct[2-3m]: {max: 2.0065395079747694, mean: 1.804, std: 0.06767, worst: 1.922, n: 5}
+    bad2_pct[3-4.5m]: {max: 29.009491883310766, mean: 27.38, std: 0.5445, worst: 28.17, n: 5}
+    bad3_pct: {max: 6.58656023643398, mean: 6.175, std: 0.1371, worst: 6.37, n: 5}
+    d1_pct: {max: 6.58656023643398, mean: 6.175, std: 0.1371, worst: 6.37, n: 5}
+    density_pct: {min: 94.42267073507254, mean: 94.73, std: 0.102, worst: 94.56, n: 5}
+    density_pct[0.3-1m]: {min: 92.41263845727379, mean: 92.81, std: 0.1333, worst: 92.58, n: 5}
+    density_pct[1-2m]: {min: 95.78602183863428, mean: 96.1, std: 0.1035, worst: 95.97, n: 5}
+    density_pct[2-3m]: {min: 98.62923610838467, mean: 98.82, std: 0.0622, worst: 98.74, n: 5}
+    density_pct[3-4.5m]: {min: 75.75577634305239, mean: 78.3, std: 0.8484, worst: 76.98, n: 5}
+    depth_abs_bias_pct: {max: 0.03056484055039416, mean: 0.01727, std: 0.004433, worst: 0.02377, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.01512859943718911, mean: 0.005746, std: 0.003127, worst: 0.009861,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.015080696311674475, mean: 0.004558, std: 0.003507, worst: 0.00747,
+    depth_abs_bias_pct[1-2m]: {max: 0.0161988926375555, mean: 0.004505, std: 0.003898, worst: 0.009633,
       n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 0.16400051350000705, mean: 0.1419, std: 0.007362, worst: 0.1514, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.6615821831591481, mean: 0.31, std: 0.1172, worst: 0.4327, n: 5}
-    depth_absrel: {max: 0.015575348034199517, mean: 0.01407, std: 0.0005009, worst: 0.01465, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.008740046087825859, mean: 0.00754, std: 0.0004001, worst: 0.007999,
+    depth_abs_bias_pct[2-3m]: {max: 0.13601497324671996, mean: 0.1021, std: 0.01129, worst: 0.1211, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.11127481408312605, mean: 0.03401, std: 0.02575, worst: 0.07593,
       n: 5}
-    depth_absrel[1-2m]: {max: 0.0036028644996451697, mean: 0.003293, std: 0.0001032, worst: 0.003476,
-      n: 5}
-    depth_absrel[2-3m]: {max: 0.016752258884084638, mean: 0.01371, std: 0.001012, worst: 0.01486, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.05233651252889842, mean: 0.03902, std: 0.004437, worst: 0.0456, n: 5}
-    depth_delta1.25_pct: {min: 95.15095440806166, mean: 95.47, std: 0.1056, worst: 95.38, n: 5}
-    depth_rmse_m: {max: 0.1889198959571063, mean: 0.1705, std: 0.006151, worst: 0.1771, n: 5}
-    epe_px: {max: 0.24782998154118138, mean: 0.2227, std: 0.008388, worst: 0.2341, n: 5}
-    epe_px[0.3-1m]: {max: 0.44129135768423966, mean: 0.3789, std: 0.02081, worst: 0.4025, n: 5}
-    epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
-    epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
-    epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
-    occ_iou: {min: 0.13264037132077056, mean: 0.2907, std: 0.05268, worst: 0.2373, n: 5}
-    occ_precision: {min: 0.16592433673626383, mean: 0.6948, std: 0.1763, worst: 0.5116, n: 5}
+    depth_absrel: {max: 0.09843818362588877, mean: 0.04452, std: 0.01797, worst: 0.06737, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.21379127999592495, mean: 0.05534, std: 0.05282, worst: 0.1186, n: 5}
+    depth_absrel[1-2m]: {max: 0.14537072186313893, mean: 0.04665, std: 0.03291, worst: 0.08314, n: 5}
+    depth_absrel[2-3m]: {max: 0.0370277195918079, mean: 0.01225, std: 0.008258, worst: 0.02558, n: 5}
+    depth_absrel[3-4.5m]: {max: 0.9970601321160695, mean: 0.2763, std: 0.2403, worst: 0.6927, n: 5}
+    depth_delta1.25_pct: {min: 93.3867806812034, mean: 93.81, std: 0.1419, worst: 93.61, n: 5}
+    depth_rmse_m: {max: 20.763569989174755, mean: 5.829, std: 4.978, worst: 14.4, n: 5}
+    epe_px: {max: 0.2607355880010779, mean: 0.2256, std: 0.01172, worst: 0.2414, n: 5}
+    epe_px[0.3-1m]: {max: 0.3490855058453214, mean: 0.2695, std: 0.02653, worst: 0.2999, n: 5}
+    epe_px[1-2m]: {max: 0.3211059514319764, mean: 0.2282, std: 0.03098, worst: 0.2786, n: 5}
+    epe_px[2-3m]: {max: 0.1473807257828019, mean: 0.1274, std: 0.006652, worst: 0.1369, n: 5}
+    epe_px[3-4.5m]: {max: 0.9651738321167702, mean: 0.6549, std: 0.1034, worst: 0.7915, n: 5}
+    occ_iou: {min: 0.27598296937731864, mean: 0.3359, std: 0.01998, worst: 0.3043, n: 5}
+    occ_precision: {min: 0.6110944980627008, mean: 0.8909, std: 0.09327, worst: 0.7333, n: 5}
     occ_recall: {min: 0.8, mean: 0.8, std: 0.0, worst: 0.8, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0.02:
-    bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
-    bad1_pct: {max: 12.490421951085075, mean: 11.01, std: 0.4927, worst: 11.61, n: 5}
-    bad2_pct: {max: 5.8127406980141645, mean: 5.322, std: 0.1634, worst: 5.578, n: 5}
-    bad2_pct[0.3-1m]: {max: 12.235082006094189, mean: 10.59, std: 0.5473, worst: 11.22, n: 5}
-    bad2_pct[1-2m]: {max: 3.9661581301858693, mean: 3.93, std: 0.01208, worst: 3.951, n: 5}
-    bad2_pct[2-3m]: {max: 1.160293807913143, mean: 0.9153, std: 0.08167, worst: 1.053, n: 5}
-    bad2_pct[3-4.5m]: {max: 14.151035013751201, mean: 12.83, std: 0.4394, worst: 13.55, n: 5}
-    bad3_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
-    confidence_auc: {min: 0.37713496937021257, mean: 0.4321, std: 0.01831, worst: 0.4175, n: 5}
-    d1_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
-    density_pct: {min: 96.22767214078127, mean: 96.26, std: 0.009851, worst: 96.25, n: 5}
-    density_pct[0.3-1m]: {min: 92.84831979304998, mean: 92.87, std: 0.008068, worst: 92.86, n: 5}
-    density_pct[1-2m]: {min: 96.03384186981411, mean: 96.07, std: 0.01208, worst: 96.05, n: 5}
-    density_pct[2-3m]: {min: 99.1519973917116, mean: 99.2, std: 0.01554, worst: 99.18, n: 5}
-    density_pct[3-4.5m]: {min: 86.76370785126852, mean: 87.32, std: 0.1867, worst: 87.14, n: 5}
-    depth_abs_bias_pct: {max: 2.0593065356989477, mean: 2.036, std: 0.007866, worst: 2.046, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 2.0569534174050634, mean: 2.032, std: 0.008258, worst: 2.043, n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 2.009129033214991, mean: 1.996, std: 0.004394, worst: 2.001, n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 2.167282205225988, mean: 2.145, std: 0.00751, worst: 2.154, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 2.0424291046791128, mean: 1.684, std: 0.1195, worst: 1.874, n: 5}
-    depth_absrel: {max: 0.02956980223175982, mean: 0.02785, std: 0.0005718, worst: 0.02847, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.024034980719339134, mean: 0.0235, std: 0.0001779, worst: 0.02369, n: 5}
-    depth_absrel[1-2m]: {max: 0.021316415585106576, mean: 0.0207, std: 0.0002061, worst: 0.02103, n: 5}
-    depth_absrel[2-3m]: {max: 0.03462146780377412, mean: 0.03098, std: 0.001215, worst: 0.03251, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.055264495379566944, mean: 0.04383, std: 0.003812, worst: 0.05002, n: 5}
-    depth_delta1.25_pct: {min: 95.31785764936444, mean: 95.58, std: 0.0879, worst: 95.5, n: 5}
-    depth_rmse_m: {max: 0.18976369888827652, mean: 0.1714, std: 0.006127, worst: 0.1775, n: 5}
-    epe_px: {max: 0.24782998154118138, mean: 0.2227, std: 0.008388, worst: 0.2341, n: 5}
-    epe_px[0.3-1m]: {max: 0.44129135768423966, mean: 0.3789, std: 0.02081, worst: 0.4025, n: 5}
-    epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
-    epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
-    epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
-    occ_iou: {min: 0.23619311057069708, mean: 0.3329, std: 0.03224, worst: 0.28, n: 5}
-    occ_precision: {min: 0.4565656874058565, mean: 0.8669, std: 0.1368, worst: 0.6471, n: 5}
+    bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
+    bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
+    bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
+    bad2_pct[0.3-1m]: {max: 7.859943683247042, mean: 7.681, std: 0.05975, worst: 7.778, n: 5}
+    bad2_pct[1-2m]: {max: 4.811183707234452, mean: 4.633, std: 0.05923, worst: 4.705, n: 5}
+    bad2_pct[2-3m]: {max: 2.0065395079747694, mean: 1.804, std: 0.06767, worst: 1.922, n: 5}
+    bad2_pct[3-4.5m]: {max: 29.009491883310766, mean: 27.38, std: 0.5445, worst: 28.17, n: 5}
+    bad3_pct: {max: 6.58656023643398, mean: 6.175, std: 0.1371, worst: 6.37, n: 5}
+    d1_pct: {max: 6.58656023643398, mean: 6.175, std: 0.1371, worst: 6.37, n: 5}
+    density_pct: {min: 94.42267073507254, mean: 94.73, std: 0.102, worst: 94.56, n: 5}
+    density_pct[0.3-1m]: {min: 92.41263845727379, mean: 92.81, std: 0.1333, worst: 92.58, n: 5}
+    density_pct[1-2m]: {min: 95.78602183863428, mean: 96.1, std: 0.1035, worst: 95.97, n: 5}
+    density_pct[2-3m]: {min: 98.62923610838467, mean: 98.82, std: 0.0622, worst: 98.74, n: 5}
+    density_pct[3-4.5m]: {min: 75.75577634305239, mean: 78.3, std: 0.8484, worst: 76.98, n: 5}
+    depth_abs_bias_pct: {max: 2.0311728103729463, mean: 2.018, std: 0.004521, worst: 2.024, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 2.0154256169580886, mean: 2.006, std: 0.003188, worst: 2.01, n: 5}
+    depth_abs_bias_pct[1-2m]: {max: 2.0116090503445547, mean: 1.996, std: 0.005078, worst: 2.002, n: 5}
+    depth_abs_bias_pct[2-3m]: {max: 2.138735167644208, mean: 2.104, std: 0.01152, worst: 2.124, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 2.136453837286884, mean: 1.996, std: 0.04667, worst: 2.041, n: 5}
+    depth_absrel: {max: 0.11587507290999469, mean: 0.06103, std: 0.01828, worst: 0.08433, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.23729260066249047, mean: 0.0756, std: 0.0539, worst: 0.1402, n: 5}
+    depth_absrel[1-2m]: {max: 0.16619184078330101, mean: 0.0655, std: 0.03356, worst: 0.1026, n: 5}
+    depth_absrel[2-3m]: {max: 0.05408694643043016, mean: 0.02928, std: 0.008268, worst: 0.04275, n: 5}
+    depth_absrel[3-4.5m]: {max: 1.0247373604353687, mean: 0.2907, std: 0.2447, worst: 0.7148, n: 5}
+    depth_delta1.25_pct: {min: 93.38504336093472, mean: 93.81, std: 0.143, worst: 93.61, n: 5}
+    depth_rmse_m: {max: 21.17941964264242, mean: 5.947, std: 5.077, worst: 14.68, n: 5}
+    epe_px: {max: 0.2607355880010779, mean: 0.2256, std: 0.01172, worst: 0.2414, n: 5}
+    epe_px[0.3-1m]: {max: 0.3490855058453214, mean: 0.2695, std: 0.02653, worst: 0.2999, n: 5}
+    epe_px[1-2m]: {max: 0.3211059514319764, mean: 0.2282, std: 0.03098, worst: 0.2786, n: 5}
+    epe_px[2-3m]: {max: 0.1473807257828019, mean: 0.1274, std: 0.006652, worst: 0.1369, n: 5}
+    epe_px[3-4.5m]: {max: 0.9651738321167702, mean: 0.6549, std: 0.1034, worst: 0.7915, n: 5}
+    occ_iou: {min: 0.24337270232093663, mean: 0.3471, std: 0.03458, worst: 0.2889, n: 5}
+    occ_precision: {min: 0.5211445328900711, mean: 0.9109, std: 0.1299, worst: 0.7143, n: 5}
     occ_recall: {min: 0.8, mean: 0.8, std: 0.0, worst: 0.8, n: 5}
   box-2m-v0/v0/stereo@baseline_error=0.05:
-    bad0.5_pct: {max: 16.66547691610136, mean: 15.16, std: 0.5024, worst: 15.63, n: 5}
-    bad1_pct: {max: 12.490421951085075, mean: 11.01, std: 0.4927, worst: 11.61, n: 5}
-    bad2_pct: {max: 5.8127406980141645, mean: 5.322, std: 0.1634, worst: 5.578, n: 5}
-    bad2_pct[0.3-1m]: {max: 12.235082006094189, mean: 10.59, std: 0.5473, worst: 11.22, n: 5}
-    bad2_pct[1-2m]: {max: 3.9661581301858693, mean: 3.93, std: 0.01208, worst: 3.951, n: 5}
-    bad2_pct[2-3m]: {max: 1.160293807913143, mean: 0.9153, std: 0.08167, worst: 1.053, n: 5}
-    bad2_pct[3-4.5m]: {max: 14.151035013751201, mean: 12.83, std: 0.4394, worst: 13.55, n: 5}
-    bad3_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
-    confidence_auc: {min: 0.37713496937021257, mean: 0.4321, std: 0.01831, worst: 0.4175, n: 5}
-    d1_pct: {max: 4.047865669990726, mean: 3.859, std: 0.06285, worst: 3.945, n: 5}
-    density_pct: {min: 96.22767214078127, mean: 96.26, std: 0.009851, worst: 96.25, n: 5}
-    density_pct[0.3-1m]: {min: 92.84831979304998, mean: 92.87, std: 0.008068, worst: 92.86, n: 5}
-    density_pct[1-2m]: {min: 96.03384186981411, mean: 96.07, std: 0.01208, worst: 96.05, n: 5}
-    density_pct[2-3m]: {min: 99.1519973917116, mean: 99.2, std: 0.01554, worst: 99.18, n: 5}
-    density_pct[3-4.5m]: {min: 86.76370785126852, mean: 87.32, std: 0.1867, worst: 87.14, n: 5}
-    depth_abs_bias_pct: {max: 5.061041744337389, mean: 5.037, std: 0.008095, worst: 5.047, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 5.058630726073896, mean: 5.033, std: 0.008502, worst: 5.044, n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 5.009398080926363, mean: 4.996, std: 0.004523, worst: 5.001, n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 5.172215610345695, mean: 5.149, std: 0.007735, worst: 5.159, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 5.043676756340409, mean: 4.675, std: 0.1231, worst: 4.871, n: 5}
-    depth_absrel: {max: 0.056259347759736074, mean: 0.05464, std: 0.0005414, worst: 0.0552, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.053221863120324814, mean: 0.05295, std: 9.21e-05, worst: 0.05305, n: 5}
-    depth_absrel[1-2m]: {max: 0.05132860266227512, mean: 0.05068, std: 0.0002167, worst: 0.05103, n: 5}
-    depth_absrel[2-3m]: {max: 0.06487525880459648, mean: 0.06086, std: 0.001337, worst: 0.06257, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.0716326721719634, mean: 0.06326, std: 0.002791, worst: 0.06812, n: 5}
-    depth_delta1.25_pct: {min: 95.45254773634365, mean: 95.72, std: 0.0902, worst: 95.66, n: 5}
-    depth_rmse_m: {max: 0.22819199545125718, mean: 0.2134, std: 0.004931, worst: 0.2177, n: 5}
-    epe_px: {max: 0.24782998154118138, mean: 0.2227, std: 0.008388, worst: 0.2341, n: 5}
-    epe_px[0.3-1m]: {max: 0.44129135768423966, mean: 0.3789, std: 0.02081, worst: 0.4025, n: 5}
-    epe_px[1-2m]: {max: 0.07731642570198205, mean: 0.07248, std: 0.001611, worst: 0.0751, n: 5}
-    epe_px[2-3m]: {max: 0.21630096708964372, mean: 0.1804, std: 0.01196, worst: 0.1932, n: 5}
-    epe_px[3-4.5m]: {max: 0.48145018765282543, mean: 0.352, std: 0.04313, worst: 0.4159, n: 5}
-    occ_iou: {min: 0.09246903909110472, mean: 0.1102, std: 0.005897, worst: 0.1, n: 5}
-    occ_precision: {min: 0.45004420883589213, mean: 0.8886, std: 0.1462, worst: 0.6429, n: 5}
-    occ_recall: {min: 0.5333333333333333, mean: 0.5333, std: 0.0, worst: 0.5333, n: 5}
+    bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
+    bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
+    bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
+    bad2_pct[0.3-1m]: {max: 7.859943683247042, mean: 7.681, std: 0.05975, worst: 7.778, n: 5}
+    bad2_pct[1-2m]: {max: 4.811183707234452, mean: 4.633, std: 0.05923, worst: 4.705, n: 5}
+    bad2_pct[2-3m]: {max: 2.0065395079747694, mean: 1.804, std: 0.06767, worst: 1.922, n: 5}
+    bad2_pct[3-4.5m]: {max: 29.009491883310766, mean: 27.38, std: 0.5445, worst: 28.17, n: 5}
+    bad3_pct: {max: 6.58656023643398, mean: 6.175, std: 0.1371, worst: 6.37, n: 5}
+    d1_pct: {max: 6.58656023643398, mean: 6.175, std: 0.1371, worst: 6.37, n: 5}
+    density_pct: {min: 94.42267073507254, mean: 94.73, std: 0.102, worst: 94.56, n: 5}
+    density_pct[0.3-1m]: {min: 92.41263845727379, mean: 92.81, std: 0.1333, worst: 92.58, n: 5}
+    density_pct[1-2m]: {min: 95.78602183863428, mean: 96.1, std: 0.1035, worst: 95.97, n: 5}
+    density_pct[2-3m]: {min: 98.62923610838467, mean: 98.82, std: 0.0622, worst: 98.74, n: 5}
+    density_pct[3-4.5m]: {min: 75.75577634305239, mean: 78.3, std: 0.8484, worst: 76.98, n: 5}
+    depth_abs_bias_pct: {max: 5.032091497638708, mean: 5.018, std: 0.004654, worst: 5.025, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 5.015885174567804, mean: 5.006, std: 0.003284, worst: 5.01, n: 5}
+    depth_abs_bias_pct[1-2m]: {max: 5.011946923269558, mean: 4.996, std: 0.005226, worst: 5.002, n: 5}
+    depth_abs_bias_pct[2-3m]: {max: 5.142816363270239, mean: 5.107, std: 0.01185, worst: 5.127, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 5.140469987172692, mean: 4.996, std: 0.04805, worst: 5.043, n: 5}
+    depth_absrel: {max: 0.14734018145339, mean: 0.09083, std: 0.01884, worst: 0.1148, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.27368250446816056, mean: 0.1072, std: 0.05548, worst: 0.1737, n: 5}
+    depth_absrel[1-2m]: {max: 0.20049078150874142, mean: 0.09683, std: 0.03455, worst: 0.1351, n: 5}
+    depth_absrel[2-3m]: {max: 0.08455299294760463, mean: 0.05908, std: 0.008491, worst: 0.07289, n: 5}
+    depth_absrel[3-4.5m]: {max: 1.080483885580108, mean: 0.325, std: 0.2518, worst: 0.7616, n: 5}
+    depth_delta1.25_pct: {min: 93.38506244621435, mean: 93.81, std: 0.1429, worst: 93.61, n: 5}
+    depth_rmse_m: {max: 21.802104960196726, mean: 6.125, std: 5.226, worst: 15.12, n: 5}
+    epe_px: {max: 0.2607355880010779, mean: 0.2256, std: 0.01172, worst: 0.2414, n: 5}
+    epe_px[0.3-1m]: {max: 0.3490855058453214, mean: 0.2695, std: 0.02653, worst: 0.2999, n: 5}
+    epe_px[1-2m]: {max: 0.3211059514319764, mean: 0.2282, std: 0.03098, worst: 0.2786, n: 5}
+    epe_px[2-3m]: {max: 0.1473807257828019, mean: 0.1274, std: 0.006652, worst: 0.1369, n: 5}
+    epe_px[3-4.5m]: {max: 0.9651738321167702, mean: 0.6549, std: 0.1034, worst: 0.7915, n: 5}
+    occ_iou: {min: 0.01839601055511532, mean: 0.06412, std: 0.01524, worst: 0.04651, n: 5}
+    occ_precision: {min: 0.23857601389925553, mean: 0.6229, std: 0.1281, worst: 0.4667, n: 5}
+    occ_recall: {min: 0.42389061423334173, mean: 0.5133, std: 0.02981, worst: 0.4667, n: 5}
   calib-session-v0/v0/calibration:
     baseline_err_rel: {max: 0.0005693779509555999, mean: 0.0001452, std: 0.0001414, worst: 0.0003502,
       n: 5}
@@ -340,40 +332,40 @@ jobs:
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 5}
   textureless-wall-v0/v0/stereo:
-    bad0.5_pct: {max: 10.976236267974857, mean: 9.962, std: 0.3381, worst: 10.45, n: 5}
-    bad1_pct: {max: 8.399075856773045, mean: 7.487, std: 0.3041, worst: 7.953, n: 5}
-    bad2_pct: {max: 4.381451514755215, mean: 3.976, std: 0.1352, worst: 4.2, n: 5}
-    bad2_pct[0.3-1m]: {max: 12.30219672037033, mean: 10.66, std: 0.5464, worst: 11.34, n: 5}
-    bad2_pct[1-2m]: {max: 0.9910070591989811, mean: 0.9829, std: 0.002713, worst: 0.9868, n: 5}
-    bad2_pct[2-3m]: {max: 11.839408780713567, mean: 8.369, std: 1.157, worst: 10.07, n: 5}
-    bad2_pct[3-4.5m]: {max: 23.34181963186835, mean: 20.9, std: 0.8144, worst: 22.14, n: 5}
-    bad3_pct: {max: 3.1856383815867715, mean: 3.045, std: 0.0469, worst: 3.082, n: 5}
-    confidence_auc: {min: 0.5793157113492927, mean: 0.6216, std: 0.01409, worst: 0.6058, n: 5}
-    d1_pct: {max: 3.1856383815867715, mean: 3.045, std: 0.0469, worst: 3.082, n: 5}
-    density_pct: {min: 97.08482067049746, mean: 97.1, std: 0.006191, worst: 97.1, n: 5}
-    density_pct[0.3-1m]: {min: 92.85557041550605, mean: 92.86, std: 0.002217, worst: 92.86, n: 5}
-    density_pct[1-2m]: {min: 99.00908331631103, mean: 99.02, std: 0.002739, worst: 99.01, n: 5}
-    density_pct[2-3m]: {min: 93.04457114210325, mean: 93.35, std: 0.1025, worst: 93.19, n: 5}
-    density_pct[3-4.5m]: {min: 78.68213629425985, mean: 79.7, std: 0.3401, worst: 79.33, n: 5}
-    depth_abs_bias_pct: {max: 0.5125097015487629, mean: 0.5107, std: 0.0005955, worst: 0.5116, n: 5}
-    depth_abs_bias_pct[0.3-1m]: {max: 0.050406667419474624, mean: 0.03111, std: 0.006431, worst: 0.0382,
+    bad0.5_pct: {max: 56.015329806841244, mean: 55.74, std: 0.09327, worst: 55.89, n: 5}
+    bad1_pct: {max: 55.472301905644656, mean: 55.27, std: 0.06802, worst: 55.37, n: 5}
+    bad2_pct: {max: 55.32772265743347, mean: 55.12, std: 0.06912, worst: 55.22, n: 5}
+    bad2_pct[0.3-1m]: {max: 7.880673023499909, mean: 7.673, std: 0.06906, worst: 7.783, n: 5}
+    bad2_pct[1-2m]: {max: 80.12318512713388, mean: 80.03, std: 0.02967, worst: 80.07, n: 5}
+    bad2_pct[2-3m]: {max: 21.11864374181776, mean: 19.43, std: 0.5623, worst: 20.29, n: 5}
+    bad2_pct[3-4.5m]: {max: 42.23112531670276, mean: 36.7, std: 1.843, worst: 39.11, n: 5}
+    bad3_pct: {max: 55.293876683708056, mean: 55.08, std: 0.07196, worst: 55.18, n: 5}
+    d1_pct: {max: 55.293876683708056, mean: 55.08, std: 0.07196, worst: 55.18, n: 5}
+    density_pct: {min: 45.460526860964656, mean: 45.66, std: 0.06786, worst: 45.57, n: 5}
+    density_pct[0.3-1m]: {min: 92.58697930717926, mean: 92.83, std: 0.08246, worst: 92.69, n: 5}
+    density_pct[1-2m]: {min: 20.120824511556375, mean: 20.2, std: 0.02779, worst: 20.18, n: 5}
+    density_pct[2-3m]: {min: 86.01441917039548, mean: 88.07, std: 0.6842, worst: 87.43, n: 5}
+    density_pct[3-4.5m]: {min: 66.66521781152468, mean: 72.16, std: 1.83, worst: 69.97, n: 5}
+    depth_abs_bias_pct: {max: 0.013985806606201263, mean: 0.007441, std: 0.002181, worst: 0.01027, n: 5}
+    depth_abs_bias_pct[0.3-1m]: {max: 0.009948354308440316, mean: 0.004918, std: 0.001677, worst: 0.006562,
       n: 5}
-    depth_abs_bias_pct[1-2m]: {max: 0.5386776664259432, mean: 0.5373, std: 0.000464, worst: 0.5381, n: 5}
-    depth_abs_bias_pct[2-3m]: {max: 11.854073633351593, mean: 4.754, std: 2.367, worst: 6.86, n: 5}
-    depth_abs_bias_pct[3-4.5m]: {max: 0.9580647882065414, mean: 0.5821, std: 0.1253, worst: 0.7785, n: 5}
-    depth_absrel: {max: 0.01136659096340984, mean: 0.0102, std: 0.0003882, worst: 0.01068, n: 5}
-    depth_absrel[0.3-1m]: {max: 0.008767191755440324, mean: 0.007595, std: 0.0003908, worst: 0.008054,
+    depth_abs_bias_pct[1-2m]: {max: 0.04739018278152505, mean: 0.02339, std: 0.007999, worst: 0.03484,
       n: 5}
-    depth_absrel[1-2m]: {max: 0.006501941235523314, mean: 0.006365, std: 4.563e-05, worst: 0.006441, n: 5}
-    depth_absrel[2-3m]: {max: 0.08919603850663653, mean: 0.05752, std: 0.01056, worst: 0.06765, n: 5}
-    depth_absrel[3-4.5m]: {max: 0.0550187023543286, mean: 0.03916, std: 0.005288, worst: 0.04627, n: 5}
-    depth_delta1.25_pct: {min: 96.60978836445459, mean: 96.82, std: 0.06912, worst: 96.75, n: 5}
-    depth_rmse_m: {max: 0.17650552256966223, mean: 0.1209, std: 0.01852, worst: 0.1385, n: 5}
-    epe_px: {max: 0.23369334271325065, mean: 0.2165, std: 0.005734, worst: 0.2254, n: 5}
-    epe_px[0.3-1m]: {max: 0.4440331755392631, mean: 0.3824, std: 0.02054, worst: 0.4064, n: 5}
-    epe_px[1-2m]: {max: 0.14332248600676012, mean: 0.1409, std: 0.000823, worst: 0.1421, n: 5}
-    epe_px[2-3m]: {max: 1.0911020924296158, mean: 0.712, std: 0.1264, worst: 0.8454, n: 5}
-    epe_px[3-4.5m]: {max: 0.5161379425696697, mean: 0.3552, std: 0.05365, worst: 0.4283, n: 5}
-    occ_iou: {min: 0.03804923430024644, mean: 0.06409, std: 0.00868, worst: 0.05109, n: 5}
-    occ_precision: {min: 0.1929582858245294, mean: 0.6864, std: 0.1645, worst: 0.4556, n: 5}
-    occ_recall: {min: 0.6296296296296297, mean: 0.6296, std: 0.0, worst: 0.6296, n: 5}
+    depth_abs_bias_pct[2-3m]: {max: 0.28155374114402076, mean: 0.1227, std: 0.05294, worst: 0.2012, n: 5}
+    depth_abs_bias_pct[3-4.5m]: {max: 0.35799526039334806, mean: 0.08716, std: 0.09028, worst: 0.1855,
+      n: 5}
+    depth_absrel: {max: 0.12774693274861876, mean: 0.06761, std: 0.02004, worst: 0.08076, n: 5}
+    depth_absrel[0.3-1m]: {max: 0.15776875799512888, mean: 0.05724, std: 0.03351, worst: 0.09114, n: 5}
+    depth_absrel[1-2m]: {max: 0.10573114661884266, mean: 0.05608, std: 0.01655, worst: 0.07484, n: 5}
+    depth_absrel[2-3m]: {max: 0.3492427493486385, mean: 0.121, std: 0.07608, worst: 0.2494, n: 5}
+    depth_absrel[3-4.5m]: {max: 1.0388590624209437, mean: 0.4322, std: 0.2022, worst: 0.7575, n: 5}
+    depth_delta1.25_pct: {min: 44.710334853613595, mean: 44.91, std: 0.0675, worst: 44.8, n: 5}
+    depth_rmse_m: {max: 19.382950704767378, mean: 7.615, std: 3.923, worst: 14.55, n: 5}
+    epe_px: {max: 0.4268805898266149, mean: 0.3613, std: 0.02186, worst: 0.3832, n: 5}
+    epe_px[0.3-1m]: {max: 0.32452574318462096, mean: 0.2779, std: 0.01555, worst: 0.2976, n: 5}
+    epe_px[1-2m]: {max: 0.36474950825094454, mean: 0.2855, std: 0.02641, worst: 0.3273, n: 5}
+    epe_px[2-3m]: {max: 1.316692359001126, mean: 1.006, std: 0.1035, worst: 1.142, n: 5}
+    epe_px[3-4.5m]: {max: 1.7235323258179875, mean: 1.202, std: 0.174, worst: 1.472, n: 5}
+    occ_iou: {min: 0.06843469784921005, mean: 0.0763, std: 0.00262, worst: 0.07317, n: 5}
+    occ_precision: {min: 0.46687729273531337, mean: 0.6391, std: 0.05741, worst: 0.575, n: 5}
+    occ_recall: {min: 0.25925925925925924, mean: 0.2593, std: 0.0, worst: 0.2593, n: 5}
