@@ -162,8 +162,10 @@ def test_derive_then_run_is_held_to_the_file(tmp_path, capsys):
     from scenarios import DIR as SCENARIOS
     from stereo.console import main
 
+    # box-1m's bounds are for 640x480: this thumbnail gets its own, loose ones
     (tmp_path / "small.yaml").write_text(f"extends: {SCENARIOS / 'box_1m.yaml'}\n"
-                                         "rig: {resolution: [96, 72]}\n")
+                                         "rig: {resolution: [96, 72]}\n"
+                                         "thresholds: {epe_px: 2.0, bad2_pct: 50.0}\n")
     (tmp_path / "s.yaml").write_text(
         "name: s\nthresholds: s_thresholds.yaml\nscenarios: [{scenario: small.yaml}]\n"
         "checks: [{kind: stereo, frames: 1, matcher: {num_disparities: 16, block_size: 5}}]\n")
