@@ -21,9 +21,10 @@ $(STAMP)-%: pyproject.toml constraints.txt
 run: $(STAMP)-sim
 	$(BIN)/stereonav run
 
+# Two pytest workers (pytest-xdist), one per core of the 2-core machines CI runs on.
 test: $(STAMP)-test
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n 2
 
 bench: $(STAMP)-test
 	$(BIN)/python -m pytest -q -s tests/benchmarks -p no:cacheprovider -o addopts=""
