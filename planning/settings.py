@@ -186,6 +186,13 @@ class MoversConfig(Config):
     partial: float = Field(0.7, ge=0, le=1)
     margin: float = Field(0.1, ge=0)
 
+    @model_validator(mode="after")
+    def _check(self) -> MoversConfig:
+        if self.min_speed >= self.max_speed:
+            raise ValueError(f"min_speed {self.min_speed} must be below max_speed "
+                             f"{self.max_speed} (m/s)")
+        return self
+
 
 class NavigatorConfig(Config):
     """occupancy, inflation: the map and cost settings; allow_unknown: plan through unknown

@@ -386,6 +386,10 @@ CASES = [
          r"s.yaml.*: agent.navigator.recovery.behaviours.1: Input should be 'spin', 'back_up', "
          r"'clear' or 'wait'",
          _scenario("agent: {navigator: {recovery: {behaviours: [spin, dance]}}}\n")),
+    Case("episode-movers-speed-band-empty", ("episode", "s.yaml", "--max-steps", "2"),
+         r"s.yaml.*: agent.navigator.movers: Value error, min_speed 2.5 must be below "
+         r"max_speed 2",
+         _scenario("agent: {navigator: {movers: {enabled: true, min_speed: 2.5}}}\n")),
     Case("episode-moving-obstacle-leaves-the-room", ("episode", "s.yaml", "--agent", "oracle"),
          r"^stereonav episode: error: .*s.yaml.*: obstacles: Value error, obstacles.0.path."
          r"waypoints.0: the moving obstacle at \(9, 0\) leaves the room",
