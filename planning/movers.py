@@ -5,7 +5,7 @@ of where it was (:class:`planning.settings.MoversConfig` says how).
 The map alone cannot: a cart crossing the robot's route at the edge of the cameras' view is
 mapped where it was seen, the planned path runs just in front of it, and the cart drives into
 the robot's side. :meth:`MoverTracker.update` takes each frame's hit cells
-(:attr:`planning.occupancy.LogOddsMap.hits`, and ``fresh``: those that read free before),
+(:attr:`planning.occupancy.LogOddsMap.hits`, and ``fresh``: those that read free before it),
 groups them into blobs, and matches blobs to tracks (Hungarian assignment on the distance
 from each track's predicted position, ``scipy.optimize.linear_sum_assignment``); a track's
 velocity is fitted over its last ``window`` s of blob centres. :meth:`MoverTracker.predicted`

@@ -131,9 +131,12 @@ class Navigator:
         footprint; with the frame's time t (s), track moving obstacles
         (:mod:`planning.movers`): :attr:`predicted` is where they go next, an obstacle to the
         planner."""
+        tracking = self.movers is not None and t is not None
+        was_free = self.map.free if tracking else None
         stats = self.map.update(points_cam, T_world_cam)
-        if self.movers is not None and t is not None:
-            self.movers.update(self.map.hits, self.map.fresh, t, T_world_cam[:2, 3])
+        if tracking:  # fresh hits: cells that read free before this frame (something moved in)
+            hits = self.map.hits
+            self.movers.update(hits, hits & was_free, t, T_world_cam[:2, 3])
             self.predicted = self.movers.predicted(t)
         if pose is not None and self.config.clear_footprint:
             self.map.clear_disc(np.asarray(pose, float)[:2], self.config.inflation.inscribed_radius)

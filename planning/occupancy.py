@@ -233,15 +233,13 @@ class LogOddsMap:
         self.surface_xy = np.full((*grid.shape, 2), np.nan)
         self.surface_weight = np.zeros(grid.shape, np.float64)
         self.hits = np.zeros(grid.shape, bool)
-        self.fresh = np.zeros(grid.shape, bool)
 
     def update(self, points_cam: np.ndarray, T_world_cam: np.ndarray) -> UpdateStats:
         """Fuse one point cloud.
 
         points_cam: (N, 3) float, m, OpenCV camera frame; NaN/inf rows are ignored.
         T_world_cam: (4, 4) pose of that camera in the world frame.
-        Afterwards ``hits`` ((rows, cols) bool) holds the cells this frame hit, and ``fresh``
-        those of them that read free before it (something moved in).
+        Afterwards ``hits`` ((rows, cols) bool) holds the cells this frame hit.
         """
         cfg = self.config
         pts = np.ascontiguousarray(points_cam, np.float32)
@@ -256,7 +254,6 @@ class LogOddsMap:
             plane = fit_floor_plane(transform_points(T, sub), cfg.floor_fit_band,
                                     cfg.floor_height)
         cam_rc = (T[1, 3] - self.grid.origin[1], T[0, 3] - self.grid.origin[0])
-        was_free = self.free
         self.hits = np.zeros(self.grid.shape, bool)
         kept, hits, misses = _fuse(
             self.log_odds, pts, np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]),
@@ -266,7 +263,6 @@ class LogOddsMap:
             cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
             depth_error_per_m(cfg), self.surface_xy, self.surface_weight,
             float(cfg.surface_memory), self.hits)
-        self.fresh = self.hits & was_free
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:
