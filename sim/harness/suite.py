@@ -117,23 +117,26 @@ def _resolve_scenario_ref(ref: str, base: Path) -> str:
     return ref
 
 
-def matcher_config(check: StereoCheck, base_dir: str, agent_matcher):
-    """The MatcherConfig of a stereo check: a YAML file (relative to the suite), inline fields
-    over ``agent_matcher`` (the scenario's ``agent.matcher``), or that itself; then the check's
-    ``backend``, if set (an explicit override, as an episode check's: :func:`agent_overrides`).
-    """
+def _override(value: str | dict, current, base_dir: str, source: str):
+    """A check's override of one settings section: a YAML file of the whole section (relative
+    to the suite), or inline fields laid over ``current`` (the scenario's section, a model)."""
     from sim.scenario.loading import deep_merge
     from stereo.config import parse_config
-    from stereo.matcher_config import MatcherConfig
 
-    if isinstance(check.matcher, str):
-        path = Path(check.matcher)
-        cfg = load_config(MatcherConfig, path if path.is_absolute() else Path(base_dir) / path)
-    elif check.matcher:
-        cfg = parse_config(MatcherConfig, deep_merge(agent_matcher.model_dump(), check.matcher),
-                           source=f"suite: check {check.label}: matcher")
-    else:
-        cfg = agent_matcher
+    model = type(current)
+    if isinstance(value, str):
+        path = Path(value)
+        return load_config(model, path if path.is_absolute() else Path(base_dir) / path)
+    return parse_config(model, deep_merge(current.model_dump(), value), source=source)
+
+
+def matcher_config(check: StereoCheck, base_dir: str, agent_matcher):
+    """The MatcherConfig of a stereo check: the scenario's ``agent_matcher`` unless the check's
+    ``matcher`` overrides it (:func:`_override`, as an episode check's do:
+    :func:`agent_overrides`); then the check's ``backend``, if set."""
+    cfg = (agent_matcher if not check.matcher else
+           _override(check.matcher, agent_matcher, base_dir,
+                     f"suite: check {check.label}: matcher"))
     return cfg if check.backend is None else cfg.model_copy(update={"backend": check.backend})
 
 
@@ -141,25 +144,12 @@ def agent_overrides(check: EpisodeCheck, agent: AgentConfig, base_dir: str) -> d
     """The explicit overrides of an episode check, as keyword arguments of
     :meth:`planning.settings.AgentConfig.resolve` (and of :func:`sim.episodes.runner
     .run_episode`): for each of the check's ``matcher``, ``navigator`` and ``follower`` that is
-    set, a YAML file of the whole section (relative to the suite) or inline fields laid over
-    ``agent``'s section (the scenario's). Unset sections are left out: the scenario's apply."""
-    from sim.scenario.loading import deep_merge
-    from stereo.config import parse_config
-
-    out = {}
-    for name in ("matcher", "navigator", "follower"):  # the scenario's agent.pose applies
-        info = AgentConfig.model_fields[name]
-        value = getattr(check, name)
-        if value is None:
-            continue
-        model = info.annotation
-        if isinstance(value, str):
-            path = Path(value)
-            out[name] = load_config(model, path if path.is_absolute() else Path(base_dir) / path)
-        else:
-            out[name] = parse_config(model, deep_merge(getattr(agent, name).model_dump(), value),
-                                     source=f"suite: check {check.label}: {name}")
-    return out
+    set, :func:`_override` of the scenario's section. Unset sections are left out: the
+    scenario's apply."""
+    return {name: _override(getattr(check, name), getattr(agent, name), base_dir,
+                            f"suite: check {check.label}: {name}")
+            for name in ("matcher", "navigator", "follower")  # the scenario's agent.pose applies
+            if getattr(check, name) is not None}
 
 
 def _check_matchers(spec, checks: list, base: Path) -> None:
