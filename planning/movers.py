@@ -170,14 +170,15 @@ class MoverTracker:
         return out
 
     def predicted(self, t: float) -> np.ndarray:
-        """(rows, cols) bool: the cells each moving track's disc (radius + ``margin``) sweeps
-        from where it is at time t (s) over the next ``horizon`` s."""
+        """(rows, cols) bool: the cells each moving track's disc (radius + ``margin``, grown by
+        ``spread`` per second since it was last seen) sweeps from where it is at time t (s) over
+        the next ``horizon`` s."""
         cfg, g = self.config, self.grid
         out = np.zeros(g.shape, bool)
         for xy, v, radius, seen in self.moving():
             a = xy + v * (t - seen)  # where it is now; b: where it will be
             b = a + v * cfg.horizon
-            r = radius + cfg.margin
+            r = radius + cfg.margin + cfg.spread * (t - seen)
             lo = np.maximum(g.world_to_cell(np.minimum(a, b) - r), 0)
             hi = np.minimum(g.world_to_cell(np.maximum(a, b) + r) + 1, g.shape)
             if (hi <= lo).any():

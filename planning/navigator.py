@@ -274,6 +274,51 @@ class Navigator:
         return cfg.unknown_speed if bool(self.near_unknown[cells[:, 0], cells[:, 1]].any()) \
             else 1.0
 
+    def sweep_blocked(self, pose: np.ndarray, v: float, omega: float, horizon: float) -> bool:
+        """Whether the robot's footprint, driven at (v, ω) (m/s, rad/s) from ``pose`` for
+        ``horizon`` s, enters a cell the map holds occupied that the footprint at ``pose`` does
+        not already cover: beside and behind the robot, out of the cameras' view, only the map
+        knows what a turning corner would strike.
+
+        The footprint is the rectangle the inscribed and circumscribed radii describe (about the
+        point the robot turns on; a disc for a round robot), its outline sampled every half
+        cell at every tenth of the horizon.
+        """
+        infl = self.config.inflation
+        w, r = infl.inscribed_radius, infl.turning_radius
+        half = self.grid.resolution / 2
+        a = math.sqrt(max(r * r - w * w, 0.0))
+        if a > half:
+            n = max(2, math.ceil(2 * a / half)), max(2, math.ceil(2 * w / half))
+            xs, ys = np.linspace(-a, a, n[0]), np.linspace(-w, w, n[1])
+            outline = np.concatenate([np.column_stack([xs, np.full(n[0], w)]),
+                                      np.column_stack([xs, np.full(n[0], -w)]),
+                                      np.column_stack([np.full(n[1], a), ys]),
+                                      np.column_stack([np.full(n[1], -a), ys])])
+        else:
+            phi = np.linspace(0.0, math.tau, max(8, math.ceil(math.tau * w / half)),
+                              endpoint=False)
+            outline = w * np.column_stack([np.cos(phi), np.sin(phi)])
+        t = np.linspace(horizon / 10, horizon, 10)
+        yaw = omega * t  # poses along the arc, in the frame of the robot at ``pose``
+        straight = abs(omega) < 1e-9
+        with np.errstate(divide="ignore", invalid="ignore"):
+            px = np.where(straight, v * t, v * np.sin(yaw) / omega)
+            py = np.where(straight, 0.0, v * (1.0 - np.cos(yaw)) / omega)
+        c, s_ = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+        bx = px[:, None] + c * outline[:, 0] - s_ * outline[:, 1]
+        by = py[:, None] + s_ * outline[:, 0] + c * outline[:, 1]
+        new = (np.abs(bx) > a + half) | (np.abs(by) > w + half)  # outside today's footprint
+        if not new.any():
+            return False
+        x0, y0, yaw0 = (float(q) for q in np.asarray(pose, float)[:3])
+        cw, sw = math.cos(yaw0), math.sin(yaw0)
+        xy = np.column_stack([x0 + cw * bx[new] - sw * by[new], y0 + sw * bx[new] + cw * by[new]])
+        cells = self.grid.world_to_cell(xy)
+        inside = self.grid.contains(cells)
+        occupied = self.map.occupied
+        return bool(occupied[cells[inside, 0], cells[inside, 1]].any())
+
     def flank_ahead(self, pose: np.ndarray, path_xy: np.ndarray) -> np.ndarray | None:
         """(2,) world x, y (m) of the unseen flank the footprint will touch first along the next
         ``look_ahead`` m of ``path_xy`` (the mean of the flank cells within reach of that

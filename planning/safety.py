@@ -38,9 +38,10 @@ MIN_FLOOR_SAMPLES = 8
 
 @dataclass(frozen=True)
 class SafetyVerdict:
-    """stop: the command must not be sent; reason: "" (go), "obstacle ahead" or "no valid
-    depth ahead"; points: obstacle points inside the swept footprint; invalid: fraction of the
-    visible floor samples ahead without valid depth (nan when too few are visible);
+    """stop: the command must not be sent; reason: "" (go), "obstacle ahead", "no valid
+    depth ahead" or (the stack's check on the map, not this layer's) "map sweep"; points:
+    obstacle points inside the swept footprint; invalid: fraction of the visible floor samples
+    ahead without valid depth (nan when too few are visible);
     distance: the stopping distance checked, m; blind_xy: (K, 2) robot-frame x, y (m) of those
     samples without valid depth, where whatever hides the floor stands (or nearer)."""
 

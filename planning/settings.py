@@ -165,11 +165,12 @@ class MoversConfig(Config):
     cells that were unknown, not free). For ``horizon`` s ahead, a moving track's disc (its
     blob's radius plus ``margin`` m) swept along its velocity is an obstacle to the planner,
     and it is predicted so for ``memory`` s after it was last seen (a cart that leaves the
-    60° view keeps coming into the robot's way). The oracle keeps clear of the ground the
-    movers' scripts will cover over the same horizon. ``enabled``: track (default off: on
-    corridors' walls and door frames, seen piecemeal while the robot drives past, it reads
-    static structure as movers at 0.15-0.3 m/s; a scenario with people turns it on, as
-    ``gen-moving-v1`` does).
+    60° view keeps coming into the robot's way), its disc grown by ``spread`` m per second
+    since then (where it is grows less certain: it may slow, turn or stop). The oracle keeps
+    clear of the ground the movers' scripts will cover over the same horizon. ``enabled``:
+    track (default off: on corridors' walls and door frames, seen piecemeal while the robot
+    drives past, it reads static structure as movers at 0.15-0.3 m/s; a scenario with people
+    turns it on, as ``gen-moving-v1`` and ``gen-moving-v2`` do).
     """
 
     enabled: bool = False
@@ -185,6 +186,7 @@ class MoversConfig(Config):
     max_range: float = Field(3.0, gt=0)
     partial: float = Field(0.7, ge=0, le=1)
     margin: float = Field(0.1, ge=0)
+    spread: float = Field(0.0, ge=0)
 
     @model_validator(mode="after")
     def _check(self) -> MoversConfig:
@@ -216,8 +218,11 @@ class NavigatorConfig(Config):
     looked at from nearer, where it is seen free or confirmed; nearer than the range obstacles
     block as always (0: never);
     clear_footprint: mark the cells under the robot (within the inscribed radius) free on every
-    pose update; movers, recovery, safety: see :class:`MoversConfig`, :class:`RecoveryConfig`,
-    :class:`SafetyConfig`."""
+    pose update; sweep_horizon: stop a command whose footprint, driven for this many s, would
+    enter a cell the map holds occupied (a box beside the robot, out of view, that a turning
+    corner would strike; :meth:`planning.navigator.Navigator.sweep_blocked`; a safety stop,
+    reason "map sweep", then the recoveries; 0: never); movers, recovery, safety: see
+    :class:`MoversConfig`, :class:`RecoveryConfig`, :class:`SafetyConfig`."""
 
     occupancy: OccupancyConfig = OccupancyConfig()
     inflation: InflationConfig = InflationConfig()
@@ -233,6 +238,7 @@ class NavigatorConfig(Config):
     look_closer_range: float = Field(1.0, ge=0)
     look_closer_cost: float = Field(50.0, ge=0)
     clear_footprint: bool = True
+    sweep_horizon: float = Field(0.0, ge=0)
     movers: MoversConfig = MoversConfig()
     recovery: RecoveryConfig = RecoveryConfig()
     safety: SafetyConfig = SafetyConfig()

@@ -238,7 +238,8 @@ class NavigationStack:
 
     Before the follower, the robot turns its cameras toward an unseen flank its path will pass
     (:meth:`planning.navigator.Navigator.flank_ahead`, command status "looking"); after it, the
-    safety layer (with perception) may stop the command, and the recovery behaviours
+    map's check of the footprint's sweep (``navigator.sweep_horizon``) and the safety layer
+    (with perception) may stop the command, and the recovery behaviours
     (:mod:`planning.recovery`, ``navigator.config.recovery``) take over the drive when the robot
     is stuck; once they are exhausted the robot stays stopped.
     """
@@ -356,6 +357,10 @@ class NavigationStack:
         follower = self.follower
         omega = max(-follower.limits.max_omega,
                     min(follower.limits.max_omega, follower.config.heading_gain * bearing))
+        horizon = nav.config.sweep_horizon
+        if horizon > 0 and nav.sweep_blocked(pose, 0.0, omega, horizon):
+            self._looked.add(key)  # no room to turn toward it here
+            return None
         return follower.limit(0.0, omega, dt, "looking")
 
     def _drive(self, pose: np.ndarray, plan: Plan, dt: float, t: float,
@@ -379,8 +384,11 @@ class NavigationStack:
         if command.status == "reached":
             return command, scale, GO, ""
         safety = GO
-        if stereo is not None:
-            cfg = self.navigator.config
+        cfg = self.navigator.config
+        if cfg.sweep_horizon > 0 and self.navigator.sweep_blocked(
+                pose, command.v, command.omega, cfg.sweep_horizon):
+            safety = SafetyVerdict(True, "map sweep", 0, math.nan, 0.0)
+        elif stereo is not None:
             band = cfg.occupancy
             safety = safety_check(
                 command.v, command.omega, points_robot=points_robot,
@@ -389,15 +397,15 @@ class NavigationStack:
                 band=(band.floor_height, band.robot_height), min_depth=band.min_depth,
                 columns=self.pipeline.matcher.config.matchable_range(stereo.disparity.shape[1]),
                 limits=follower.limits, dt=dt, config=cfg.safety)
-            if safety.stop:
-                self.safety_stops += 1
-                if len(safety.blind_xy):
-                    c, s = math.cos(pose[2]), math.sin(pose[2])
-                    self.navigator.mark_occupied(
-                        pose[:2] + safety.blind_xy @ np.array([[c, s], [-s, c]]))
-                follower.restore(before)
-                command = follower.limit(0.0, 0.0, dt, f"safety stop: {safety.reason}",
-                                         command.distance_to_goal)
+        if safety.stop:
+            self.safety_stops += 1
+            if len(safety.blind_xy):
+                c, s = math.cos(pose[2]), math.sin(pose[2])
+                self.navigator.mark_occupied(
+                    pose[:2] + safety.blind_xy @ np.array([[c, s], [-s, c]]))
+            follower.restore(before)
+            command = follower.limit(0.0, 0.0, dt, f"safety stop: {safety.reason}",
+                                     command.distance_to_goal)
         trigger = rec.watch(plan, command.distance_to_goal, t, safety_stop=safety.stop)
         if not trigger:
             return command, scale, safety, ""

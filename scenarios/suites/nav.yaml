@@ -1,12 +1,14 @@
-# Closed-loop navigation on 39 generated scenes (sim.scenario.generator): cluttered rooms,
+# Closed-loop navigation on 55 generated scenes (sim.scenario.generator): cluttered rooms,
 # corridors with doors, offices with tables, benches and panels, rooms with people and carts
-# walking across the route (gen-moving-v1: the stack tracks movers). Each scene is driven by the oracle (the true map: the upper bound)
-# and by the stereo agent. Judged on: the stereo agent's successes against the oracle's, no
-# collision with a static obstacle (collision_static_rate), SPL against the oracle's.
+# walking across the route (gen-moving-v2: the stack tracks movers; 32 members, since 8 and then
+# 16 understated how often a person walks into the robot from outside its 60° view). Each scene
+# is driven by the oracle (the true map: the upper bound) and by the stereo agent. Judged on:
+# the stereo agent's successes against the oracle's, no collision with a static obstacle
+# (collision_static_rate), SPL against the oracle's.
 name: nav
 description: >-
-  Episodes of the oracle and the stereo agent on 39 generated scenes (8 rooms, 7 corridors with
-  doors, 8 offices, 16 rooms with moving obstacles), one member index each.
+  Episodes of the oracle and the stereo agent on 55 generated scenes (8 rooms, 7 corridors with
+  doors, 8 offices, 32 rooms with moving obstacles), one member index each.
 timeout_s: 1200
 tolerance: {rel: 0.05, abs: 1.0e-6}
 tolerances:
@@ -43,19 +45,35 @@ scenarios:
   - {scenario: "gen-office-v0:5"}
   - {scenario: "gen-office-v0:6"}
   - {scenario: "gen-office-v0:7"}
-  - {scenario: "gen-moving-v1:0"}
-  - {scenario: "gen-moving-v1:1"}
-  - {scenario: "gen-moving-v1:2"}
-  - {scenario: "gen-moving-v1:3"}
-  - {scenario: "gen-moving-v1:4"}
-  - {scenario: "gen-moving-v1:5"}
-  - {scenario: "gen-moving-v1:6"}
-  - {scenario: "gen-moving-v1:7"}
-  - {scenario: "gen-moving-v1:8"}
-  - {scenario: "gen-moving-v1:9"}
-  - {scenario: "gen-moving-v1:10"}
-  - {scenario: "gen-moving-v1:11"}
-  - {scenario: "gen-moving-v1:12"}
-  - {scenario: "gen-moving-v1:13"}
-  - {scenario: "gen-moving-v1:14"}
-  - {scenario: "gen-moving-v1:15"}
+  - {scenario: "gen-moving-v2:0"}
+  - {scenario: "gen-moving-v2:1"}
+  - {scenario: "gen-moving-v2:2"}
+  - {scenario: "gen-moving-v2:3"}
+  - {scenario: "gen-moving-v2:4"}
+  - {scenario: "gen-moving-v2:5"}
+  - {scenario: "gen-moving-v2:6"}
+  - {scenario: "gen-moving-v2:7"}
+  - {scenario: "gen-moving-v2:8"}
+  - {scenario: "gen-moving-v2:9"}
+  - {scenario: "gen-moving-v2:10"}
+  - {scenario: "gen-moving-v2:11"}
+  - {scenario: "gen-moving-v2:12"}
+  - {scenario: "gen-moving-v2:13"}
+  - {scenario: "gen-moving-v2:14"}
+  - {scenario: "gen-moving-v2:15"}
+  - {scenario: "gen-moving-v2:16"}
+  - {scenario: "gen-moving-v2:17"}
+  - {scenario: "gen-moving-v2:18"}
+  - {scenario: "gen-moving-v2:19"}
+  - {scenario: "gen-moving-v2:20"}
+  - {scenario: "gen-moving-v2:21"}
+  - {scenario: "gen-moving-v2:22"}
+  - {scenario: "gen-moving-v2:23"}
+  - {scenario: "gen-moving-v2:24"}
+  - {scenario: "gen-moving-v2:25"}
+  - {scenario: "gen-moving-v2:26"}
+  - {scenario: "gen-moving-v2:27"}
+  - {scenario: "gen-moving-v2:28"}
+  - {scenario: "gen-moving-v2:29"}
+  - {scenario: "gen-moving-v2:30"}
+  - {scenario: "gen-moving-v2:31"}

@@ -18,9 +18,10 @@ env advances that much per step), so the stack's frame interval is the control p
   (``agv.camera``: where the simulator puts the left camera).
 - :class:`OracleAgent` runs the same navigator and follower on the true obstacle map: the upper
   bound that tells perception errors from planning errors. In a scenario with moving obstacles
-  it also knows their scripts: at every step its map is the true map plus the ground each
-  moving obstacle covers over the next ``navigator.movers.horizon`` seconds (the horizon over
-  which the stereo stack keeps clear of the movers it tracks).
+  it also knows their scripts: at every step the ground each moving obstacle covers over the
+  next ``navigator.movers.horizon`` seconds is an obstacle to its planner, where the stereo
+  stack puts the ground its tracked movers will cover (``Navigator.predicted``: not a mapped
+  obstacle, so the map's sweep check does not freeze it in a mover's way).
 
 Both are built from the episode's :class:`sim.envs.env.Task` (``env.unwrapped.task`` after
 ``reset``). After each ``act``, :attr:`trace` holds what the step computed (a
@@ -176,10 +177,10 @@ class OracleAgent(_StackAgent):
             ahead = t + np.arange(0.0, horizon + 1e-9, task.control_dt)
             swept = [fp for ti in ahead
                      for fp in footprints(task.scenario, t=float(ti), static=False)]
-            occupied = task.truth_map.occupied | rasterize(swept, task.truth_map.grid)
+            # where the stereo stack's tracker puts the ground its movers will cover: an
+            # obstacle to the planner, not a mapped one
             nav = self.navigator
-            occ = nav.config.occupancy
-            nav.map.log_odds[:] = np.where(occupied, occ.log_odds_max, occ.log_odds_min)
+            nav.predicted = rasterize(swept, task.truth_map.grid)
             nav.invalidate()
         return super().act(observation, t)
 

@@ -125,6 +125,7 @@ SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("gen-office-v0", "gen_office.yaml", ("generated",)),
     ("gen-moving-v0", "gen_moving.yaml", ("generated",)),
     ("gen-moving-v1", "gen_moving_v1.yaml", ("generated",)),
+    ("gen-moving-v2", "gen_moving_v2.yaml", ("generated",)),
 )
 
 for _id, _file, _tags in SCENARIOS:

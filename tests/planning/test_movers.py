@@ -115,3 +115,20 @@ def test_a_box_pushed_across_the_view_blocks_the_navigator_where_it_goes():
         ahead = GRID.world_to_cell(np.array([2.0, y - 0.45]))  # its centre in 1.1 s at 0.4 m/s
         assert nav.blocked[tuple(ahead)] == (speed > 0)
         assert nav.predicted.any() == (speed > 0)
+
+
+def test_a_mover_out_of_view_is_predicted_where_it_went_within_a_disc_grown_by_spread():
+    v = np.array([0.5, 0.0])
+    frames = [disc(np.array([0.5, 0.0]) + v * k * DT) for k in range(15)]
+    later = 4.0  # s after it was last seen
+    for spread in (0.0, 0.1):
+        tracker = MoverTracker(GRID, MoversConfig(spread=spread, memory=10.0))
+        t = drive(tracker, frames)
+        (xy, velocity, radius, seen), = tracker.moving()
+        now = xy + velocity * (t + later - seen)
+        assert np.hypot(*(now - (np.array([0.5, 0.0]) + v * (t + later)))) <= 0.1
+        grown = radius + tracker.config.margin + spread * later
+        predicted = tracker.predicted(t + later)
+        beside = np.array([0.0, 1.0])  # across its way, where the sweep is only as wide as it
+        assert predicted[tuple(GRID.world_to_cell(now + (grown - 0.06) * beside))]
+        assert not predicted[tuple(GRID.world_to_cell(now + (grown + 0.06) * beside))]

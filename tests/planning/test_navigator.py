@@ -1,6 +1,8 @@
 """Navigator: mapping from synthetic clouds, keeping and replanning paths, and a closed loop
 with the pure-pursuit follower on a simulated unicycle."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -9,8 +11,9 @@ from planning.drive import DriveLimits
 from planning.follow import PurePursuit
 from planning.grid import GridSpec
 from planning.navigator import Navigator
-from planning.settings import NavigatorConfig
+from planning.settings import InflationConfig, NavigatorConfig
 from planning.smoothing import polyline_free
+from planning.stack import build_stack
 from planning.testing import footprint, pinhole, render_points
 from planning.transforms import camera_mount, pose_matrix
 from stereo.errors import PlanningError
@@ -265,3 +268,60 @@ def test_a_far_obstacle_that_closes_the_way_is_approached_to_look_closer():
     boxed.invalidate()
     assert boxed.plan(np.zeros(3), goal).status == "provisional"
     assert boxed.plan(np.array([2.3, 0.0, 0.0]), goal).status == "goal_blocked"
+
+
+def _beside_a_box(round_robot=False):
+    """A robot at the origin facing +x, 0.3 m long and 0.36 m wide (a disc of 0.18 m when
+    round), with a box's face 0.05 m beside its left side, mapped."""
+    grid = GridSpec(0.05, (-2.0, -2.0), (80, 80))
+    infl = InflationConfig(inscribed_radius=0.18,
+                           circumscribed_radius=None if round_robot else math.hypot(0.3, 0.18))
+    nav = Navigator(grid, NavigatorConfig(inflation=infl))
+    nav.map.log_odds[:] = -1.0
+    xy = grid.cell_to_world(np.stack(np.indices(grid.shape), axis=-1))
+    box = (xy[..., 1] >= 0.25) & (xy[..., 1] <= 0.6) & (np.abs(xy[..., 0]) <= 0.2)
+    nav.map.log_odds[box] = 2.0
+    nav.invalidate()
+    return nav
+
+
+def test_a_long_robot_beside_a_box_may_drive_on_but_not_turn_its_corners_into_it():
+    nav = _beside_a_box()
+    pose = np.zeros(3)
+    assert not nav.sweep_blocked(pose, 0.5, 0.0, 0.5)  # straight on, along its face
+    assert not nav.sweep_blocked(pose, -0.2, 0.0, 0.5)
+    for omega in (-1.5, 1.5):  # either way a corner swings into the box
+        assert nav.sweep_blocked(pose, 0.0, omega, 0.5)
+    assert nav.sweep_blocked(pose, 0.3, 1.5, 0.5)  # an arc toward it
+    assert not nav.sweep_blocked(pose, 0.0, 0.1, 0.1)  # a corner moves 1 mm: not into the box
+    assert not _beside_a_box(round_robot=True).sweep_blocked(pose, 0.0, 1.5, 0.5)
+
+
+def test_the_stack_stops_a_turn_that_would_strike_a_box_beside_the_robot():
+    occupied = _beside_a_box().map.occupied
+    grid = GridSpec(0.05, (-2.0, -2.0), (80, 80))
+    infl = InflationConfig(inscribed_radius=0.18, circumscribed_radius=math.hypot(0.3, 0.18))
+    # the footprint's outline, against the box's true extent (x -0.225..0.225, y 0.225..0.625
+    # m: its cells' outer edges)
+    outline = np.array([[x, y] for x in np.linspace(-0.3, 0.3, 25) for y in (-0.18, 0.18)]
+                       + [[x, y] for x in (-0.3, 0.3) for y in np.linspace(-0.18, 0.18, 15)])
+    for horizon in (0.0, 0.5):
+        stack = build_stack(grid, (-1.5, 0.5), limits=DriveLimits(), frame_period=0.1,
+                            navigator=NavigatorConfig(inflation=infl, sweep_horizon=horizon),
+                            known_occupied=occupied)
+        pose, statuses, struck = np.zeros(3), [], False
+        for k in range(40):
+            step = stack.step(None, pose, t=0.1 * k)
+            statuses.append(step.command.status)
+            v, w = step.command.v, step.command.omega
+            pose = pose + 0.1 * np.array([v * math.cos(pose[2]), v * math.sin(pose[2]), w])
+            c, s = math.cos(pose[2]), math.sin(pose[2])
+            xy = outline @ np.array([[c, s], [-s, c]]) + pose[:2]
+            struck |= bool(((np.abs(xy[:, 0]) <= 0.225) & (xy[:, 1] >= 0.225)
+                            & (xy[:, 1] <= 0.625)).any())
+        triggers = [a.trigger for a in stack.recoveries.attempts]
+        if horizon == 0.0:  # it turns toward the goal behind it, through the box
+            assert struck and stack.safety_stops == 0
+        else:  # stopped, and backed away from it first
+            assert not struck and stack.safety_stops >= 1 and triggers[0] == "safety stop"
+            assert "recovery: back_up" in statuses

@@ -30,7 +30,7 @@ FAMILIES = [e.id for e in entries("generated")]
 
 def test_the_families_are_registered():
     assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-moving-v0",
-                             "gen-moving-v1"}
+                             "gen-moving-v1", "gen-moving-v2"}
 
 
 def test_gen_moving_v1_is_v0s_rooms_with_the_mover_tracker_on():
@@ -38,6 +38,18 @@ def test_gen_moving_v1_is_v0s_rooms_with_the_mover_tracker_on():
         v0, v1 = load_scenario(f"gen-moving-v0:{i}"), load_scenario(f"gen-moving-v1:{i}")
         assert v0.obstacles == v1.obstacles and v0.start == v1.start and v0.goal == v1.goal
         assert not v0.agent.navigator.movers.enabled and v1.agent.navigator.movers.enabled
+
+
+def test_gen_moving_v2_is_v1_remembering_movers_farther_and_longer_and_checking_its_sweep():
+    for i in range(3):
+        v1, v2 = load_scenario(f"gen-moving-v1:{i}"), load_scenario(f"gen-moving-v2:{i}")
+        assert v1.obstacles == v2.obstacles and v1.start == v2.start and v1.goal == v2.goal
+        n1, n2 = v1.agent.navigator, v2.agent.navigator
+        m1, m2 = n1.movers, n2.movers
+        assert m2.enabled and m2.max_range > m1.max_range and m2.memory > m1.memory
+        assert m1.spread == 0 < m2.spread and n1.sweep_horizon == 0 < n2.sweep_horizon
+        assert n1.model_copy(update={"sweep_horizon": n2.sweep_horizon, "movers": m1.model_copy(
+            update={k: getattr(m2, k) for k in ("max_range", "memory", "spread")})}) == n2
 
 
 @pytest.mark.parametrize("family", FAMILIES)
@@ -91,7 +103,7 @@ def test_the_families_have_what_they_promise():
              for f, ss in by.items()}
     assert {"partition"} <= names["gen-corridor-v0"] and {"partition"} <= names["gen-office-v0"]
     assert {"table", "bench", "panel"} <= names["gen-office-v0"]
-    moving = {"gen-moving-v0", "gen-moving-v1"}
+    moving = {"gen-moving-v0", "gen-moving-v1", "gen-moving-v2"}
     assert all(any(o.path is not None for o in s.obstacles) for f in moving for s in by[f])
     assert not any(o.path is not None for f in FAMILIES if f not in moving
                    for s in by[f] for o in s.obstacles)
