@@ -305,10 +305,12 @@ class Navigator:
         with np.errstate(divide="ignore", invalid="ignore"):
             px = np.where(straight, v * t, v * np.sin(yaw) / omega)
             py = np.where(straight, 0.0, v * (1.0 - np.cos(yaw)) / omega)
-        c, s_ = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
-        bx = px[:, None] + c * outline[:, 0] - s_ * outline[:, 1]
-        by = py[:, None] + s_ * outline[:, 0] + c * outline[:, 1]
-        new = (np.abs(bx) > a + half) | (np.abs(by) > w + half)  # outside today's footprint
+        cs, sn = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+        bx = px[:, None] + cs * outline[:, 0] - sn * outline[:, 1]
+        by = py[:, None] + sn * outline[:, 0] + cs * outline[:, 1]
+        # outside the footprint at ``pose`` (what it covers now it cannot strike)
+        new = ((np.abs(bx) > a + half) | (np.abs(by) > w + half) if a > half
+               else np.hypot(bx, by) > w + half)
         if not new.any():
             return False
         x0, y0, yaw0 = (float(q) for q in np.asarray(pose, float)[:3])

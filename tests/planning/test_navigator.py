@@ -294,7 +294,9 @@ def test_a_long_robot_beside_a_box_may_drive_on_but_not_turn_its_corners_into_it
         assert nav.sweep_blocked(pose, 0.0, omega, 0.5)
     assert nav.sweep_blocked(pose, 0.3, 1.5, 0.5)  # an arc toward it
     assert not nav.sweep_blocked(pose, 0.0, 0.1, 0.1)  # a corner moves 1 mm: not into the box
-    assert not _beside_a_box(round_robot=True).sweep_blocked(pose, 0.0, 1.5, 0.5)
+    disc = _beside_a_box(round_robot=True)
+    assert not disc.sweep_blocked(pose, 0.0, 1.5, 0.5)  # turning, a disc sweeps only itself
+    assert disc.sweep_blocked(pose, 0.4, 2.0, 0.5)  # a tight arc toward it
 
 
 def test_the_stack_stops_a_turn_that_would_strike_a_box_beside_the_robot():
