@@ -121,6 +121,7 @@ class Navigator:
         self.movers = (MoverTracker(grid, self.config.movers) if self.config.movers.enabled
                        else None)
         self.predicted = np.zeros(grid.shape, bool)
+        self._outline = self._footprint_outline()
         warm_up()
 
     # -- mapping -------------------------------------------------------------------------------
@@ -278,27 +279,10 @@ class Navigator:
         """Whether the robot's footprint, driven at (v, ω) (m/s, rad/s) from ``pose`` for
         ``horizon`` s, enters a cell the map holds occupied that the footprint at ``pose`` does
         not already cover: beside and behind the robot, out of the cameras' view, only the map
-        knows what a turning corner would strike.
-
-        The footprint is the rectangle the inscribed and circumscribed radii describe (about the
-        point the robot turns on; a disc for a round robot), its outline sampled every half
-        cell at every tenth of the horizon.
+        knows what a turning corner would strike. The footprint's outline
+        (:meth:`_footprint_outline`) is checked at every tenth of the horizon.
         """
-        infl = self.config.inflation
-        w, r = infl.inscribed_radius, infl.turning_radius
-        half = self.grid.resolution / 2
-        a = math.sqrt(max(r * r - w * w, 0.0))
-        if a > half:
-            n = max(2, math.ceil(2 * a / half)), max(2, math.ceil(2 * w / half))
-            xs, ys = np.linspace(-a, a, n[0]), np.linspace(-w, w, n[1])
-            outline = np.concatenate([np.column_stack([xs, np.full(n[0], w)]),
-                                      np.column_stack([xs, np.full(n[0], -w)]),
-                                      np.column_stack([np.full(n[1], a), ys]),
-                                      np.column_stack([np.full(n[1], -a), ys])])
-        else:
-            phi = np.linspace(0.0, math.tau, max(8, math.ceil(math.tau * w / half)),
-                              endpoint=False)
-            outline = w * np.column_stack([np.cos(phi), np.sin(phi)])
+        outline, covers = self._outline
         t = np.linspace(horizon / 10, horizon, 10)
         yaw = omega * t  # poses along the arc, in the frame of the robot at ``pose``
         straight = abs(omega) < 1e-9
@@ -308,18 +292,38 @@ class Navigator:
         cs, sn = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
         bx = px[:, None] + cs * outline[:, 0] - sn * outline[:, 1]
         by = py[:, None] + sn * outline[:, 0] + cs * outline[:, 1]
-        # outside the footprint at ``pose`` (what it covers now it cannot strike)
-        new = ((np.abs(bx) > a + half) | (np.abs(by) > w + half) if a > half
-               else np.hypot(bx, by) > w + half)
+        new = ~covers(bx, by)  # what the footprint covers now it cannot strike
         if not new.any():
             return False
         x0, y0, yaw0 = (float(q) for q in np.asarray(pose, float)[:3])
         cw, sw = math.cos(yaw0), math.sin(yaw0)
         xy = np.column_stack([x0 + cw * bx[new] - sw * by[new], y0 + sw * bx[new] + cw * by[new]])
         cells = self.grid.world_to_cell(xy)
-        inside = self.grid.contains(cells)
-        occupied = self.map.occupied
-        return bool(occupied[cells[inside, 0], cells[inside, 1]].any())
+        cells = cells[self.grid.contains(cells)]
+        return bool((self.map.log_odds[cells[:, 0], cells[:, 1]]
+                     > self.map.config.occupied_threshold).any())
+
+    def _footprint_outline(self):
+        """The robot's outline, (K, 2) robot-frame x, y (m) every half cell, and a test of which
+        robot-frame points (x, y arrays) lie within its footprint grown by half a cell: the
+        rectangle the inscribed and circumscribed radii describe about the point the robot
+        turns on, or a disc for a round robot."""
+        infl = self.config.inflation
+        w, r = infl.inscribed_radius, infl.turning_radius
+        half = self.grid.resolution / 2
+        a = math.sqrt(max(r * r - w * w, 0.0))
+        if a <= half:
+            phi = np.linspace(0.0, math.tau, max(8, math.ceil(math.tau * w / half)),
+                              endpoint=False)
+            return (w * np.column_stack([np.cos(phi), np.sin(phi)]),
+                    lambda x, y: np.hypot(x, y) <= w + half)
+        xs = np.linspace(-a, a, max(2, math.ceil(2 * a / half)))
+        ys = np.linspace(-w, w, max(2, math.ceil(2 * w / half)))
+        outline = np.concatenate([np.column_stack([xs, np.full(len(xs), side)])
+                                  for side in (w, -w)]
+                                 + [np.column_stack([np.full(len(ys), end), ys])
+                                    for end in (a, -a)])
+        return outline, lambda x, y: (np.abs(x) <= a + half) & (np.abs(y) <= w + half)
 
     def flank_ahead(self, pose: np.ndarray, path_xy: np.ndarray) -> np.ndarray | None:
         """(2,) world x, y (m) of the unseen flank the footprint will touch first along the next

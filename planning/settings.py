@@ -19,6 +19,13 @@ from stereo.config import Config
 from stereo.matcher_config import DEFAULT_Z_RANGE, MatcherConfig
 
 
+def _require_below(config: Config, low: str, high: str) -> None:
+    """Raise ValueError naming both fields unless ``config.low < config.high``."""
+    lo, hi = getattr(config, low), getattr(config, high)
+    if lo >= hi:
+        raise ValueError(f"{low} {lo} must be below {high} {hi}")
+
+
 class OccupancyConfig(Config):
     """Point filtering and log-odds fusion (m; log-odds are natural logs of p/(1-p)).
 
@@ -51,12 +58,8 @@ class OccupancyConfig(Config):
 
     @model_validator(mode="after")
     def _check(self) -> OccupancyConfig:
-        if self.min_depth >= self.max_depth:
-            raise ValueError(f"min_depth {self.min_depth} must be below max_depth "
-                             f"{self.max_depth}")
-        if self.floor_height >= self.robot_height:
-            raise ValueError(f"floor_height {self.floor_height} must be below robot_height "
-                             f"{self.robot_height}")
+        _require_below(self, "min_depth", "max_depth")
+        _require_below(self, "floor_height", "robot_height")
         if not self.log_odds_min < self.free_threshold < self.occupied_threshold \
                 < self.log_odds_max:
             raise ValueError("need log_odds_min < free_threshold < occupied_threshold < "
@@ -190,9 +193,7 @@ class MoversConfig(Config):
 
     @model_validator(mode="after")
     def _check(self) -> MoversConfig:
-        if self.min_speed >= self.max_speed:
-            raise ValueError(f"min_speed {self.min_speed} must be below max_speed "
-                             f"{self.max_speed} (m/s)")
+        _require_below(self, "min_speed", "max_speed")
         return self
 
 
