@@ -169,16 +169,21 @@ class MoverTracker:
                 out.append((fit[0], fit[1], tr.radius, tr.last_t))
         return out
 
+    def discs(self, t: float) -> list[tuple[np.ndarray, np.ndarray, float]]:
+        """(position at time t, velocity, radius) of each moving track's disc, m, m/s and m:
+        its blob's radius plus ``margin``, grown by ``spread`` per second since it was last
+        seen."""
+        cfg = self.config
+        return [(xy + v * (t - seen), v, radius + cfg.margin + cfg.spread * (t - seen))
+                for xy, v, radius, seen in self.moving()]
+
     def predicted(self, t: float) -> np.ndarray:
-        """(rows, cols) bool: the cells each moving track's disc (radius + ``margin``, grown by
-        ``spread`` per second since it was last seen) sweeps from where it is at time t (s) over
-        the next ``horizon`` s."""
+        """(rows, cols) bool: the cells each moving track's disc (:meth:`discs`) sweeps from
+        where it is at time t (s) over the next ``horizon`` s."""
         cfg, g = self.config, self.grid
         out = np.zeros(g.shape, bool)
-        for xy, v, radius, seen in self.moving():
-            a = xy + v * (t - seen)  # where it is now; b: where it will be
-            b = a + v * cfg.horizon
-            r = radius + cfg.margin + cfg.spread * (t - seen)
+        for a, v, r in self.discs(t):
+            b = a + v * cfg.horizon  # a: where it is now; b: where it will be
             lo = np.maximum(g.world_to_cell(np.minimum(a, b) - r), 0)
             hi = np.minimum(g.world_to_cell(np.maximum(a, b) + r) + 1, g.shape)
             if (hi <= lo).any():
@@ -190,3 +195,77 @@ class MoverTracker:
             near = np.hypot(*(a + s[:, None] * ab - cells).T) <= r
             out[rr.ravel()[near], cc.ravel()[near]] = True
         return out
+
+
+Disc = tuple[np.ndarray, np.ndarray, float]
+#: The gap to every mover (m) beyond which an evasive command is chosen for its progress
+#: toward the goal instead of for more room.
+EVADE_ROOM = 0.2
+#: The evasive commands, as fractions of the top speed and turn rate: forward speeds with
+#: turns, turns in place, and backing straight up at half speed.
+_EVASIONS = (*((fv, fw) for fv in (0.0, 0.5, 1.0) for fw in (-1.0, -0.5, 0.0, 0.5, 1.0)),
+             (-0.5, 0.0))
+
+
+def time_to_contact(discs: list[Disc], xy: np.ndarray, reach: float, horizon: float) -> float:
+    """Seconds until the first disc (position, velocity, radius; :meth:`MoverTracker.discs`),
+    moving on, comes within ``reach`` m of the still point ``xy``; inf when none does within
+    ``horizon`` s (0 when one is there already)."""
+    first = np.inf
+    for a, v, r in discs:
+        d = np.asarray(a, float) - np.asarray(xy, float)[:2]
+        c = float(d @ d) - (r + reach) ** 2
+        if c <= 0:
+            return 0.0
+        aa, b = float(v @ v), 2.0 * float(d @ v)
+        root = b * b - 4.0 * aa * c
+        if aa < 1e-12 or root < 0 or b >= 0:  # still, never that near, or moving away
+            continue
+        tau = (-b - np.sqrt(root)) / (2.0 * aa)
+        if tau <= horizon:
+            first = min(first, tau)
+    return first
+
+
+def arc_positions(pose: np.ndarray, v: float, omega: float, times: np.ndarray) -> np.ndarray:
+    """(K, 2) world x, y of a robot at ``pose`` (x, y, yaw) driven at (v, ω) for each of
+    ``times`` (s), along the exact arc."""
+    x, y, yaw = (float(q) for q in np.asarray(pose, float)[:3])
+    turn = omega * times
+    if abs(omega) < 1e-9:
+        s = v * times
+        return np.column_stack([x + s * np.cos(yaw), y + s * np.sin(yaw)])
+    r = v / omega
+    return np.column_stack([x + r * (np.sin(yaw + turn) - np.sin(yaw)),
+                            y - r * (np.cos(yaw + turn) - np.cos(yaw))])
+
+
+def evasive_command(discs: list[Disc], pose: np.ndarray, goal_xy: np.ndarray, *,
+                    reach: float, horizon: float, max_v: float, max_omega: float,
+                    blocked) -> tuple[float, float]:
+    """The (v, ω) (m/s, rad/s) that, held for ``horizon`` s from ``pose``, takes a robot of
+    radius ``reach`` out of the way of the discs (:meth:`MoverTracker.discs`) moving on: from
+    forward speeds of 0, half and all of ``max_v`` with turns of 0, ±half and ±all of
+    ``max_omega``, and backing straight up at half ``max_v`` (those for which
+    ``blocked(v, omega)`` is true left out: the map's sweep check, the safety layer, unseen
+    floor behind), the one that first keeps :data:`EVADE_ROOM` clear of them all
+    over the horizon (or as near to that as any), then ends it out of their way (no disc
+    would reach it within another horizon were it to stop there: not fleeing ahead of a
+    mover along its path), then nearest the goal."""
+    times = np.linspace(horizon / 10, horizon, 10)
+    goal = np.asarray(goal_xy, float)
+    later = [(a + horizon * vel, vel, r) for a, vel, r in discs]
+    best, choice = None, (0.0, 0.0)
+    for fv, fw in _EVASIONS:
+        v, omega = fv * max_v, fw * max_omega
+        if (v or omega) and blocked(v, omega):
+            continue
+        xy = arc_positions(pose, v, omega, times)
+        gap = min(float(np.hypot(*(xy - (a + times[:, None] * vel)).T).min()) - r
+                  for a, vel, r in discs) - reach
+        clear = time_to_contact(later, xy[-1], reach, horizon) > horizon
+        score = (min(gap, EVADE_ROOM), clear, -float(np.hypot(*(xy[-1] - goal))), -abs(omega),
+                 v >= 0)
+        if best is None or score > best:
+            best, choice = score, (v, omega)
+    return choice

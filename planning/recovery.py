@@ -116,7 +116,7 @@ class Recoveries:
             i = self._next
             self._next += 1
             name = cfg.behaviours[i % len(cfg.behaviours)]
-            if name == "back_up" and not self._clear_behind(pose):
+            if name == "back_up" and not self.clear_behind(pose, cfg.back_up_distance):
                 logger.info("recovery back_up skipped: the map shows an obstacle behind")
                 continue
             if name == "spin" and not self._room_to_turn(pose):
@@ -135,6 +135,14 @@ class Recoveries:
         logger.warning("gave up after %d recovery attempts (trigger: %s)", len(self.attempts),
                        trigger)
         return False
+
+    def cancel(self, t: float) -> None:
+        """Drop the behaviour under way (something more urgent took the drive at time t, s);
+        the robot gets the full timeout to make progress again."""
+        if self._active is not None:
+            logger.info("recovery %s dropped at t=%.2f s", self.active, t)
+            self._active = None
+        self._best_t = t
 
     def command(self, pose: np.ndarray, t: float) -> tuple[float, float] | None:
         """The active behaviour's (v, ω) now, or None when it has finished (and is no longer
@@ -170,12 +178,12 @@ class Recoveries:
         nav = self.navigator
         return not nav.occupied_within(np.asarray(pose, float)[:2], self.radius)
 
-    def _clear_behind(self, pose: np.ndarray) -> bool:
-        """Whether the footprint swept backing up lies on floor seen free: the cameras look
-        forward, so unknown space behind may hold anything."""
+    def clear_behind(self, pose: np.ndarray, distance: float) -> bool:
+        """Whether the footprint swept backing up ``distance`` m lies on floor seen free: the
+        cameras look forward, so unknown space behind may hold anything."""
         nav = self.navigator
         x, y, yaw = (float(v) for v in pose)
-        s = np.arange(0.0, self.config.back_up_distance + 1e-9, nav.grid.resolution)
+        s = np.arange(0.0, distance + 1e-9, nav.grid.resolution)
         xy = np.column_stack([x - s * math.cos(yaw), y - s * math.sin(yaw)])
         cells = nav.grid.world_to_cell(xy)
         if not bool(nav.grid.contains(cells).all()):

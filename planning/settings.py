@@ -174,6 +174,12 @@ class MoversConfig(Config):
     track (default off: on corridors' walls and door frames, seen piecemeal while the robot
     drives past, it reads static structure as movers at 0.15-0.3 m/s; a scenario with people
     turns it on, as ``gen-moving-v1`` and ``gen-moving-v2`` do).
+
+    ``evade``: when a moving track's disc would reach the robot (its turning radius) within this
+    many s were the robot to stand still, the robot drives, before anything else (recoveries
+    included), the command that keeps it farthest from every moving track over that time
+    (:func:`planning.movers.evasive_command`; command status "evading"): a person walking
+    into a robot that stops or spins in place for a recovery walks into it (0: never).
     """
 
     enabled: bool = False
@@ -190,6 +196,7 @@ class MoversConfig(Config):
     partial: float = Field(0.7, ge=0, le=1)
     margin: float = Field(0.1, ge=0)
     spread: float = Field(0.0, ge=0)
+    evade: float = Field(0.0, ge=0)
 
     @model_validator(mode="after")
     def _check(self) -> MoversConfig:
@@ -222,7 +229,8 @@ class NavigatorConfig(Config):
     pose update; sweep_horizon: stop a command whose footprint, driven for this many s, would
     enter a cell the map holds occupied (a box beside the robot, out of view, that a turning
     corner would strike; :meth:`planning.navigator.Navigator.sweep_blocked`; a safety stop,
-    reason "map sweep", then the recoveries; 0: never); movers, recovery, safety: see
+    reason "map sweep", then the recoveries, whose own spin or reverse it would stop is
+    dropped for the next behaviour; 0: never); movers, recovery, safety: see
     :class:`MoversConfig`, :class:`RecoveryConfig`, :class:`SafetyConfig`."""
 
     occupancy: OccupancyConfig = OccupancyConfig()

@@ -34,6 +34,7 @@ from planning.drive import Drive, DriveLimits
 from planning.follow import Command, FollowerConfig, PurePursuit
 from planning.grid import GridSpec, OccupancyMap
 from planning.mount import CameraMount
+from planning.movers import evasive_command, time_to_contact
 from planning.navigator import Navigator, Plan
 from planning.occupancy import for_rig
 from planning.recovery import Recoveries
@@ -187,7 +188,8 @@ class StackStep:
     safety: the safety layer's verdict on the follower's command (:mod:`planning.safety`).
     recovery: the recovery behaviour that commanded the drive this step ("" for none; the
         command's status is then ``"recovery: <behaviour>"``); recoveries: attempts so far per
-        behaviour; safety_stops: steps the safety layer stopped the robot so far;
+        behaviour; safety_stops: steps the safety layer stopped the robot so far; evasions:
+        steps so far the robot drove out of a mover's way (``navigator.movers.evade``);
         provisional_steps: steps so far on a provisional plan (``look_closer_range``); gave_up: why
         the robot stopped for good ("" while it is still trying).
     timings: seconds per stage (:data:`STAGES`, those that ran) and "total" (the whole step).
@@ -210,6 +212,7 @@ class StackStep:
     recovery: str
     recoveries: dict[str, int]
     safety_stops: int
+    evasions: int
     provisional_steps: int
     gave_up: str
     timings: dict[str, float]
@@ -241,7 +244,9 @@ class NavigationStack:
     map's check of the footprint's sweep (``navigator.sweep_horizon``) and the safety layer
     (with perception) may stop the command, and the recovery behaviours
     (:mod:`planning.recovery`, ``navigator.config.recovery``) take over the drive when the robot
-    is stuck; once they are exhausted the robot stays stopped.
+    is stuck; once they are exhausted the robot stays stopped. Before all of these, a tracked
+    mover about to reach the robot (``navigator.movers.evade``) makes it drive out of the way
+    (command status "evading"; a recovery under way is dropped).
     """
 
     def __init__(self, pipeline: StereoPipeline | None, navigator: Navigator,
@@ -269,6 +274,7 @@ class NavigationStack:
         self.recoveries = Recoveries(recovery, navigator,
                                      navigator.config.inflation.turning_radius, view)
         self.safety_stops = 0
+        self.evasions = 0
         self.provisional_steps = 0
         self._looked: set[tuple[int, int]] = set()
         self._t: float | None = None
@@ -330,7 +336,7 @@ class NavigationStack:
                          T_world_cam=T_world_cam, nearest_obstacle=nearest, heading=heading,
                          replans=nav.replans, speed_scale=scale, safety=safety,
                          recovery=recovery, recoveries=rec.counts(),
-                         safety_stops=self.safety_stops,
+                         safety_stops=self.safety_stops, evasions=self.evasions,
                          provisional_steps=self.provisional_steps, gave_up=rec.gave_up,
                          timings=timings)
 
@@ -363,6 +369,52 @@ class NavigationStack:
             return None
         return follower.limit(0.0, omega, dt, "looking")
 
+    def _evade(self, pose: np.ndarray, t: float, dt: float, stereo: StereoOutput | None,
+               points_robot: np.ndarray | None) -> Command | None:
+        """The command that drives the robot out of a tracked mover's way when one would reach
+        it within ``movers.evade`` s (:func:`planning.movers.evasive_command`, among the
+        commands that neither the map's sweep check nor the safety layer would stop), or None
+        when none threatens."""
+        nav = self.navigator
+        cfg = nav.config
+        horizon = cfg.movers.evade
+        if horizon <= 0 or nav.movers is None:
+            return None
+        discs = nav.movers.discs(t)
+        reach = cfg.inflation.turning_radius
+        if not discs or time_to_contact(discs, pose[:2], reach, horizon) > horizon:
+            return None
+        lim = self.follower.limits
+        sweep = cfg.sweep_horizon
+
+        def blocked(v: float, omega: float) -> bool:
+            if sweep > 0 and nav.sweep_blocked(pose, v, omega, sweep):
+                return True
+            if v < 0 and not self.recoveries.clear_behind(pose, -v * horizon):
+                return True
+            return v > 0 and stereo is not None and self._safety(v, omega, stereo,
+                                                                 points_robot, dt).stop
+
+        v, omega = evasive_command(discs, pose, self.goal_xy, reach=reach, horizon=horizon,
+                                   max_v=lim.max_v, max_omega=lim.max_omega, blocked=blocked)
+        self.evasions += 1
+        self.recoveries.cancel(t)
+        nav.forget_path()
+        return self.follower.limit(v, omega, dt, "evading")
+
+    def _safety(self, v: float, omega: float, stereo: StereoOutput,
+                points_robot: np.ndarray, dt: float) -> SafetyVerdict:
+        """The safety layer's verdict on (v, ω) for this frame (:func:`planning.safety.check`)."""
+        cfg = self.navigator.config
+        band = cfg.occupancy
+        return safety_check(
+            v, omega, points_robot=points_robot, disparity=stereo.disparity,
+            P_rect=self.pipeline.calibration.P1, T_robot_rect=self.T_robot_rect,
+            radius=cfg.inflation.inscribed_radius, band=(band.floor_height, band.robot_height),
+            min_depth=band.min_depth,
+            columns=self.pipeline.matcher.config.matchable_range(stereo.disparity.shape[1]),
+            limits=self.follower.limits, dt=dt, config=cfg.safety)
+
     def _drive(self, pose: np.ndarray, plan: Plan, dt: float, t: float,
                stereo: StereoOutput | None, points_robot: np.ndarray | None
                ) -> tuple[Command, float, SafetyVerdict, str]:
@@ -370,9 +422,17 @@ class NavigationStack:
         unless the safety layer stops it; a stop once the recoveries gave up. Returns (command,
         speed scale, safety verdict, recovery behaviour or "")."""
         follower, rec = self.follower, self.recoveries
+        evasive = self._evade(pose, t, dt, stereo, points_robot)
+        if evasive is not None:
+            return evasive, 1.0, GO, ""
         if rec.gave_up:
             return follower.limit(0.0, 0.0, dt, "gave up"), 1.0, GO, ""
         vw = rec.command(pose, t)
+        cfg = self.navigator.config
+        if vw is not None and cfg.sweep_horizon > 0 and self.navigator.sweep_blocked(
+                pose, *vw, cfg.sweep_horizon):
+            rec.cancel(t)  # a turn or a reverse into something beside or behind: the next one
+            vw = None
         if vw is not None:
             return follower.limit(*vw, dt, f"recovery: {rec.active}"), 1.0, GO, rec.active
         look = self._look(pose, plan, dt)
@@ -384,19 +444,11 @@ class NavigationStack:
         if command.status == "reached":
             return command, scale, GO, ""
         safety = GO
-        cfg = self.navigator.config
         if cfg.sweep_horizon > 0 and self.navigator.sweep_blocked(
                 pose, command.v, command.omega, cfg.sweep_horizon):
             safety = SafetyVerdict(True, "map sweep", 0, math.nan, 0.0)
         elif stereo is not None:
-            band = cfg.occupancy
-            safety = safety_check(
-                command.v, command.omega, points_robot=points_robot,
-                disparity=stereo.disparity, P_rect=self.pipeline.calibration.P1,
-                T_robot_rect=self.T_robot_rect, radius=cfg.inflation.inscribed_radius,
-                band=(band.floor_height, band.robot_height), min_depth=band.min_depth,
-                columns=self.pipeline.matcher.config.matchable_range(stereo.disparity.shape[1]),
-                limits=follower.limits, dt=dt, config=cfg.safety)
+            safety = self._safety(command.v, command.omega, stereo, points_robot, dt)
         if safety.stop:
             self.safety_stops += 1
             if len(safety.blind_xy):

@@ -21,7 +21,8 @@ undefined, e.g. the time to goal of a failed episode):
   RMSE), ``pose_rpe_trans_pct`` and ``pose_rpe_rot_deg_per_m`` (relative pose error per metre
   of true path, KITTI-style); ~0 with the ``truth`` source; the recording logs each step's
   ``pose_error_m``;
-- safety: ``safety_stops`` (steps the safety layer stopped the robot), ``provisional_steps``
+- safety: ``safety_stops`` (steps the safety layer stopped the robot), ``evasions`` (steps it
+  drove out of a tracked mover's way: ``navigator.movers.evade``), ``provisional_steps``
   (steps driven on a provisional plan, to look closer at far obstacles that closed the way:
   ``navigator.look_closer_range``), ``recoveries`` and ``recovery_<behaviour>`` (attempts,
   :mod:`planning.recovery`);
@@ -499,6 +500,7 @@ def _result(env: StereoNavEnv, name: str, seed: int, termination: str, info: dic
         "min_clearance_m": float(info["min_clearance"]),
         "replans": float(trace.replans) if trace is not None else nan,
         "safety_stops": float(trace.safety_stops) if trace is not None else nan,
+        "evasions": float(trace.evasions) if trace is not None else nan,
         "provisional_steps": float(trace.provisional_steps) if trace is not None else nan,
     }
     if trace is not None:

@@ -5,15 +5,16 @@ only seen from new sides), and a box pushed across the cameras' view through the
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from planning.grid import GridSpec
-from planning.movers import MoverTracker
+from planning.movers import MoverTracker, arc_positions, evasive_command, time_to_contact
 from planning.navigator import Navigator
 from planning.settings import MoversConfig, NavigatorConfig
 from planning.testing import pinhole, render_points
-from planning.transforms import camera_mount, pose_matrix
+from planning.transforms import arc_step, camera_mount, pose_matrix
 
 GRID = GridSpec(0.05, (-1.0, -3.0), (120, 160))  # x -1..7, y -3..3
 DT = 0.1
@@ -132,3 +133,62 @@ def test_a_mover_out_of_view_is_predicted_where_it_went_within_a_disc_grown_by_s
         beside = np.array([0.0, 1.0])  # across its way, where the sweep is only as wide as it
         assert predicted[tuple(GRID.world_to_cell(now + (grown - 0.06) * beside))]
         assert not predicted[tuple(GRID.world_to_cell(now + (grown + 0.06) * beside))]
+
+
+def _first_contact(a, v, r, xy, reach, horizon, step=1e-4):
+    """Time of first contact by plain sampling (inf within the horizon: none)."""
+    times = np.arange(0.0, horizon + step, step)
+    gap = np.hypot(*(a + times[:, None] * v - xy).T) - (r + reach)
+    hit = np.flatnonzero(gap <= 0)
+    return times[hit[0]] if len(hit) else math.inf
+
+
+@settings(deadline=None, max_examples=60)
+@given(st.floats(0.3, 3.0), st.floats(-math.pi, math.pi), st.floats(0.1, 1.0),
+       st.floats(-math.pi, math.pi))
+def test_time_to_contact_is_when_a_disc_moving_on_first_touches_the_still_robot(
+        distance, bearing, speed, heading):
+    a = distance * np.array([math.cos(bearing), math.sin(bearing)])
+    v = speed * np.array([math.cos(heading), math.sin(heading)])
+    xy, reach, r, horizon = np.zeros(2), 0.25, 0.2, 3.0
+    expected = _first_contact(a, v, r, xy, reach, horizon)
+    got = time_to_contact([(a, v, r)], xy, reach, horizon)
+    if math.isinf(expected):
+        assert math.isinf(got) or got > horizon - 1e-3
+    else:
+        assert abs(got - expected) <= 2e-4
+
+
+def test_no_discs_or_a_disc_walking_away_never_make_contact():
+    assert math.isinf(time_to_contact([], np.zeros(2), 0.3, 2.0))
+    away = (np.array([1.0, 0.0]), np.array([0.4, 0.0]), 0.2)
+    assert math.isinf(time_to_contact([away], np.zeros(2), 0.3, 2.0))
+    here = (np.array([0.3, 0.0]), np.array([0.4, 0.0]), 0.2)
+    assert time_to_contact([here], np.zeros(2), 0.3, 2.0) == 0.0
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_an_evasive_command_steps_out_of_a_crossing_movers_way(side):
+    """A person 1.2 m to one side walks straight at a still robot facing +x: the robot gets out
+    of its way (it does not flee along the person's path, nor stand still) and keeps clear of it
+    over the horizon; with every move blocked it stands still."""
+    person = (np.array([0.0, side * 1.2]), np.array([0.0, -side * 0.4]), 0.3)
+    pose, goal, reach, horizon = np.zeros(3), np.array([4.0, 0.0]), 0.3, 1.5
+    kwargs = {"reach": reach, "horizon": horizon, "max_v": 0.5, "max_omega": 1.5}
+    v, omega = evasive_command([person], pose, goal, blocked=lambda v, w: False, **kwargs)
+    assert v > 0
+    times = np.linspace(0.0, horizon, 50)
+    xy = arc_positions(pose, v, omega, times)
+    gap = np.hypot(*(xy - (person[0] + times[:, None] * person[1])).T) - person[2] - reach
+    assert gap.min() > 0
+    later = (person[0] + horizon * person[1], person[1], person[2])
+    assert time_to_contact([later], xy[-1], reach, horizon) > horizon
+    assert evasive_command([person], pose, goal, blocked=lambda v, w: True, **kwargs) == (0, 0)
+
+
+@settings(deadline=None, max_examples=40)
+@given(st.floats(-2.0, 2.0), st.floats(0.0, 3.0), st.floats(-1.5, 1.5))
+def test_arc_positions_follow_the_arc_that_the_exact_step_takes(v, t, omega):
+    pose = np.array([0.3, -0.2, 0.7])
+    xy = arc_positions(pose, v, omega, np.array([t]))[0]
+    assert np.allclose(xy, arc_step(pose, v * t, omega * t)[:2], atol=1e-9)

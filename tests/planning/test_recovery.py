@@ -10,8 +10,9 @@ from planning.drive import DriveLimits
 from planning.grid import GridSpec
 from planning.navigator import Navigator
 from planning.recovery import Recoveries
-from planning.settings import NavigatorConfig, RecoveryConfig
+from planning.settings import MoversConfig, NavigatorConfig, RecoveryConfig
 from planning.stack import build_stack
+from planning.transforms import arc_step
 
 GRID = GridSpec(0.05, (-2.0, -2.0), (80, 80))  # x, y in -2..2 m
 CFG = RecoveryConfig(spin_angle=math.pi, spin_omega=1.0, wait_time=0.5, rounds=2)
@@ -108,9 +109,7 @@ def test_progress_resets_the_sequence():
 
 
 def test_a_stack_walled_in_tries_its_recoveries_then_stays_stopped_and_says_why():
-    occupied = np.zeros(GRID.shape, bool)
-    occupied[20:60, 55] = occupied[20:60, 65] = True  # a pen round the goal at (1.0, 0.0)
-    occupied[20, 55:66] = occupied[59, 55:66] = True
+    occupied = _pen()
     nav = NavigatorConfig(recovery=CFG)
     stack = build_stack(GRID, (1.0, 0.0), limits=DriveLimits(), frame_period=0.1,
                         navigator=nav, known_occupied=occupied)
@@ -142,3 +141,69 @@ def test_spin_is_skipped_with_an_obstacle_within_the_turning_radius():
     assert rec.begin("no path", np.zeros(3), 0.0) and rec.active == "wait"
     roomy = Recoveries(RecoveryConfig(behaviours=("spin", "wait"), rounds=1), nav, radius=0.18)
     assert roomy.begin("no path", np.zeros(3), 0.0) and roomy.active == "spin"
+
+
+def _pen():
+    """A pen round the goal at (1.0, 0.0): no path to it, a recovery at once."""
+    occupied = np.zeros(GRID.shape, bool)
+    occupied[20:60, 55] = occupied[20:60, 65] = True
+    occupied[20, 55:66] = occupied[59, 55:66] = True
+    return occupied
+
+
+def _disc(centre, radius=0.2):
+    rc = np.stack(np.mgrid[0:GRID.shape[0], 0:GRID.shape[1]], axis=-1)
+    return np.hypot(*(GRID.cell_to_world(rc) - centre).transpose(2, 0, 1)) <= radius
+
+
+def test_a_tracked_mover_walking_at_a_spinning_robot_makes_it_drop_the_spin_and_evade():
+    """The robot, walled in, spins for a recovery; a person it tracks walks at it from 1.4 m
+    at 0.4 m/s. With ``movers.evade`` it drops the spin and drives out of the way (status
+    "evading", counted), and the person's path (the true one) never reaches it; without, it
+    keeps spinning where the person walks through."""
+    occupied = _pen()
+    walk = np.array([0.0, -0.4])
+    outcomes = {}
+    for evade in (0.0, 1.5):
+        movers = MoversConfig(enabled=True, evade=evade)
+        nav = NavigatorConfig(recovery=CFG, movers=movers)
+        stack = build_stack(GRID, (1.0, 0.0), limits=DriveLimits(), frame_period=0.1,
+                            navigator=nav, known_occupied=occupied)
+        tracker = stack.navigator.movers
+        pose, gaps, statuses = np.zeros(3), [], []
+        for k in range(40):
+            t = 0.1 * k
+            person = np.array([0.0, 1.4]) + walk * t
+            hits = _disc(person)
+            tracker.update(hits, hits, t, pose[:2])
+            step = stack.step(None, pose, t=t)
+            statuses.append(step.command.status)
+            v, w = step.command.v, step.command.omega
+            pose = arc_step(pose, v * 0.1, w * 0.1)
+            gaps.append(float(np.hypot(*(pose[:2] - person - walk * 0.1))) - 0.2 - 0.18)
+        outcomes[evade] = (statuses, min(gaps), step.evasions)
+    statuses, gap, evasions = outcomes[0.0]
+    assert "recovery: spin" in statuses and "evading" not in statuses and gap < 0
+    statuses, gap, evasions = outcomes[1.5]
+    assert statuses[0] == "recovery: spin" and "evading" in statuses
+    assert evasions == statuses.count("evading") and gap > 0
+
+
+def test_a_recovery_that_would_strike_a_mapped_obstacle_is_dropped_with_the_sweep_check():
+    """The robot backs up for a recovery; then something is mapped just behind it. With the
+    map's sweep check the reverse is dropped for the next behaviour; without, it goes on."""
+    for horizon, reversed_on in ((0.0, True), (0.5, False)):
+        nav = NavigatorConfig(sweep_horizon=horizon, recovery=CFG.model_copy(
+            update={"behaviours": ("back_up", "wait"), "back_up_distance": 0.4}))
+        stack = build_stack(GRID, (1.0, 0.0), limits=DriveLimits(), frame_period=0.1,
+                            navigator=nav, known_occupied=_pen())
+        pose, statuses = np.zeros(3), []
+        for k in range(8):
+            step = stack.step(None, pose, t=0.1 * k)
+            statuses.append(step.command.status)
+            if k == 1:
+                stack.navigator.mark_occupied(np.array([[pose[0] - 0.23, 0.0]]))
+            pose = arc_step(pose, step.command.v * 0.1, step.command.omega * 0.1)
+        assert statuses[:2] == ["recovery: back_up"] * 2
+        assert (statuses[-1] == "recovery: back_up") == reversed_on
+        assert ("recovery: wait" in statuses) == (not reversed_on)
