@@ -126,6 +126,7 @@ SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("gen-moving-v0", "gen_moving.yaml", ("generated",)),
     ("gen-moving-v1", "gen_moving_v1.yaml", ("generated",)),
     ("gen-moving-v2", "gen_moving_v2.yaml", ("generated",)),
+    ("gen-moving-v3", "gen_moving_v3.yaml", ("generated",)),
 )
 
 for _id, _file, _tags in SCENARIOS:

@@ -3,6 +3,8 @@ start and the goal free, a path on the true map inflated by the robot's radius, 
 the episode scorer's visibility graph, not the generator's own flood fill), impossible requests
 refused."""
 
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -30,7 +32,7 @@ FAMILIES = [e.id for e in entries("generated")]
 
 def test_the_families_are_registered():
     assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-moving-v0",
-                             "gen-moving-v1", "gen-moving-v2"}
+                             "gen-moving-v1", "gen-moving-v2", "gen-moving-v3"}
 
 
 def test_gen_moving_v1_is_v0s_rooms_with_the_mover_tracker_on():
@@ -50,6 +52,20 @@ def test_gen_moving_v2_is_v1_remembering_movers_farther_and_longer_and_checking_
         assert m1.spread == 0 < m2.spread and n1.sweep_horizon == 0 < n2.sweep_horizon
         assert n1.model_copy(update={"sweep_horizon": n2.sweep_horizon, "movers": m1.model_copy(
             update={k: getattr(m2, k) for k in ("max_range", "memory", "spread")})}) == n2
+
+
+def test_gen_moving_v3_is_v2_through_a_wide_angle_pair_that_evades_movers():
+    for i in range(3):
+        v2, v3 = load_scenario(f"gen-moving-v2:{i}"), load_scenario(f"gen-moving-v3:{i}")
+        assert v2.obstacles == v3.obstacles and v2.start == v3.start and v2.goal == v3.goal
+        fov = [2 * math.degrees(math.atan2(s.rig.resolution[0] / 2, s.rig.camera_matrix()[0, 0]))
+               for s in (v2, v3)]
+        assert fov == pytest.approx([60.0, 102.0], abs=0.05)
+        assert v3.rig.baseline == v2.rig.baseline and v3.rig.resolution == (640, 360)
+        n2, n3 = v2.agent.navigator, v3.agent.navigator
+        assert n2.movers.evade == 0 < n3.movers.evade
+        assert n2.model_copy(update={"movers": n2.movers.model_copy(
+            update={"evade": n3.movers.evade})}) == n3
 
 
 @pytest.mark.parametrize("family", FAMILIES)
@@ -103,7 +119,7 @@ def test_the_families_have_what_they_promise():
              for f, ss in by.items()}
     assert {"partition"} <= names["gen-corridor-v0"] and {"partition"} <= names["gen-office-v0"]
     assert {"table", "bench", "panel"} <= names["gen-office-v0"]
-    moving = {"gen-moving-v0", "gen-moving-v1", "gen-moving-v2"}
+    moving = {"gen-moving-v0", "gen-moving-v1", "gen-moving-v2", "gen-moving-v3"}
     assert all(any(o.path is not None for o in s.obstacles) for f in moving for s in by[f])
     assert not any(o.path is not None for f in FAMILIES if f not in moving
                    for s in by[f] for o in s.obstacles)
