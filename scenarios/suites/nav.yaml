@@ -1,7 +1,9 @@
 # Closed-loop navigation on 55 generated scenes (sim.scenario.generator): cluttered rooms,
 # corridors with doors, offices with tables, benches and panels, rooms with people and carts
-# walking across the route (gen-moving-v2: the stack tracks movers; 32 members, since 8 and then
-# 16 understated how often a person walks into the robot from outside its 60° view). Each scene
+# walking across the route (gen-moving-v3: the stack tracks movers and steps out of their way,
+# through a 102° pair: a person on a collision course with the robot holds a bearing of up to
+# asin(u/v), 53° at the family's 0.4 m/s against the robot's 0.5 m/s, outside a 60° view;
+# 32 members, since 8 and then 16 understated how often a person walks into it). Each scene
 # is driven by the oracle (the true map: the upper bound) and by the stereo agent. Judged on:
 # the stereo agent's successes against the oracle's, no collision with a static obstacle
 # (collision_static_rate), SPL against the oracle's.
@@ -45,35 +47,35 @@ scenarios:
   - {scenario: "gen-office-v0:5"}
   - {scenario: "gen-office-v0:6"}
   - {scenario: "gen-office-v0:7"}
-  - {scenario: "gen-moving-v2:0"}
-  - {scenario: "gen-moving-v2:1"}
-  - {scenario: "gen-moving-v2:2"}
-  - {scenario: "gen-moving-v2:3"}
-  - {scenario: "gen-moving-v2:4"}
-  - {scenario: "gen-moving-v2:5"}
-  - {scenario: "gen-moving-v2:6"}
-  - {scenario: "gen-moving-v2:7"}
-  - {scenario: "gen-moving-v2:8"}
-  - {scenario: "gen-moving-v2:9"}
-  - {scenario: "gen-moving-v2:10"}
-  - {scenario: "gen-moving-v2:11"}
-  - {scenario: "gen-moving-v2:12"}
-  - {scenario: "gen-moving-v2:13"}
-  - {scenario: "gen-moving-v2:14"}
-  - {scenario: "gen-moving-v2:15"}
-  - {scenario: "gen-moving-v2:16"}
-  - {scenario: "gen-moving-v2:17"}
-  - {scenario: "gen-moving-v2:18"}
-  - {scenario: "gen-moving-v2:19"}
-  - {scenario: "gen-moving-v2:20"}
-  - {scenario: "gen-moving-v2:21"}
-  - {scenario: "gen-moving-v2:22"}
-  - {scenario: "gen-moving-v2:23"}
-  - {scenario: "gen-moving-v2:24"}
-  - {scenario: "gen-moving-v2:25"}
-  - {scenario: "gen-moving-v2:26"}
-  - {scenario: "gen-moving-v2:27"}
-  - {scenario: "gen-moving-v2:28"}
-  - {scenario: "gen-moving-v2:29"}
-  - {scenario: "gen-moving-v2:30"}
-  - {scenario: "gen-moving-v2:31"}
+  - {scenario: "gen-moving-v3:0"}
+  - {scenario: "gen-moving-v3:1"}
+  - {scenario: "gen-moving-v3:2"}
+  - {scenario: "gen-moving-v3:3"}
+  - {scenario: "gen-moving-v3:4"}
+  - {scenario: "gen-moving-v3:5"}
+  - {scenario: "gen-moving-v3:6"}
+  - {scenario: "gen-moving-v3:7"}
+  - {scenario: "gen-moving-v3:8"}
+  - {scenario: "gen-moving-v3:9"}
+  - {scenario: "gen-moving-v3:10"}
+  - {scenario: "gen-moving-v3:11"}
+  - {scenario: "gen-moving-v3:12"}
+  - {scenario: "gen-moving-v3:13"}
+  - {scenario: "gen-moving-v3:14"}
+  - {scenario: "gen-moving-v3:15"}
+  - {scenario: "gen-moving-v3:16"}
+  - {scenario: "gen-moving-v3:17"}
+  - {scenario: "gen-moving-v3:18"}
+  - {scenario: "gen-moving-v3:19"}
+  - {scenario: "gen-moving-v3:20"}
+  - {scenario: "gen-moving-v3:21"}
+  - {scenario: "gen-moving-v3:22"}
+  - {scenario: "gen-moving-v3:23"}
+  - {scenario: "gen-moving-v3:24"}
+  - {scenario: "gen-moving-v3:25"}
+  - {scenario: "gen-moving-v3:26"}
+  - {scenario: "gen-moving-v3:27"}
+  - {scenario: "gen-moving-v3:28"}
+  - {scenario: "gen-moving-v3:29"}
+  - {scenario: "gen-moving-v3:30"}
+  - {scenario: "gen-moving-v3:31"}
