@@ -68,7 +68,8 @@ CHECK_RESOLUTION_M = 0.05
 #: Procedural texture kinds and their feature sizes (m) drawn from (no checker: its period is a
 #: second exact match for the matcher).
 TEXTURES = {"noise": (0.008, 0.02), "bricks": (0.05, 0.09)}
-#: Every generated texture covers this many metres before it repeats.
+#: Every generated texture covers this many metres before it repeats (the walls' and the
+#: floor's: ``texture_tile``).
 TEXTURE_TILE_M = 4.0
 #: Height of interior walls and of people, m.
 PARTITION_HEIGHT_M = 1.2
@@ -87,7 +88,9 @@ class RoomConfig(Config):
     of each kind of object (:data:`KINDS`); partitions: interior walls across the room, each
     with a door of door_width m; moving: people and carts on scripted paths, moving_speed m/s;
     on_route: share of the clutter placed within ON_ROUTE_M of the start-goal line; tries: placement
-    attempts per object, and layouts drawn before giving up.
+    attempts per object, and layouts drawn before giving up; texture_tile: m the walls' and the
+    floor's textures cover before they repeat (a repeat within the matcher's search is a second
+    exact match: f·tile/Z must exceed the disparities searched at the farthest Z).
     """
 
     length: Range = (5.0, 8.0)
@@ -101,6 +104,7 @@ class RoomConfig(Config):
     moving_speed: Range = (0.2, 0.4)
     on_route: Annotated[float, Field(ge=0, le=1)] = 0.4
     tries: Annotated[int, Field(ge=1, le=1000)] = 60
+    texture_tile: Annotated[float, Field(gt=0)] = TEXTURE_TILE_M
 
     @model_validator(mode="after")
     def _ranges(self) -> RoomConfig:
@@ -124,11 +128,12 @@ class RoomConfig(Config):
 
 
 def _texture(rng: np.random.Generator, kind: str | None = None,
-             contrast: tuple[float, float] = (0.4, 0.8)) -> dict[str, Any]:
+             contrast: tuple[float, float] = (0.4, 0.8),
+             tile: float = TEXTURE_TILE_M) -> dict[str, Any]:
     kind = kind or list(TEXTURES)[int(rng.integers(len(TEXTURES)))]
     lo, hi = TEXTURES[kind]
     return {"kind": kind, "scale": float(rng.uniform(lo, hi)),
-            "contrast": float(rng.uniform(*contrast)), "tile": TEXTURE_TILE_M}
+            "contrast": float(rng.uniform(*contrast)), "tile": tile}
 
 
 def _colour(rng: np.random.Generator) -> list[float]:
@@ -233,8 +238,9 @@ def generate_room(config: RoomConfig, seed: int, robot_radius: float, *,
     room: dict[str, Any] = {
         "world": {"bounds": [x0, x1, y0, y1]},
         "walls": {"height": PARTITION_HEIGHT_M, "colour": _colour(rng),
-                  "texture": _texture(rng, "bricks")},
-        "floor": {"colour": _colour(rng), "texture": _texture(rng, "noise")},
+                  "texture": _texture(rng, "bricks", tile=config.texture_tile)},
+        "floor": {"colour": _colour(rng), "texture": _texture(rng, "noise",
+                                                             tile=config.texture_tile)},
     }
     side = max(width / 2 - END_MARGIN_M, 0.0) / 2
     start = (END_MARGIN_M, _uniform(rng, (-side, side)))
