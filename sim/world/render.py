@@ -109,14 +109,17 @@ class OffscreenRenderer:
         if self._con is None:
             self._open()
         mj = self._mj
-        self._gl.make_current()
-        self._camera.fixedcamid = int(camera)
-        mj.mjv_updateScene(self.model, data, self._option, None, self._camera,
-                           mj.mjtCatBit.mjCAT_ALL.value, self._scene)
-        mj.mjr_render(self._rect, self._scene, self._con)
         rgb = np.empty((self.height, self.width, 3), np.uint8)
         raw = np.empty((self.height, self.width), np.float32) if depth else None
-        mj.mjr_readPixels(rgb, raw, self._rect, self._con)
+        # as in _open: a SIGTERM inside the GL stack's ctypes calls would surface as their
+        # ArgumentError; it waits until the frame is read, then unwinds
+        with signals_deferred():
+            self._gl.make_current()
+            self._camera.fixedcamid = int(camera)
+            mj.mjv_updateScene(self.model, data, self._option, None, self._camera,
+                               mj.mjtCatBit.mjCAT_ALL.value, self._scene)
+            mj.mjr_render(self._rect, self._scene, self._con)
+            mj.mjr_readPixels(rgb, raw, self._rect, self._con)
         rgb = np.flipud(rgb).copy()
         if raw is None:
             return rgb, None
