@@ -255,17 +255,16 @@ def evasive_command(discs: list[Disc], pose: np.ndarray, goal_xy: np.ndarray, *,
     times = np.linspace(horizon / 10, horizon, 10)
     goal = np.asarray(goal_xy, float)
     later = [(a + horizon * vel, vel, r) for a, vel, r in discs]
-    best, choice = None, (0.0, 0.0)
+    scored = []
     for fv, fw in _EVASIONS:
         v, omega = fv * max_v, fw * max_omega
-        if (v or omega) and blocked(v, omega):
-            continue
         xy = arc_positions(pose, v, omega, times)
         gap = min(float(np.hypot(*(xy - (a + times[:, None] * vel)).T).min()) - r
                   for a, vel, r in discs) - reach
         clear = time_to_contact(later, xy[-1], reach, horizon) > horizon
-        score = (min(gap, EVADE_ROOM), clear, -float(np.hypot(*(xy[-1] - goal))), -abs(omega),
-                 v >= 0)
-        if best is None or score > best:
-            best, choice = score, (v, omega)
-    return choice
+        scored.append(((min(gap, EVADE_ROOM), clear, -float(np.hypot(*(xy[-1] - goal))),
+                        -abs(omega), v >= 0), (v, omega)))
+    # best first (a stable sort: ties keep the candidates' order); ``blocked`` (the safety
+    # layer's check of the frame, the costly part) is asked only until one passes
+    ranked = (vw for _, vw in sorted(scored, key=lambda c: c[0], reverse=True))
+    return next((v, omega) for v, omega in ranked if not (v or omega) or not blocked(v, omega))
