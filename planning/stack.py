@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from planning.drive import Drive, DriveLimits
 from planning.follow import Command, FollowerConfig, PurePursuit
@@ -280,6 +281,10 @@ class NavigationStack:
         self._t: float | None = None
         self._steps = 0
 
+    # BLAS on one thread: the step's matrix products are (N, 3) by (3, 3), which OpenBLAS's
+    # workers do not speed up, and after each one they spin for about 0.1 s on the other core,
+    # which the matcher's threads then share (a 640x480 step took 101 ms instead of 78 on 2 cores)
+    @threadpool_limits.wrap(limits=1, user_api="blas")
     def step(self, frame: StereoFrame | None, pose: np.ndarray | PoseSource, *,
              t: float | None = None) -> StackStep:
         """One frame. frame: the stereo pair (None without perception); pose: (x, y, yaw) of the

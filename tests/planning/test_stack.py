@@ -172,3 +172,30 @@ def test_path_heading_is_relative_to_the_robot_and_left_positive():
     assert path_heading(np.array([0.0, 0.0, math.pi / 2]), path, 0.5) == pytest.approx(
         -math.pi / 4)
     assert math.isnan(path_heading(np.zeros(3), np.zeros((0, 2)), 0.5))
+
+
+def test_a_step_runs_blas_on_one_thread_and_gives_the_threads_back():
+    """OpenBLAS's workers spin for about 0.1 s after each product, on the core the matcher's
+    threads need: within a step BLAS has one thread, outside it what the caller set."""
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    class Probe:
+        def __init__(self):
+            self.threads = []
+
+        def pose(self, frame, stereo):
+            self.threads += [i["num_threads"] for i in threadpool_info()
+                             if i["user_api"] == "blas"]
+            return np.zeros(3)
+
+        def command(self, v, omega):
+            pass
+
+    stack = build_stack(GRID, (3.0, 0.0), limits=DriveLimits(), frame_period=0.1,
+                        navigator=NavigatorConfig(), known_occupied=np.zeros(GRID.shape, bool))
+    probe = Probe()
+    with threadpool_limits(limits=2, user_api="blas"):
+        stack.step(None, probe, t=0.0)
+        after = [i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"]
+    assert probe.threads and set(probe.threads) == {1}
+    assert set(after) == {2}
