@@ -126,15 +126,17 @@ class Navigator:
 
     # -- mapping -------------------------------------------------------------------------------
     def update(self, points_cam: np.ndarray, *, T_world_cam: np.ndarray,
-               pose: np.ndarray | None = None, t: float | None = None) -> UpdateStats:
+               pose: np.ndarray | None = None, t: float | None = None,
+               depth: np.ndarray | None = None, K: np.ndarray | None = None) -> UpdateStats:
         """Fuse one point cloud ((N, 3), m, camera frame) seen from T_world_cam ((4, 4) the
-        camera's pose in the world); with the robot's pose (x, y, yaw), also clear its
-        footprint; with the frame's time t (s), track moving obstacles
-        (:mod:`planning.movers`): :attr:`predicted` is where they go next, an obstacle to the
-        planner."""
+        camera's pose in the world), and with the frame's depth image and camera matrix its
+        floor's boundaries (:meth:`planning.occupancy.LogOddsMap.update`); with the robot's
+        pose (x, y, yaw), also clear its footprint; with the frame's time t (s), track moving
+        obstacles (:mod:`planning.movers`): :attr:`predicted` is where they go next, an
+        obstacle to the planner."""
         tracking = self.movers is not None and t is not None
         was_free = self.map.free if tracking else None
-        stats = self.map.update(points_cam, T_world_cam)
+        stats = self.map.update(points_cam, T_world_cam, depth=depth, K=K)
         if tracking:  # fresh hits: cells that read free before this frame (something moved in)
             hits = self.map.hits
             self.movers.update(hits, hits & was_free, t, T_world_cam[:2, 3])

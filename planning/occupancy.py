@@ -27,7 +27,11 @@ camera's pose in the world, T_world_cam (= T_world_robot @ T_robot_cam, see
    become an obstacle while a near one counts in full. (Keeping the cells within ΔZ in front
    of a hit from being seen free was measured too: it lowered precision and did not raise
    recall.)
-6. keeps where, inside each hit cell, its obstacle points lie: ``surface_xy``, the running mean
+6. with the frame's depth image (``depth``, ``K``) and ``floor_boundary_height``, first adds
+   to the cloud an obstacle point where the seen floor ends below a region with no depth
+   (:mod:`planning.floor_boundary`: a textureless face hides the floor behind it), fused as
+   steps 1-5 fuse the others;
+7. keeps where, inside each hit cell, its obstacle points lie: ``surface_xy``, the running mean
    (weighted by each frame's evidence, over at most ``surface_memory`` frames) of the points' world
    x, y. A cell is 5 cm wide; a wall face that falls just inside a cell would otherwise count as
    lying at the cell's centre, up to 3.5 cm nearer than it is, which closes a door with a few cm
@@ -46,6 +50,7 @@ from typing import TYPE_CHECKING
 import numba
 import numpy as np
 
+from planning.floor_boundary import floor_boundary_points
 from planning.grid import GridSpec, OccupancyMap
 from planning.settings import OccupancyConfig
 from planning.transforms import transform_points
@@ -73,7 +78,7 @@ class UpdateStats:
 def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi, floor_h,
           robot_h, min_points, l_hit, l_miss, l_min, l_max, error_per_m, surface_xy,
           surface_weight, surface_memory, frame_hits):  # pragma: no cover - compiled
-    """Steps 1-6 of the module docstring, in place on ``log_odds``, ``surface_xy`` and
+    """Steps 1-5 and 7 of the module docstring, in place on ``log_odds``, ``surface_xy`` and
     ``surface_weight``; ``frame_hits`` (all False on entry) is set True at the frame's hit
     cells. Returns (kept, hits, misses).
 
@@ -221,7 +226,7 @@ class LogOddsMap:
 
     grid: the map's geometry; log_odds: (rows, cols) float64, 0 = unknown (see the module
     docstring for the update rule and the thresholds); surface_xy: (rows, cols, 2) float64,
-    world x, y (m) of the obstacle points each cell was hit by (step 6), NaN where no point has
+    world x, y (m) of the obstacle points each cell was hit by (step 7), NaN where no point has
     fallen (a cell set by hand, e.g. from a true map, is taken to be hit at its centre);
     surface_weight: (rows, cols) the evidence behind it (0: none).
     """
@@ -234,11 +239,14 @@ class LogOddsMap:
         self.surface_weight = np.zeros(grid.shape, np.float64)
         self.hits = np.zeros(grid.shape, bool)
 
-    def update(self, points_cam: np.ndarray, T_world_cam: np.ndarray) -> UpdateStats:
+    def update(self, points_cam: np.ndarray, T_world_cam: np.ndarray, *,
+               depth: np.ndarray | None = None, K: np.ndarray | None = None) -> UpdateStats:
         """Fuse one point cloud.
 
         points_cam: (N, 3) float, m, OpenCV camera frame; NaN/inf rows are ignored.
         T_world_cam: (4, 4) pose of that camera in the world frame.
+        depth, K: the frame's (H, W) z-depth (m, NaN = none) in that camera and its (3, 3)
+        camera matrix, for the floor's boundaries (step 6; without them, none).
         Afterwards ``hits`` ((rows, cols) bool) holds the cells this frame hit.
         """
         cfg = self.config
@@ -253,6 +261,10 @@ class LogOddsMap:
                       & (sub[:, 2] <= cfg.max_depth)]
             plane = fit_floor_plane(transform_points(T, sub), cfg.floor_fit_band,
                                     cfg.floor_height)
+        if depth is not None and cfg.floor_boundary_height > 0:
+            if K is None:
+                raise ValueError("floor boundaries from a depth image need its camera matrix K")
+            pts = np.concatenate([pts, floor_boundary_points(depth, K, T, plane, cfg)])
         cam_rc = (T[1, 3] - self.grid.origin[1], T[0, 3] - self.grid.origin[0])
         self.hits = np.zeros(self.grid.shape, bool)
         kept, hits, misses = _fuse(

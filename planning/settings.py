@@ -36,7 +36,9 @@ class OccupancyConfig(Config):
     default Δd is the matcher's measured spread on rendered planes 0.5-4 m (robust standard
     deviation 0.04-0.14 px after the sub-pixel refinement). ``surface_memory``: how many frames'
     worth of evidence (full-weight hits) the position of a cell's obstacle points averages over
-    (step 6).
+    (step 7). ``floor_boundary_height``: where the seen floor ends below a region with no depth
+    that spans at least as many image rows as a vertical face this tall (m) would there, an
+    obstacle stands (a textureless wall; :mod:`planning.floor_boundary`); 0: off.
     """
 
     min_depth: float = Field(DEFAULT_Z_RANGE[0], ge=0)
@@ -55,6 +57,7 @@ class OccupancyConfig(Config):
     disparity_error_px: float = Field(0.1, ge=0)
     focal_baseline: float | None = Field(None, gt=0)
     surface_memory: float = Field(10.0, gt=0)
+    floor_boundary_height: float = Field(0.0, ge=0)
 
     @model_validator(mode="after")
     def _check(self) -> OccupancyConfig:

@@ -318,7 +318,8 @@ class NavigationStack:
             t1 = time.perf_counter()
             points = stereo.cloud.points
             T_world_cam = pose_matrix(pose) @ self.T_robot_rect
-            nav.update(points, T_world_cam=T_world_cam, pose=pose, t=t)
+            nav.update(points, T_world_cam=T_world_cam, pose=pose, t=t, depth=stereo.depth,
+                       K=self.pipeline.calibration.P1[:, :3])
             occupancy = nav.occupancy()
             band = nav.config.occupancy
             points_robot = transform_points(self.T_robot_rect, points)

@@ -110,11 +110,11 @@ class _OccupancyScore:
         self.map = LogOddsMap(grid, for_rig(spec.agent.navigator.occupancy, calibration))
         self.seen = np.zeros(grid.shape, bool)
 
-    def add(self, points_cam: np.ndarray, T_world_cam: np.ndarray, K: np.ndarray,
-            image_size: tuple[int, int], truth_depth: np.ndarray) -> None:
+    def add(self, points_cam: np.ndarray, depth: np.ndarray, T_world_cam: np.ndarray,
+            K: np.ndarray, image_size: tuple[int, int], truth_depth: np.ndarray) -> None:
         from sim.episodes.metrics import fov_mask
 
-        self.map.update(points_cam, T_world_cam)
+        self.map.update(points_cam, T_world_cam, depth=depth, K=K)
         self.seen |= fov_mask(self.map.grid, K, image_size, T_world_cam, depth=truth_depth)
 
     def metrics(self) -> dict[str, float]:
@@ -156,7 +156,7 @@ def run(job: Job) -> CheckResult:
         if out.confidence is not None:
             conf.append(out.confidence)
         t0 = time.perf_counter()
-        occupancy.add(out.cloud.points,
+        occupancy.add(out.cloud.points, out.depth,
                       T_world_stack_cam(frame.truth.T_world_cam, truth_calib, calib),
                       calib.P1[:, :3], calib.image_size, z)
         timings["occupancy"] += time.perf_counter() - t0
