@@ -4,12 +4,18 @@ with no depth.
 A textureless wall or panel gives the matcher nothing to hold on to: its face has no depth, and
 a map fed only by points never learns it is there. The floor in front of it is seen, though, up
 to the line where the face stands on it. So, image column by column, from the bottom row up:
-where a run of at least :data:`MIN_FLOOR_ROWS` floor pixels (depth within ``floor_height`` of the
-floor plane) is followed by pixels with no depth spanning at least as many rows as a vertical
-face ``floor_boundary_height`` m tall would at that distance (f_y·h/Z), something stands at the
-floor's last seen point and hides the floor behind it. Unless the floor shows again farther
-away above the blank run (then the blank was a patch of the floor itself, too plain to match),
-that point, raised into the map's obstacle band, is an obstacle point
+where a run of at least :data:`MIN_FLOOR_ROWS` floor pixels (points within ``floor_height`` of
+the floor plane, above or below, and whose depth is within two rows' step of the floor's along
+their ray, give or take three times the depth-error model's ΔZ: a mismatch on a face, a
+periodic texture's, can lie near the floor's height far off) is followed by pixels with
+no depth spanning at least as many rows as a vertical face ``floor_boundary_height`` m tall
+would at that distance (f_y·h/Z), something stands at the floor's last seen point and hides the
+floor behind it. Unless the floor shows again above the blank run (then the blank was a patch
+of the floor itself, too plain to match; a face lower than the cameras, which lets them see the
+floor beyond it, looks exactly the same and is left to the safety layer) or the blank is an
+occlusion (left of a nearer surface, within its disparity: floor the right camera cannot see;
+with the map's ``focal_baseline``), that point, raised into the map's obstacle band, is an
+obstacle point
 (:class:`~planning.settings.OccupancyConfig` ``floor_boundary_height``; 0: off). Faces with
 depth are mapped by their own points; these add only where depth is missing.
 """
@@ -25,10 +31,12 @@ from planning.settings import OccupancyConfig
 MIN_FLOOR_ROWS = 5
 #: Neighbouring columns' boundaries belong to one face's foot within this fraction of depth.
 NEIGHBOUR_DEPTH = 0.05
+#: Blank rows above the floor's end checked for an occlusion by a nearer surface to the right.
+OCCLUSION_ROWS = 3
 
 
 @numba.njit(cache=True)
-def _floor_height(R, t, plane, fx, fy, cx, cy, u, r, z):  # pragma: no cover - compiled
+def _world(R, t, plane, fx, fy, cx, cy, u, r, z):  # pragma: no cover - compiled
     """World x, y of pixel (u, r) at z-depth z and its height above the floor plane."""
     x, y = (u - cx) * z / fx, (r - cy) * z / fy
     wx = R[0, 0] * x + R[0, 1] * y + R[0, 2] * z + t[0]
@@ -38,8 +46,30 @@ def _floor_height(R, t, plane, fx, fy, cx, cy, u, r, z):  # pragma: no cover - c
 
 
 @numba.njit(cache=True)
-def _boundaries(depth, fx, fy, cx, cy, R, t, plane, floor_h, face_h, z_lo, z_hi
-                ):  # pragma: no cover - compiled
+def _floor_depth(R, t, plane, fx, fy, cx, cy, u, r):  # pragma: no cover - compiled
+    """z-depth at which pixel (u, r)'s ray meets the floor plane (inf: it never does)."""
+    dx = R[0, 0] * (u - cx) / fx + R[0, 1] * (r - cy) / fy + R[0, 2]
+    dy = R[1, 0] * (u - cx) / fx + R[1, 1] * (r - cy) / fy + R[1, 2]
+    dz = R[2, 0] * (u - cx) / fx + R[2, 1] * (r - cy) / fy + R[2, 2]
+    down = plane[0] * dx + plane[1] * dy - dz  # per unit of z-depth, toward the floor
+    above = t[2] - (plane[0] * t[0] + plane[1] * t[1] + plane[2])
+    return above / down if down > 0 and above > 0 else np.inf
+
+
+@numba.njit(cache=True)
+def _occluded(depth, u, r, focal_baseline, k_max):  # pragma: no cover - compiled
+    """Whether the right camera's view of pixel (u, r) may be hidden by a nearer surface to its
+    right in the same row: one with disparity d >= k at column u + k (k <= k_max)."""
+    for k in range(1, min(k_max, depth.shape[1] - 1 - u) + 1):
+        z = depth[r, u + k]
+        if np.isfinite(z) and z > 0 and focal_baseline / z >= k:
+            return True
+    return False
+
+
+@numba.njit(cache=True)
+def _boundaries(depth, fx, fy, cx, cy, R, t, plane, floor_h, error_per_m, focal_baseline, face_h,
+                z_lo, z_hi):  # pragma: no cover - compiled
     """Per column, the first floor boundary from the bottom up: world x, y (the middle of the
     floor between the last floor pixel and where the next row's ray would meet the floor) and
     its z-depth; NaN where there is none."""
@@ -49,11 +79,13 @@ def _boundaries(depth, fx, fy, cx, cy, R, t, plane, floor_h, face_h, z_lo, z_hi
         run = 0  # floor pixels in a row below, ending at (last_r, u)
         last_r, last_z = -1, 0.0
         blank = 0
+        below = _floor_depth(R, t, plane, fx, fy, cx, cy, u, rows)
         for r in range(rows - 1, -1, -1):
-            z = depth[r, u]
+            z, here = depth[r, u], _floor_depth(R, t, plane, fx, fy, cx, cy, u, r)
+            step, below = abs(here - below), here  # the floor's depth from one row to the next
             if np.isfinite(z):
-                _, _, h = _floor_height(R, t, plane, fx, fy, cx, cy, u, r, z)
-                if h < floor_h:
+                _, _, h = _world(R, t, plane, fx, fy, cx, cy, u, r, z)
+                if abs(h) < floor_h and abs(z - here) <= 2.0 * step + 3.0 * error_per_m * z * z:
                     run = 1 if blank > 0 else run + 1
                     last_r, last_z, blank = r, z, 0
                 else:
@@ -64,26 +96,30 @@ def _boundaries(depth, fx, fy, cx, cy, R, t, plane, floor_h, face_h, z_lo, z_hi
             blank += 1
             if blank < fy * face_h / last_z or run < MIN_FLOOR_ROWS:
                 continue
-            # the first pixel with depth above the blank run: floor farther away = a plain
-            # patch of floor, not a face
+            # the first pixel with depth above the blank run: floor there = a plain patch of
+            # floor (or a face too low to hide the floor beyond, which looks the same), or,
+            # nearer than the run's end, a mismatch
             k = r - 1
             while k >= 0 and not np.isfinite(depth[k, u]):
                 k -= 1
             if k >= 0:
-                _, _, h = _floor_height(R, t, plane, fx, fy, cx, cy, u, k, depth[k, u])
-                if h < floor_h and depth[k, u] > last_z:
+                _, _, h = _world(R, t, plane, fx, fy, cx, cy, u, k, depth[k, u])
+                if abs(h) < floor_h:
                     last_r, run, blank = -1, 0, 0
                     continue
-            if z_lo <= last_z <= z_hi:
-                ax, ay, _ = _floor_height(R, t, plane, fx, fy, cx, cy, u, last_r, last_z)
-                # the next row's ray, o + s·d, meets the floor z = a·x + b·y + c at s
-                dx = R[0, 0] * (u - cx) / fx + R[0, 1] * (last_r - 1 - cy) / fy + R[0, 2]
-                dy = R[1, 0] * (u - cx) / fx + R[1, 1] * (last_r - 1 - cy) / fy + R[1, 2]
-                dz = R[2, 0] * (u - cx) / fx + R[2, 1] * (last_r - 1 - cy) / fy + R[2, 2]
-                down = plane[0] * dx + plane[1] * dy - dz
-                s = (t[2] - plane[0] * t[0] - plane[1] * t[1] - plane[2]) / down \
-                    if down > 0 else -1.0
-                bx, by = (t[0] + s * dx, t[1] + s * dy) if s > 0 else (ax, ay)
+            # a blank strip left of a nearer surface is the floor the right camera cannot see
+            # behind it (an occlusion), not a face
+            shadow = False
+            if focal_baseline > 0:
+                for k in range(1, min(OCCLUSION_ROWS, last_r) + 1):
+                    shadow |= _occluded(depth, u, last_r - k, focal_baseline,
+                                        int(focal_baseline / z_lo) + 1)
+            if z_lo <= last_z <= z_hi and not shadow:
+                ax, ay, _ = _world(R, t, plane, fx, fy, cx, cy, u, last_r, last_z)
+                bx, by = ax, ay
+                z_next = _floor_depth(R, t, plane, fx, fy, cx, cy, u, last_r - 1)
+                if np.isfinite(z_next):  # where the next row's ray would have met the floor
+                    bx, by, _ = _world(R, t, plane, fx, fy, cx, cy, u, last_r - 1, z_next)
                 found[u, 0], found[u, 1], found[u, 2] = 0.5 * (ax + bx), 0.5 * (ay + by), last_z
             break  # the face hides what lies above it
     return found
@@ -111,8 +147,9 @@ def floor_boundary_points(depth: np.ndarray, K: np.ndarray, T_world_cam: np.ndar
     plane = np.asarray(plane, np.float64)
     found = _boundaries(np.ascontiguousarray(depth, np.float32), K[0, 0], K[1, 1], K[0, 2],
                         K[1, 2], np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]),
-                        plane, config.floor_height, config.floor_boundary_height,
-                        config.min_depth, config.max_depth)
+                        plane, config.floor_height, config.depth_error_per_m,
+                        config.focal_baseline or 0.0, config.floor_boundary_height,
+                        max(config.min_depth, 1e-3), config.max_depth)
     z = found[:, 2]
     with np.errstate(invalid="ignore"):
         near = np.abs(np.diff(z)) <= NEIGHBOUR_DEPTH * np.fmin(z[1:], z[:-1])

@@ -54,7 +54,6 @@ from planning.floor_boundary import floor_boundary_points
 from planning.grid import GridSpec, OccupancyMap
 from planning.settings import OccupancyConfig
 from planning.transforms import transform_points
-from stereo.geometry import depth_error
 
 if TYPE_CHECKING:
     from stereo.stereo_calibration import StereoCalibration
@@ -213,14 +212,6 @@ def for_rig(config: OccupancyConfig, calibration: StereoCalibration) -> Occupanc
         update={"focal_baseline": calibration.focal * calibration.rectified_baseline})
 
 
-def depth_error_per_m(config: OccupancyConfig) -> float:
-    """Δd / (f·B), 1/m, of the map's depth-error model (ΔZ = Z² times this): 0 without
-    ``focal_baseline`` (exact points)."""
-    if config.focal_baseline is None:
-        return 0.0
-    return float(depth_error(1.0, config.focal_baseline, 1.0, config.disparity_error_px))
-
-
 class LogOddsMap:
     """A world occupancy grid fused from point clouds.
 
@@ -273,7 +264,7 @@ class LogOddsMap:
             np.array(self.grid.origin, np.float64), float(self.grid.resolution),
             cfg.min_depth, cfg.max_depth, cfg.floor_height, cfg.robot_height, cfg.min_points,
             cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
-            depth_error_per_m(cfg), self.surface_xy, self.surface_weight,
+            cfg.depth_error_per_m, self.surface_xy, self.surface_weight,
             float(cfg.surface_memory), self.hits)
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 

@@ -16,6 +16,7 @@ from pydantic import Field, model_validator
 
 from planning.follow import FollowerConfig
 from stereo.config import Config
+from stereo.geometry import depth_error
 from stereo.matcher_config import DEFAULT_Z_RANGE, MatcherConfig
 
 
@@ -58,6 +59,14 @@ class OccupancyConfig(Config):
     focal_baseline: float | None = Field(None, gt=0)
     surface_memory: float = Field(10.0, gt=0)
     floor_boundary_height: float = Field(0.0, ge=0)
+
+    @property
+    def depth_error_per_m(self) -> float:
+        """Δd / (f·B), 1/m, of the depth-error model (ΔZ = Z² times this): 0 without
+        ``focal_baseline`` (exact points)."""
+        if self.focal_baseline is None:
+            return 0.0
+        return float(depth_error(1.0, self.focal_baseline, 1.0, self.disparity_error_px))
 
     @model_validator(mode="after")
     def _check(self) -> OccupancyConfig:

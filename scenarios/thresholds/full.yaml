@@ -6,12 +6,12 @@ suite: full
 k: 3.0
 seeds: 3
 jobs:
-  box-0.5m-v0/v0/planning:
+  box-0.5m-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.1227922061357853, mean: 2.123, std: 0.0, worst: 2.123, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.08361586110921, mean: 2.084, std: 0.0, worst: 2.084, n: 3}
-  box-0.5m-v0/v0/stereo:
+  box-0.5m-v1/v0/stereo:
     bad0.5_pct: {max: 11.0260378278122, mean: 10.94, std: 0.02889, worst: 10.97, n: 3}
     bad1_pct: {max: 10.987579672686833, mean: 10.91, std: 0.02638, worst: 10.94, n: 3}
     bad2_pct: {max: 10.90703663728716, mean: 10.83, std: 0.02466, worst: 10.86, n: 3}
@@ -45,12 +45,12 @@ jobs:
     occ_iou: {min: 0.3284900636368733, mean: 0.4568, std: 0.04277, worst: 0.4074, n: 3}
     occ_precision: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     occ_recall: {min: 0.8518518518518513, mean: 0.8519, std: 1.36e-16, worst: 0.8519, n: 3}
-  box-0.5m-v0/v1/planning:
+  box-0.5m-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.3357987624268186, mean: 2.08, std: 0.08537, worst: 2.135, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.2937944951879348, mean: 2.033, std: 0.08704, worst: 2.084, n: 3}
-  box-0.5m-v0/v1/stereo:
+  box-0.5m-v1/v1/stereo:
     bad0.5_pct: {max: 15.053010643100505, mean: 12.8, std: 0.7504, worst: 13.4, n: 3}
     bad1_pct: {max: 14.493339682678869, mean: 12.43, std: 0.6871, worst: 13.03, n: 3}
     bad2_pct: {max: 14.328777626498649, mean: 12.34, std: 0.6622, worst: 12.93, n: 3}
@@ -86,12 +86,12 @@ jobs:
     occ_iou: {min: 0.21690672340608108, mean: 0.448, std: 0.07702, worst: 0.3793, n: 3}
     occ_precision: {min: 0.6356403985672036, mean: 0.8835, std: 0.08263, worst: 0.7895, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  box-0.5m-v0/v2/planning:
+  box-0.5m-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.224707263284605, mean: 2.174, std: 0.01691, worst: 2.194, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.171709052235409, mean: 2.118, std: 0.01777, worst: 2.138, n: 3}
-  box-0.5m-v0/v2/stereo:
+  box-0.5m-v1/v2/stereo:
     bad0.5_pct: {max: 12.094079736540873, mean: 11.17, std: 0.3075, worst: 11.39, n: 3}
     bad1_pct: {max: 11.10693840890846, mean: 10.87, std: 0.07888, worst: 10.92, n: 3}
     bad2_pct: {max: 11.021273651544112, mean: 10.81, std: 0.06897, worst: 10.87, n: 3}
@@ -128,7 +128,7 @@ jobs:
     occ_iou: {min: 0.40015885414601177, mean: 0.4833, std: 0.02773, worst: 0.4643, n: 3}
     occ_precision: {min: 0.7258674022334439, mean: 0.9084, std: 0.06083, worst: 0.84, n: 3}
     occ_recall: {min: 0.7350021766555869, mean: 0.9249, std: 0.06331, worst: 0.8519, n: 3}
-  box-1m-v0/v0/episode-oracle:
+  box-1m-v1/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -148,7 +148,7 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 5.3999999999998485, mean: 5.4, std: 0.0, worst: 5.4, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  box-1m-v0/v0/episode-stereo:
+  box-1m-v1/v0/episode-stereo:
     bad2_pct_mean: {max: 6.4177620166409355, mean: 5.885, std: 0.1776, worst: 6.078, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -177,12 +177,12 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 8.33269207045063, mean: 7.467, std: 0.2887, worst: 7.8, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  box-1m-v0/v0/planning:
+  box-1m-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.564213562373095, mean: 2.564, std: 0.0, worst: 2.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.46684896504512, mean: 2.467, std: 0.0, worst: 2.467, n: 3}
-  box-1m-v0/v0/stereo:
+  box-1m-v1/v0/stereo:
     bad0.5_pct: {max: 7.495246936985444, mean: 7.222, std: 0.09092, worst: 7.327, n: 3}
     bad1_pct: {max: 6.923848247545079, mean: 6.591, std: 0.1109, worst: 6.719, n: 3}
     bad2_pct: {max: 6.768569185245395, mean: 6.434, std: 0.1115, worst: 6.563, n: 3}
@@ -219,12 +219,12 @@ jobs:
     occ_iou: {min: 0.30532352093541815, mean: 0.3539, std: 0.01621, worst: 0.3409, n: 3}
     occ_precision: {min: 0.8075039564993988, mean: 0.8719, std: 0.02147, worst: 0.8571, n: 3}
     occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
-  box-1m-v0/v1/planning:
+  box-1m-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.740222943972527, mean: 2.55, std: 0.06327, worst: 2.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.624294115941024, mean: 2.434, std: 0.06344, worst: 2.474, n: 3}
-  box-1m-v0/v1/stereo:
+  box-1m-v1/v1/stereo:
     bad0.5_pct: {max: 8.21789706132856, mean: 7.288, std: 0.3099, worst: 7.532, n: 3}
     bad1_pct: {max: 7.686399644421628, mean: 6.734, std: 0.3176, worst: 6.959, n: 3}
     bad2_pct: {max: 7.579188821576196, mean: 6.605, std: 0.3249, worst: 6.831, n: 3}
@@ -260,12 +260,12 @@ jobs:
     occ_iou: {min: 0.343640505346433, mean: 0.4451, std: 0.03382, worst: 0.4091, n: 3}
     occ_precision: {min: 0.7627339854700474, mean: 0.9083, std: 0.04851, worst: 0.8667, n: 3}
     occ_recall: {min: 0.7569148540492907, mean: 0.9388, std: 0.06062, worst: 0.8788, n: 3}
-  box-1m-v0/v2/planning:
+  box-1m-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.6056349186104053, mean: 2.606, std: 4.441e-16, worst: 2.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.5448079216043307, mean: 2.494, std: 0.01702, worst: 2.513, n: 3}
-  box-1m-v0/v2/stereo:
+  box-1m-v1/v2/stereo:
     bad0.5_pct: {max: 9.267674081342447, mean: 7.766, std: 0.5005, worst: 8.343, n: 3}
     bad1_pct: {max: 8.258863859810111, mean: 6.871, std: 0.4625, worst: 7.367, n: 3}
     bad2_pct: {max: 7.498012913195786, mean: 6.571, std: 0.309, worst: 6.821, n: 3}
@@ -303,7 +303,7 @@ jobs:
     occ_iou: {min: 0.2660370765839151, mean: 0.501, std: 0.07831, worst: 0.4186, n: 3}
     occ_precision: {min: 0.7435529731203843, mean: 0.9114, std: 0.05596, worst: 0.8621, n: 3}
     occ_recall: {min: 0.929708969848265, mean: 0.9806, std: 0.01696, worst: 0.9688, n: 3}
-  box-2m-v0/v0/episode-oracle:
+  box-2m-v1/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -323,7 +323,7 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 6.999999999999672, mean: 7.0, std: 0.0, worst: 7.0, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  box-2m-v0/v0/episode-stereo:
+  box-2m-v1/v0/episode-stereo:
     bad2_pct_mean: {max: 6.107667464730903, mean: 5.98, std: 0.04264, worst: 6.025, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -352,12 +352,12 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 7.999999999999562, mean: 8.0, std: 0.0, worst: 8.0, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  box-2m-v0/v0/planning:
+  box-2m-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.5642135623730944, mean: 3.564, std: 0.0, worst: 3.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4048562501747557, mean: 3.405, std: 0.0, worst: 3.405, n: 3}
-  box-2m-v0/v0/stereo:
+  box-2m-v1/v0/stereo:
     bad0.5_pct: {max: 7.7259267665643225, mean: 7.186, std: 0.18, worst: 7.386, n: 3}
     bad1_pct: {max: 7.0010487391183, mean: 6.518, std: 0.1609, worst: 6.699, n: 3}
     bad2_pct: {max: 6.829425192071733, mean: 6.347, std: 0.1606, worst: 6.528, n: 3}
@@ -396,7 +396,7 @@ jobs:
     occ_iou: {min: 0.2970911452933456, mean: 0.3616, std: 0.02149, worst: 0.34, n: 3}
     occ_precision: {min: 0.8232678060214261, mean: 0.8771, std: 0.01795, worst: 0.8571, n: 3}
     occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
-  box-2m-v0/v0/stereo@camera_yaw=0:
+  box-2m-v1/v0/stereo@camera_yaw=0:
     bad0.5_pct: {max: 7.9059216969068675, mean: 7.179, std: 0.2422, worst: 7.444, n: 3}
     bad1_pct: {max: 7.07954767895343, mean: 6.5, std: 0.1931, worst: 6.714, n: 3}
     bad2_pct: {max: 6.926967961243265, mean: 6.323, std: 0.2013, worst: 6.543, n: 3}
@@ -434,7 +434,7 @@ jobs:
     occ_iou: {min: 0.30139717634195196, mean: 0.3423, std: 0.01362, worst: 0.3269, n: 3}
     occ_precision: {min: 0.7574883457911642, mean: 0.8162, std: 0.01958, worst: 0.7949, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  box-2m-v0/v0/stereo@camera_yaw=0.002:
+  box-2m-v1/v0/stereo@camera_yaw=0.002:
     bad0.5_pct: {max: 99.76956139458224, mean: 99.52, std: 0.08275, worst: 99.62, n: 3}
     bad1_pct: {max: 92.28475235088548, mean: 91.19, std: 0.3657, worst: 91.58, n: 3}
     bad2_pct: {max: 6.945698768556902, mean: 6.486, std: 0.1533, worst: 6.66, n: 3}
@@ -469,7 +469,7 @@ jobs:
     occ_iou: {min: -0.006212333993733606, mean: 0.003887, std: 0.003367, worst: 0.0, n: 3}
     occ_precision: {min: 0.013208939381395708, mean: 0.02584, std: 0.00421, worst: 0.02098, n: 3}
     occ_recall: {min: 0.13115386196992626, mean: 0.1889, std: 0.01925, worst: 0.1667, n: 3}
-  box-2m-v0/v0/stereo@camera_yaw=0.005:
+  box-2m-v1/v0/stereo@camera_yaw=0.005:
     bad0.5_pct: {max: 100.00499676974403, mean: 99.98, std: 0.006702, worst: 99.99, n: 3}
     bad1_pct: {max: 99.98676178030519, mean: 99.96, std: 0.007826, worst: 99.97, n: 3}
     bad2_pct: {max: 99.8915330827802, mean: 99.67, std: 0.07339, worst: 99.76, n: 3}
@@ -504,7 +504,7 @@ jobs:
     occ_iou: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     occ_precision: {min: 0.0006383826070414306, mean: 0.002195, std: 0.0005188, worst: 0.001601, n: 3}
     occ_recall: {min: 0.019396210508530846, mean: 0.07527, std: 0.01862, worst: 0.06452, n: 3}
-  box-2m-v0/v0/stereo@camera_yaw=0.01:
+  box-2m-v1/v0/stereo@camera_yaw=0.01:
     bad0.5_pct: {max: 100.00265720746741, mean: 100.0, std: 0.001097, worst: 100.0, n: 3}
     bad1_pct: {max: 100.00499195230314, mean: 100.0, std: 0.002244, worst: 100.0, n: 3}
     bad2_pct: {max: 100.00473154291794, mean: 99.99, std: 0.004743, worst: 100.0, n: 3}
@@ -539,12 +539,12 @@ jobs:
     occ_iou: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     occ_precision: {min: 0.003416508922248232, mean: 0.003614, std: 6.588e-05, worst: 0.003571, n: 3}
     occ_recall: {min: 0.029206745596805903, mean: 0.08333, std: 0.01804, worst: 0.0625, n: 3}
-  box-2m-v0/v1/planning:
+  box-2m-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.7402229439725265, mean: 3.55, std: 0.06327, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.5313478423097324, mean: 3.378, std: 0.05119, worst: 3.41, n: 3}
-  box-2m-v0/v1/stereo:
+  box-2m-v1/v1/stereo:
     bad0.5_pct: {max: 8.267004807220768, mean: 7.364, std: 0.301, worst: 7.561, n: 3}
     bad1_pct: {max: 7.317514679802581, mean: 6.678, std: 0.2132, worst: 6.897, n: 3}
     bad2_pct: {max: 7.210581911964044, mean: 6.513, std: 0.2324, worst: 6.772, n: 3}
@@ -583,12 +583,12 @@ jobs:
     occ_iou: {min: 0.16991660824453642, mean: 0.4225, std: 0.0842, worst: 0.3654, n: 3}
     occ_precision: {min: 0.7719711481710827, mean: 0.8842, std: 0.0374, worst: 0.8485, n: 3}
     occ_recall: {min: 0.8594179396965301, mean: 0.9611, std: 0.03391, worst: 0.9375, n: 3}
-  box-2m-v0/v2/planning:
+  box-2m-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.605634918610404, mean: 3.606, std: 0.0, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4744259576919205, mean: 3.427, std: 0.01565, worst: 3.446, n: 3}
-  box-2m-v0/v2/stereo:
+  box-2m-v1/v2/stereo:
     bad0.5_pct: {max: 8.116477759728904, mean: 7.426, std: 0.23, worst: 7.653, n: 3}
     bad1_pct: {max: 7.522337081117026, mean: 6.67, std: 0.284, worst: 6.995, n: 3}
     bad2_pct: {max: 7.3645426962072085, mean: 6.51, std: 0.2848, worst: 6.833, n: 3}
@@ -625,12 +625,12 @@ jobs:
     occ_iou: {min: 0.2513945523600869, mean: 0.4792, std: 0.07592, worst: 0.4118, n: 3}
     occ_precision: {min: 0.6433986080507892, mean: 0.8889, std: 0.08184, worst: 0.8205, n: 3}
     occ_recall: {min: 0.8797029707543305, mean: 0.9708, std: 0.03036, worst: 0.9394, n: 3}
-  box-4m-v0/v0/planning:
+  box-4m-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.564213562373094, mean: 5.564, std: 0.0, worst: 5.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.373678722978602, mean: 5.374, std: 0.0, worst: 5.374, n: 3}
-  box-4m-v0/v0/stereo:
+  box-4m-v1/v0/stereo:
     bad0.5_pct: {max: 7.745159430664424, mean: 7.133, std: 0.204, worst: 7.357, n: 3}
     bad1_pct: {max: 7.0751563701823725, mean: 6.475, std: 0.2001, worst: 6.698, n: 3}
     bad2_pct: {max: 6.818125759262152, mean: 6.228, std: 0.1966, worst: 6.447, n: 3}
@@ -668,12 +668,12 @@ jobs:
     occ_iou: {min: 0.30873929734193784, mean: 0.3514, std: 0.01424, worst: 0.3385, n: 3}
     occ_precision: {min: 0.7630547687431536, mean: 0.8854, std: 0.04077, worst: 0.8421, n: 3}
     occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
-  box-4m-v0/v1/planning:
+  box-4m-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.740222943972527, mean: 5.55, std: 0.06327, worst: 5.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.479021524941387, mean: 5.349, std: 0.04326, worst: 5.375, n: 3}
-  box-4m-v0/v1/stereo:
+  box-4m-v1/v1/stereo:
     bad0.5_pct: {max: 7.600396190499161, mean: 6.849, std: 0.2506, worst: 7.099, n: 3}
     bad1_pct: {max: 6.888053099687027, mean: 6.191, std: 0.2324, worst: 6.444, n: 3}
     bad2_pct: {max: 6.686291091535951, mean: 5.955, std: 0.2437, worst: 6.224, n: 3}
@@ -711,12 +711,12 @@ jobs:
     occ_iou: {min: 0.21084861510755926, mean: 0.3686, std: 0.05259, worst: 0.3117, n: 3}
     occ_precision: {min: 0.6060964717495236, mean: 0.8112, std: 0.06838, worst: 0.7353, n: 3}
     occ_recall: {min: 0.8621080971768118, mean: 0.9621, std: 0.03332, worst: 0.9375, n: 3}
-  box-4m-v0/v2/planning:
+  box-4m-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.605634918610407, mean: 5.606, std: 6.28e-16, worst: 5.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.438716781443896, mean: 5.395, std: 0.01465, worst: 5.412, n: 3}
-  box-4m-v0/v2/stereo:
+  box-4m-v1/v2/stereo:
     bad0.5_pct: {max: 7.618489193374727, mean: 6.857, std: 0.2539, worst: 7.137, n: 3}
     bad1_pct: {max: 6.86251543363081, mean: 6.111, std: 0.2504, worst: 6.395, n: 3}
     bad2_pct: {max: 6.62558520407574, mean: 5.864, std: 0.2539, worst: 6.155, n: 3}
@@ -764,7 +764,7 @@ jobs:
     principal_point_err_px: {max: 0.89396557105984, mean: 0.4707, std: 0.1411, worst: 0.577, n: 3}
     rms_stereo_px: {max: 0.08813061466264059, mean: 0.08246, std: 0.001891, worst: 0.08458, n: 3}
     views_used_pct: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-  cluttered-room-v0/v0/episode-oracle:
+  cluttered-room-v1/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -784,7 +784,7 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 11.099999999999222, mean: 11.1, std: 0.0, worst: 11.1, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  cluttered-room-v0/v0/episode-stereo:
+  cluttered-room-v1/v0/episode-stereo:
     bad2_pct_mean: {max: 9.055604340411458, mean: 8.437, std: 0.2063, worst: 8.619, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -813,12 +813,12 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 14.099999999998891, mean: 13.8, std: 0.1, worst: 13.9, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  cluttered-room-v0/v0/planning:
+  cluttered-room-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.405634918610406, mean: 5.406, std: 0.0, worst: 5.406, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.174097117868951, mean: 5.174, std: 0.0, worst: 5.174, n: 3}
-  cluttered-room-v0/v0/stereo:
+  cluttered-room-v1/v0/stereo:
     bad0.5_pct: {max: 10.062262282438633, mean: 9.699, std: 0.1209, worst: 9.836, n: 3}
     bad1_pct: {max: 8.873848332718241, mean: 8.584, std: 0.09677, worst: 8.69, n: 3}
     bad2_pct: {max: 8.537502894075503, mean: 8.272, std: 0.08838, worst: 8.372, n: 3}
@@ -856,7 +856,7 @@ jobs:
     occ_iou: {min: 0.3358551008245865, mean: 0.4297, std: 0.0313, worst: 0.4062, n: 3}
     occ_precision: {min: 0.600855675538533, mean: 0.7576, std: 0.05224, worst: 0.7214, n: 3}
     occ_recall: {min: 0.9411764705882347, mean: 0.9412, std: 1.36e-16, worst: 0.9412, n: 3}
-  cluttered-room-v0/v0/stereo@camera_yaw=0:
+  cluttered-room-v1/v0/stereo@camera_yaw=0:
     bad0.5_pct: {max: 10.153616107913706, mean: 9.818, std: 0.1119, worst: 9.943, n: 3}
     bad1_pct: {max: 8.94036967422335, mean: 8.7, std: 0.08021, worst: 8.792, n: 3}
     bad2_pct: {max: 8.637370854211452, mean: 8.394, std: 0.08114, worst: 8.488, n: 3}
@@ -893,7 +893,7 @@ jobs:
     occ_iou: {min: 0.3604615312006606, mean: 0.4373, std: 0.02562, worst: 0.4172, n: 3}
     occ_precision: {min: 0.6105918403084337, mean: 0.7758, std: 0.05508, worst: 0.7402, n: 3}
     occ_recall: {min: 0.9397590361445783, mean: 0.9398, std: 0.0, worst: 0.9398, n: 3}
-  cluttered-room-v0/v0/stereo@camera_yaw=0.002:
+  cluttered-room-v1/v0/stereo@camera_yaw=0.002:
     bad0.5_pct: {max: 99.68023381544201, mean: 99.51, std: 0.05789, worst: 99.57, n: 3}
     bad1_pct: {max: 92.10613050786732, mean: 90.84, std: 0.4204, worst: 91.19, n: 3}
     bad2_pct: {max: 8.868557400755018, mean: 8.762, std: 0.03565, worst: 8.801, n: 3}
@@ -928,7 +928,7 @@ jobs:
     occ_iou: {min: 0.032063524232790755, mean: 0.04861, std: 0.005514, worst: 0.04365, n: 3}
     occ_precision: {min: 0.25687821828102686, mean: 0.2728, std: 0.005293, worst: 0.2667, n: 3}
     occ_recall: {min: 0.6016218778204552, mean: 0.6225, std: 0.006956, worst: 0.6145, n: 3}
-  cluttered-room-v0/v0/stereo@camera_yaw=0.005:
+  cluttered-room-v1/v0/stereo@camera_yaw=0.005:
     bad0.5_pct: {max: 100.0052931894582, mean: 99.99, std: 0.004757, worst: 99.99, n: 3}
     bad1_pct: {max: 99.9973354320521, mean: 99.98, std: 0.006764, worst: 99.98, n: 3}
     bad2_pct: {max: 99.8652875486719, mean: 99.69, std: 0.05686, worst: 99.76, n: 3}
@@ -963,7 +963,7 @@ jobs:
     occ_iou: {min: 0.0017802613507363462, mean: 0.006207, std: 0.001475, worst: 0.004644, n: 3}
     occ_precision: {min: 0.054456008404927606, mean: 0.065, std: 0.003516, worst: 0.06195, n: 3}
     occ_recall: {min: 0.24922161737021173, mean: 0.2698, std: 0.006873, worst: 0.2619, n: 3}
-  cluttered-room-v0/v0/stereo@camera_yaw=0.01:
+  cluttered-room-v1/v0/stereo@camera_yaw=0.01:
     bad0.5_pct: {max: 100.01279176838688, mean: 100.0, std: 0.00528, worst: 100.0, n: 3}
     bad1_pct: {max: 100.01871966105396, mean: 100.0, std: 0.007727, worst: 100.0, n: 3}
     bad2_pct: {max: 100.01975363435565, mean: 100.0, std: 0.008245, worst: 100.0, n: 3}
@@ -998,12 +998,12 @@ jobs:
     occ_iou: {min: 0.00794432337779737, mean: 0.008082, std: 4.592e-05, worst: 0.008039, n: 3}
     occ_precision: {min: 0.05704276435698293, mean: 0.06249, std: 0.001817, worst: 0.06122, n: 3}
     occ_recall: {min: 0.1835445003031113, mean: 0.2039, std: 0.006792, worst: 0.2, n: 3}
-  cluttered-room-v0/v1/planning:
+  cluttered-room-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.281370849898478, mean: 5.281, std: 6.28e-16, worst: 5.281, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.107484662254864, mean: 5.057, std: 0.01683, worst: 5.07, n: 3}
-  cluttered-room-v0/v1/stereo:
+  cluttered-room-v1/v1/stereo:
     bad0.5_pct: {max: 10.511423717242202, mean: 9.879, std: 0.2109, worst: 10.09, n: 3}
     bad1_pct: {max: 8.748251672716357, mean: 8.558, std: 0.06348, worst: 8.628, n: 3}
     bad2_pct: {max: 8.360193505598556, mean: 8.193, std: 0.05568, worst: 8.243, n: 3}
@@ -1040,12 +1040,12 @@ jobs:
     occ_iou: {min: 0.3201907340980019, mean: 0.449, std: 0.04295, worst: 0.4125, n: 3}
     occ_precision: {min: 0.602605119997545, mean: 0.7882, std: 0.06188, worst: 0.7468, n: 3}
     occ_recall: {min: 0.9350516603371689, mean: 0.9789, std: 0.01462, worst: 0.962, n: 3}
-  cluttered-room-v0/v2/planning:
+  cluttered-room-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.538023886700076, mean: 5.323, std: 0.07174, worst: 5.406, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.523909169000638, mean: 5.137, std: 0.1291, worst: 5.286, n: 3}
-  cluttered-room-v0/v2/stereo:
+  cluttered-room-v1/v2/stereo:
     bad0.5_pct: {max: 10.414007019172285, mean: 9.951, std: 0.1542, worst: 10.12, n: 3}
     bad1_pct: {max: 8.894502907404643, mean: 8.678, std: 0.0721, worst: 8.761, n: 3}
     bad2_pct: {max: 8.489880402310936, mean: 8.3, std: 0.06344, worst: 8.362, n: 3}
@@ -1082,7 +1082,7 @@ jobs:
     occ_iou: {min: 0.3825757456354395, mean: 0.4435, std: 0.02029, worst: 0.4211, n: 3}
     occ_precision: {min: 0.6816328102873633, mean: 0.7973, std: 0.03855, worst: 0.7667, n: 3}
     occ_recall: {min: 0.848523208904228, mean: 0.9618, std: 0.03774, worst: 0.9186, n: 3}
-  corridor-gap-v0/v0/episode-oracle:
+  corridor-gap-v1/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1102,7 +1102,7 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 10.899999999999244, mean: 10.9, std: 0.0, worst: 10.9, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  corridor-gap-v0/v0/episode-stereo:
+  corridor-gap-v1/v0/episode-stereo:
     bad2_pct_mean: {max: 8.955854122537142, mean: 7.505, std: 0.4837, worst: 8.063, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1131,12 +1131,12 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 13.887450786637668, mean: 12.3, std: 0.5292, worst: 12.9, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  corridor-gap-v0/v0/planning:
+  corridor-gap-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
-  corridor-gap-v0/v0/stereo:
+  corridor-gap-v1/v0/stereo:
     bad0.5_pct: {max: 8.015718010776157, mean: 7.766, std: 0.08322, worst: 7.861, n: 3}
     bad1_pct: {max: 6.581036877161049, mean: 6.469, std: 0.03751, worst: 6.494, n: 3}
     bad2_pct: {max: 6.4520422090575185, mean: 6.362, std: 0.03014, worst: 6.383, n: 3}
@@ -1174,12 +1174,12 @@ jobs:
     occ_iou: {min: 0.39117356995532554, mean: 0.3987, std: 0.002524, worst: 0.3962, n: 3}
     occ_precision: {min: 0.9053309900696006, mean: 0.9338, std: 0.009485, worst: 0.9236, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  corridor-gap-v0/v1/planning:
+  corridor-gap-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
-  corridor-gap-v0/v1/stereo:
+  corridor-gap-v1/v1/stereo:
     bad0.5_pct: {max: 8.22856610691123, mean: 7.714, std: 0.1714, worst: 7.815, n: 3}
     bad1_pct: {max: 6.5933130496665635, mean: 6.527, std: 0.02205, worst: 6.553, n: 3}
     bad2_pct: {max: 6.500416918067051, mean: 6.422, std: 0.02629, worst: 6.452, n: 3}
@@ -1216,12 +1216,12 @@ jobs:
     occ_iou: {min: 0.3720354009570953, mean: 0.3976, std: 0.00853, worst: 0.3879, n: 3}
     occ_precision: {min: 0.8622337774044891, mean: 0.9122, std: 0.01667, worst: 0.8957, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  corridor-gap-v0/v2/planning:
+  corridor-gap-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
-  corridor-gap-v0/v2/stereo:
+  corridor-gap-v1/v2/stereo:
     bad0.5_pct: {max: 7.859535989411106, mean: 7.735, std: 0.04144, worst: 7.761, n: 3}
     bad1_pct: {max: 6.692531180929971, mean: 6.46, std: 0.07761, worst: 6.511, n: 3}
     bad2_pct: {max: 6.601215292674849, mean: 6.361, std: 0.08011, worst: 6.414, n: 3}
@@ -1259,12 +1259,12 @@ jobs:
     occ_iou: {min: 0.37606976588729374, mean: 0.4044, std: 0.009439, worst: 0.3937, n: 3}
     occ_precision: {min: 0.8928059549977796, mean: 0.9288, std: 0.01201, worst: 0.9161, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  empty-room-v0/v0/planning:
+  empty-room-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
-  empty-room-v0/v0/stereo:
+  empty-room-v1/v0/stereo:
     bad0.5_pct: {max: 7.594294930004405, mean: 6.809, std: 0.2618, worst: 7.097, n: 3}
     bad1_pct: {max: 7.127357793463774, mean: 6.408, std: 0.2398, worst: 6.676, n: 3}
     bad2_pct: {max: 6.990195060450517, mean: 6.277, std: 0.2378, worst: 6.544, n: 3}
@@ -1303,12 +1303,12 @@ jobs:
     occ_iou: {min: 0.08010993077981057, mean: 0.2286, std: 0.04949, worst: 0.2, n: 3}
     occ_precision: {min: 0.6334402104803712, mean: 0.7778, std: 0.04811, worst: 0.75, n: 3}
     occ_recall: {min: 0.8333333333333334, mean: 0.8333, std: 0.0, worst: 0.8333, n: 3}
-  empty-room-v0/v1/planning:
+  empty-room-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
-  empty-room-v0/v1/stereo:
+  empty-room-v1/v1/stereo:
     bad0.5_pct: {max: 7.230434412797138, mean: 6.576, std: 0.2181, worst: 6.793, n: 3}
     bad1_pct: {max: 6.671292521108024, mean: 6.105, std: 0.1888, worst: 6.258, n: 3}
     bad2_pct: {max: 6.588142397115893, mean: 6.0, std: 0.1959, worst: 6.161, n: 3}
@@ -1347,12 +1347,12 @@ jobs:
     occ_iou: {min: 0.3909231940723117, mean: 0.4645, std: 0.02451, worst: 0.4444, n: 3}
     occ_precision: {min: 0.8850846284089716, mean: 0.9709, std: 0.02859, worst: 0.9429, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  empty-room-v0/v2/planning:
+  empty-room-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
-  empty-room-v0/v2/stereo:
+  empty-room-v1/v2/stereo:
     bad0.5_pct: {max: 7.414321070716724, mean: 6.823, std: 0.197, worst: 7.048, n: 3}
     bad1_pct: {max: 6.645435747773364, mean: 6.178, std: 0.1557, worst: 6.348, n: 3}
     bad2_pct: {max: 6.4682808779831715, mean: 6.058, std: 0.1366, worst: 6.212, n: 3}
@@ -1391,7 +1391,7 @@ jobs:
     occ_iou: {min: 0.004803317690085462, mean: 0.384, std: 0.1264, worst: 0.2381, n: 3}
     occ_precision: {min: 0.26280705708118746, mean: 0.8587, std: 0.1986, worst: 0.6316, n: 3}
     occ_recall: {min: 0.40989024545651126, mean: 0.9048, std: 0.165, worst: 0.7143, n: 3}
-  low-light-v0/v0/episode-oracle:
+  low-light-v1/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1411,7 +1411,7 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 6.999999999999672, mean: 7.0, std: 0.0, worst: 7.0, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  low-light-v0/v0/episode-stereo:
+  low-light-v1/v0/episode-stereo:
     bad2_pct_mean: {max: 17.433547289144784, mean: 15.78, std: 0.5495, worst: 16.4, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1440,12 +1440,12 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 16.901694671870384, mean: 11.0, std: 1.967, worst: 12.8, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  low-light-v0/v0/planning:
+  low-light-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.5642135623730944, mean: 3.564, std: 0.0, worst: 3.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4048562501747557, mean: 3.405, std: 0.0, worst: 3.405, n: 3}
-  low-light-v0/v0/stereo:
+  low-light-v1/v0/stereo:
     bad0.5_pct: {max: 42.171533820560455, mean: 41.6, std: 0.1905, worst: 41.81, n: 3}
     bad1_pct: {max: 32.54193531578214, mean: 31.9, std: 0.2153, worst: 32.12, n: 3}
     bad2_pct: {max: 19.738841625581028, mean: 19.15, std: 0.1949, worst: 19.35, n: 3}
@@ -1480,12 +1480,12 @@ jobs:
     occ_iou: {min: 0.1563679390110007, mean: 0.3113, std: 0.05166, worst: 0.2535, n: 3}
     occ_precision: {min: 0.34679108549547516, mean: 0.6911, std: 0.1148, worst: 0.5593, n: 3}
     occ_recall: {min: 0.795641057273186, mean: 0.9111, std: 0.03849, worst: 0.8667, n: 3}
-  low-light-v0/v1/planning:
+  low-light-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.7402229439725265, mean: 3.55, std: 0.06327, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.5313478423097324, mean: 3.378, std: 0.05119, worst: 3.41, n: 3}
-  low-light-v0/v1/stereo:
+  low-light-v1/v1/stereo:
     bad0.5_pct: {max: 46.914288041647254, mean: 42.76, std: 1.384, worst: 43.59, n: 3}
     bad1_pct: {max: 36.35736868946906, mean: 32.92, std: 1.144, worst: 33.7, n: 3}
     bad2_pct: {max: 22.65979241730905, mean: 19.93, std: 0.9114, worst: 20.63, n: 3}
@@ -1520,12 +1520,12 @@ jobs:
     occ_iou: {min: 0.2384894631709473, mean: 0.31, std: 0.02382, worst: 0.2857, n: 3}
     occ_precision: {min: 0.5069582154615546, mean: 0.6279, std: 0.04031, worst: 0.5862, n: 3}
     occ_recall: {min: 0.8594179396965301, mean: 0.9611, std: 0.03391, worst: 0.9375, n: 3}
-  low-light-v0/v2/planning:
+  low-light-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.605634918610404, mean: 3.606, std: 0.0, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4744259576919205, mean: 3.427, std: 0.01565, worst: 3.446, n: 3}
-  low-light-v0/v2/stereo:
+  low-light-v1/v2/stereo:
     bad0.5_pct: {max: 46.957337558086245, mean: 42.56, std: 1.466, worst: 44.08, n: 3}
     bad1_pct: {max: 36.89266562462785, mean: 32.46, std: 1.477, worst: 34.05, n: 3}
     bad2_pct: {max: 23.620367347798524, mean: 19.73, std: 1.298, worst: 21.13, n: 3}
@@ -1561,7 +1561,7 @@ jobs:
     occ_iou: {min: 0.05827692507565718, mean: 0.4031, std: 0.115, worst: 0.2973, n: 3}
     occ_precision: {min: 0.4238591942413913, mean: 0.776, std: 0.1174, worst: 0.6667, n: 3}
     occ_recall: {min: 0.8745150383333687, mean: 0.9003, std: 0.008604, worst: 0.8919, n: 3}
-  textureless-wall-v0/v0/episode-oracle:
+  textureless-wall-v1/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1581,7 +1581,7 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 7.899999999999573, mean: 7.9, std: 0.0, worst: 7.9, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  textureless-wall-v0/v0/episode-stereo:
+  textureless-wall-v1/v0/episode-stereo:
     bad2_pct_mean: {max: 33.78797650913829, mean: 29.22, std: 1.522, worst: 30.1, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1610,12 +1610,12 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 21.218332716506634, mean: 18.97, std: 0.7506, worst: 19.4, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  textureless-wall-v0/v0/planning:
+  textureless-wall-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.112741699796952, mean: 4.113, std: 0.0, worst: 4.113, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.8337120820892276, mean: 3.834, std: 5.439e-16, worst: 3.834, n: 3}
-  textureless-wall-v0/v0/stereo:
+  textureless-wall-v1/v0/stereo:
     bad0.5_pct: {max: 56.51613881432594, mean: 56.27, std: 0.08205, worst: 56.36, n: 3}
     bad1_pct: {max: 56.01822332159181, mean: 55.84, std: 0.05786, worst: 55.91, n: 3}
     bad2_pct: {max: 55.86629524169085, mean: 55.69, std: 0.05785, worst: 55.75, n: 3}
@@ -1653,12 +1653,12 @@ jobs:
     occ_iou: {min: 0.04197983454209392, mean: 0.0717, std: 0.009908, worst: 0.0625, n: 3}
     occ_precision: {min: 0.40279528912684426, mean: 0.7437, std: 0.1136, worst: 0.6129, n: 3}
     occ_recall: {min: 0.24074074074074073, mean: 0.2407, std: 0.0, worst: 0.2407, n: 3}
-  textureless-wall-v0/v1/planning:
+  textureless-wall-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.302382392861048, mean: 4.044, std: 0.08623, worst: 4.113, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 4.016808067601546, mean: 3.765, std: 0.08399, worst: 3.834, n: 3}
-  textureless-wall-v0/v1/stereo:
+  textureless-wall-v1/v1/stereo:
     bad0.5_pct: {max: 57.40435569565973, mean: 56.21, std: 0.3967, worst: 56.56, n: 3}
     bad1_pct: {max: 56.549553726454945, mean: 55.77, std: 0.2585, worst: 55.96, n: 3}
     bad2_pct: {max: 56.344151313568474, mean: 55.66, std: 0.2281, worst: 55.83, n: 3}
@@ -1696,12 +1696,12 @@ jobs:
     occ_iou: {min: 0.00453139470765157, mean: 0.08975, std: 0.0284, worst: 0.05797, n: 3}
     occ_precision: {min: 0.4603043445627886, mean: 0.7638, std: 0.1012, worst: 0.6471, n: 3}
     occ_recall: {min: -0.07481032693794598, mean: 0.2202, std: 0.09835, worst: 0.1071, n: 3}
-  textureless-wall-v0/v2/planning:
+  textureless-wall-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.170678474572611, mean: 4.099, std: 0.02391, worst: 4.113, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.895541273155353, mean: 3.819, std: 0.02552, worst: 3.834, n: 3}
-  textureless-wall-v0/v2/stereo:
+  textureless-wall-v1/v2/stereo:
     bad0.5_pct: {max: 56.936621996944446, mean: 56.48, std: 0.1525, worst: 56.61, n: 3}
     bad1_pct: {max: 55.90785931106818, mean: 55.88, std: 0.009354, worst: 55.89, n: 3}
     bad2_pct: {max: 55.78995640396539, mean: 55.73, std: 0.019, worst: 55.75, n: 3}

@@ -6,7 +6,7 @@ suite: smoke
 k: 3.0
 seeds: 5
 jobs:
-  box-1m-v0/v0/episode-oracle:
+  box-1m-v1/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
@@ -26,7 +26,7 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     time_to_goal_s: {max: 5.3999999999998485, mean: 5.4, std: 0.0, worst: 5.4, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-  box-1m-v0/v0/episode-stereo:
+  box-1m-v1/v0/episode-stereo:
     bad2_pct_mean: {max: 6.2514756028745655, mean: 5.858, std: 0.1313, worst: 6.078, n: 5}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
@@ -55,7 +55,7 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     time_to_goal_s: {max: 8.070820393249491, mean: 7.4, std: 0.2236, worst: 7.8, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-  box-1m-v0/v0/stereo:
+  box-1m-v1/v0/stereo:
     bad0.5_pct: {max: 7.574534472368098, mean: 7.273, std: 0.1005, worst: 7.431, n: 5}
     bad1_pct: {max: 6.857975998095263, mean: 6.56, std: 0.09926, worst: 6.726, n: 5}
     bad2_pct: {max: 6.703180069559314, mean: 6.392, std: 0.1038, worst: 6.566, n: 5}
@@ -92,7 +92,7 @@ jobs:
     occ_iou: {min: 0.30966923805913543, mean: 0.3464, std: 0.01224, worst: 0.3333, n: 5}
     occ_precision: {min: 0.7230556242090126, mean: 0.8251, std: 0.03403, worst: 0.7879, n: 5}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-  box-1m-v0/v1/stereo:
+  box-1m-v1/v1/stereo:
     bad0.5_pct: {max: 8.219643534406497, mean: 7.354, std: 0.2886, worst: 7.675, n: 5}
     bad1_pct: {max: 7.37015373687701, mean: 6.727, std: 0.2144, worst: 6.98, n: 5}
     bad2_pct: {max: 7.237958955710165, mean: 6.581, std: 0.2191, worst: 6.847, n: 5}
@@ -129,7 +129,7 @@ jobs:
     occ_iou: {min: 0.3356270129429102, mean: 0.4238, std: 0.0294, worst: 0.3913, n: 5}
     occ_precision: {min: 0.8420521858301775, mean: 0.9113, std: 0.02308, worst: 0.8788, n: 5}
     occ_recall: {min: 0.9065672250606138, mean: 0.9879, std: 0.0271, worst: 0.9394, n: 5}
-  box-2m-v0/v0/episode-calibrated:
+  box-2m-v1/v0/episode-calibrated:
     calib_baseline_err_rel: {max: 0.0004493067743640726, mean: 0.0001369, std: 0.0001041, worst: 0.0002497,
       n: 5}
     calib_distortion_err_px: {max: 0.3058523976786153, mean: 0.09579, std: 0.07002, worst: 0.1884, n: 5}
@@ -164,12 +164,12 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     time_to_goal_s: {max: 11.80672207954656, mean: 9.2, std: 0.8689, worst: 10.1, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-  box-2m-v0/v0/planning:
+  box-2m-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     astar_length_m: {max: 3.5642135623730944, mean: 3.564, std: 0.0, worst: 3.564, n: 5}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     smoothed_length_m: {max: 3.4048562501747566, mean: 3.405, std: 4.965e-16, worst: 3.405, n: 5}
-  box-2m-v0/v0/stereo:
+  box-2m-v1/v0/stereo:
     bad0.5_pct: {max: 7.698087393796391, mean: 7.175, std: 0.1743, worst: 7.444, n: 5}
     bad1_pct: {max: 6.913978329183174, mean: 6.493, std: 0.1404, worst: 6.714, n: 5}
     bad2_pct: {max: 6.75397951234332, mean: 6.322, std: 0.1441, worst: 6.543, n: 5}
@@ -208,7 +208,7 @@ jobs:
     occ_iou: {min: 0.28965626835532343, mean: 0.3419, std: 0.0174, worst: 0.3208, n: 5}
     occ_precision: {min: 0.7484876495387752, mean: 0.8203, std: 0.02395, worst: 0.7949, n: 5}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-  box-2m-v0/v0/stereo@baseline_error=0:
+  box-2m-v1/v0/stereo@baseline_error=0:
     bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
     bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
     bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
@@ -246,7 +246,7 @@ jobs:
     occ_iou: {min: 0.27598296937731864, mean: 0.3359, std: 0.01998, worst: 0.3043, n: 5}
     occ_precision: {min: 0.6110944980627008, mean: 0.8909, std: 0.09327, worst: 0.7333, n: 5}
     occ_recall: {min: 0.8, mean: 0.8, std: 0.0, worst: 0.8, n: 5}
-  box-2m-v0/v0/stereo@baseline_error=0.02:
+  box-2m-v1/v0/stereo@baseline_error=0.02:
     bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
     bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
     bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
@@ -281,7 +281,7 @@ jobs:
     occ_iou: {min: 0.24337270232093663, mean: 0.3471, std: 0.03458, worst: 0.2889, n: 5}
     occ_precision: {min: 0.5211445328900711, mean: 0.9109, std: 0.1299, worst: 0.7143, n: 5}
     occ_recall: {min: 0.8, mean: 0.8, std: 0.0, worst: 0.8, n: 5}
-  box-2m-v0/v0/stereo@baseline_error=0.05:
+  box-2m-v1/v0/stereo@baseline_error=0.05:
     bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
     bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
     bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
@@ -326,12 +326,12 @@ jobs:
     principal_point_err_px: {max: 1.2706821824408552, mean: 0.6026, std: 0.2227, worst: 0.919, n: 5}
     rms_stereo_px: {max: 0.11235594421759966, mean: 0.08625, std: 0.008703, worst: 0.1016, n: 5}
     views_used_pct: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 5}
-  corridor-gap-v0/v0/planning:
+  corridor-gap-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 5}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 5}
-  textureless-wall-v0/v0/stereo:
+  textureless-wall-v1/v0/stereo:
     bad0.5_pct: {max: 56.015329806841244, mean: 55.74, std: 0.09327, worst: 55.89, n: 5}
     bad1_pct: {max: 55.472301905644656, mean: 55.27, std: 0.06802, worst: 55.37, n: 5}
     bad2_pct: {max: 55.32772265743347, mean: 55.12, std: 0.06912, worst: 55.22, n: 5}

@@ -109,14 +109,23 @@ def resolve(path_or_id: str | os.PathLike[str]) -> Path:
 #: The released scenarios: (id, file under scenarios/, tags).
 SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("empty-room-v0", "empty_room.yaml", ("smoke", "regression")),
+    ("empty-room-v1", "empty_room_v1.yaml", ("smoke", "regression")),
     ("box-0.5m-v0", "box_0.5m.yaml", ("regression",)),
+    ("box-0.5m-v1", "box_0.5m_v1.yaml", ("regression",)),
     ("box-1m-v0", "box_1m.yaml", ("smoke", "regression")),
+    ("box-1m-v1", "box_1m_v1.yaml", ("smoke", "regression")),
     ("box-2m-v0", "box_2m.yaml", ("smoke", "regression")),
+    ("box-2m-v1", "box_2m_v1.yaml", ("smoke", "regression")),
     ("box-4m-v0", "box_4m.yaml", ("regression",)),
+    ("box-4m-v1", "box_4m_v1.yaml", ("regression",)),
     ("cluttered-room-v0", "cluttered_room.yaml", ("regression",)),
+    ("cluttered-room-v1", "cluttered_room_v1.yaml", ("regression",)),
     ("corridor-gap-v0", "corridor_gap.yaml", ("regression",)),
+    ("corridor-gap-v1", "corridor_gap_v1.yaml", ("regression",)),
     ("textureless-wall-v0", "textureless_wall.yaml", ("regression",)),
+    ("textureless-wall-v1", "textureless_wall_v1.yaml", ("regression",)),
     ("low-light-v0", "low_light.yaml", ("regression",)),
+    ("low-light-v1", "low_light_v1.yaml", ("regression",)),
     ("calib-session-v0", "calib_session.yaml", ("calibration", "regression")),
     ("pi-webcam-v0", "pi_webcam.yaml", ("profile",)),
     # generated families (members FAMILY:INDEX; see sim.scenario.generator)

@@ -70,10 +70,12 @@ def test_a_textureless_panel_is_found_where_it_stands_on_the_floor(distance, off
     # face (a row spans about d²/(f·h) there) and in the map's obstacle band
     assert len(pts) >= 0.9 * feet_in_view(T, face) > 0
     # (the first columns past a slanted silhouette edge see the floor a little beyond the
-    # foot: within a cell)
-    off = np.abs(pts[:, 0] - distance) - distance ** 2 / (K[1, 1] * height) / 2
-    assert np.all(off <= 0.05) and np.mean(off <= 0.01) >= 0.9
-    assert np.all(np.abs(pts[:, 1] - offset) <= 0.4 + 0.01)
+    # foot: within another row and a cell)
+    row = distance ** 2 / (K[1, 1] * height)
+    off = np.abs(pts[:, 0] - distance) - row / 2
+    side = np.abs(pts[:, 1] - offset) - 0.4
+    assert np.all(off <= row / 2 + 0.05) and np.mean(off <= 0.01) >= 0.9
+    assert np.all(side <= 0.05) and np.mean(side <= 0.01) >= 0.9
     assert np.all((pts[:, 2] > CONFIG.floor_height) & (pts[:, 2] < CONFIG.robot_height))
 
 
@@ -121,3 +123,30 @@ def test_the_map_holds_a_textureless_panel_only_with_its_floor_boundary():
     assert not (with_depth.occupied & ~grown).any()  # nothing more than a cell off the face
     with pytest.raises(ValueError, match="camera matrix"):
         with_depth.update(points, T, depth=depth)
+
+
+def test_a_blank_occlusion_strip_beside_a_nearer_surface_is_no_boundary():
+    """Left of a near box the left camera sees floor the right one cannot (blank after a
+    left-right check): with the map's f·B that strip is recognised; without, it reads as a face.
+    The occlusion is found by plain projection into a second, ray-cast right view."""
+    baseline = 0.06
+    T = camera_mount(0.3, 0.1)
+    box = [0.6, 1.0, -0.6, -0.05, 0.0, 1.5]  # textured: it has depth
+    pts = cloud(T, [box, FAR_WALL])
+    T_right = T @ np.block([[np.eye(3), np.array([[baseline], [0.0], [0.0]])],
+                            [np.zeros((1, 3)), np.ones((1, 1))]])
+    right = depth_image(T_right, [box, FAR_WALL])
+    with np.errstate(invalid="ignore"):
+        u_r = np.round(K[0, 0] * (pts[:, 0] - baseline) / pts[:, 2] + K[0, 2])
+    v = np.repeat(np.arange(SIZE[1]), SIZE[0])
+    inside = np.isfinite(u_r) & (u_r >= 0) & (u_r < SIZE[0])
+    seen_right = np.full(len(pts), np.nan)
+    seen_right[inside] = right[v[inside], u_r[inside].astype(int)]
+    occluded = inside & (seen_right < pts[:, 2] - 0.05)
+    assert occluded.sum() > 100
+    pts[occluded] = np.nan
+    depth = pts[:, 2].reshape(SIZE[1], SIZE[0])
+    stereo = OccupancyConfig(floor_boundary_height=0.15, focal_baseline=K[0, 0] * baseline)
+    # every face has depth: any boundary is the strip's floor end, beside the box
+    assert len(boundary_world(T, depth, CONFIG)) > 0
+    assert len(boundary_world(T, depth, stereo)) == 0

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from planning.drive import DriveLimits
 from planning.grid import GridSpec
 from planning.mount import CameraMount
-from planning.occupancy import LogOddsMap, depth_error_per_m
+from planning.occupancy import LogOddsMap
 from planning.settings import NavigatorConfig, OccupancyConfig
 from planning.stack import build_stack
 from planning.testing import footprint, pinhole, render_points
@@ -165,7 +165,7 @@ def test_the_stack_gives_its_map_the_rig_f_times_b():
                         navigator=NavigatorConfig(), calibration=calib, mount=CameraMount())
     occ = stack.navigator.map.config
     assert occ.focal_baseline == pytest.approx(calib.focal * calib.rectified_baseline)
-    assert depth_error_per_m(occ) == pytest.approx(0.1 / occ.focal_baseline)
+    assert occ.depth_error_per_m == pytest.approx(0.1 / occ.focal_baseline)
 
 
 def test_a_hit_cell_keeps_where_its_surface_lies_not_its_centre():
