@@ -396,6 +396,10 @@ CASES = [
     Case("episode-negative-evade", ("episode", "s.yaml", "--max-steps", "2"),
          r"s.yaml.*: agent.navigator.movers.evade: Input should be greater than or equal to 0",
          _scenario("agent: {navigator: {movers: {enabled: true, evade: -1}}}\n")),
+    Case("episode-negative-floor-boundary", ("episode", "s.yaml", "--max-steps", "2"),
+         r"s.yaml.*: agent.navigator.occupancy.floor_boundary_height: Input should be greater "
+         r"than or equal to 0",
+         _scenario("agent: {navigator: {occupancy: {floor_boundary_height: -0.1}}}\n")),
     Case("episode-moving-obstacle-leaves-the-room", ("episode", "s.yaml", "--agent", "oracle"),
          r"^stereonav episode: error: .*s.yaml.*: obstacles: Value error, obstacles.0.path."
          r"waypoints.0: the moving obstacle at \(9, 0\) leaves the room",

@@ -11,6 +11,7 @@ jobs:
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     distance_to_goal_m: {max: 0.22826335550526622, mean: 0.2283, std: 0.0, worst: 0.2283, n: 5}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
@@ -34,14 +35,15 @@ jobs:
     density_pct_mean: {min: 94.35888583785275, mean: 94.71, std: 0.1158, worst: 94.51, n: 5}
     distance_to_goal_m: {max: 0.21657123352554095, mean: 0.2137, std: 0.0009415, worst: 0.2154, n: 5}
     epe_px_mean: {max: 0.20883078903143354, mean: 0.1921, std: 0.005578, worst: 0.2009, n: 5}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     min_clearance_m: {min: 0.09958502924521175, mean: 0.1153, std: 0.005242, worst: 0.1059, n: 5}
-    occ_iou_mean: {min: 0.4439466378894939, mean: 0.4529, std: 0.002987, worst: 0.4499, n: 5}
+    occ_iou_mean: {min: 0.44397170215039344, mean: 0.4529, std: 0.002972, worst: 0.4499, n: 5}
     occ_precision_final: {min: 0.9661338072057126, mean: 0.9736, std: 0.002478, worst: 0.9703, n: 5}
-    occ_precision_mean: {min: 0.9658078379630007, mean: 0.9805, std: 0.004884, worst: 0.9733, n: 5}
+    occ_precision_mean: {min: 0.9657536132535174, mean: 0.9804, std: 0.004888, worst: 0.9731, n: 5}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     occ_recall_mean: {min: 0.9571644847304783, mean: 0.9721, std: 0.00497, worst: 0.969, n: 5}
     path_length_m: {max: 2.5787980622235014, mean: 2.459, std: 0.03998, worst: 2.477, n: 5}
@@ -130,27 +132,28 @@ jobs:
     occ_precision: {min: 0.8420521858301775, mean: 0.9113, std: 0.02308, worst: 0.8788, n: 5}
     occ_recall: {min: 0.9065672250606138, mean: 0.9879, std: 0.0271, worst: 0.9394, n: 5}
   box-2m-v1/v0/episode-calibrated:
-    calib_baseline_err_rel: {max: 0.0004493067743640726, mean: 0.0001369, std: 0.0001041, worst: 0.0002497,
+    calib_baseline_err_rel: {max: 0.0004493067743543197, mean: 0.0001369, std: 0.0001041, worst: 0.0002497,
       n: 5}
-    calib_distortion_err_px: {max: 0.3058523976786153, mean: 0.09579, std: 0.07002, worst: 0.1884, n: 5}
-    calib_epipolar_err_px: {max: 0.008702641834528426, mean: 0.004538, std: 0.001388, worst: 0.006619,
+    calib_distortion_err_px: {max: 0.30585362795439075, mean: 0.09579, std: 0.07002, worst: 0.1884, n: 5}
+    calib_epipolar_err_px: {max: 0.008702641834117234, mean: 0.004538, std: 0.001388, worst: 0.006619,
       n: 5}
-    calib_focal_err_rel: {max: 0.001584932114870312, mean: 0.0004807, std: 0.0003681, worst: 0.00109,
+    calib_focal_err_rel: {max: 0.0015849321148744115, mean: 0.0004807, std: 0.0003681, worst: 0.00109,
       n: 5}
-    calib_principal_point_err_px: {max: 1.0467440855490706, mean: 0.4327, std: 0.2047, worst: 0.6404,
+    calib_principal_point_err_px: {max: 1.0467440855248769, mean: 0.4327, std: 0.2047, worst: 0.6404,
       n: 5}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     distance_to_goal_m: {max: 0.2655709462660137, mean: 0.2294, std: 0.01206, worst: 0.2455, n: 5}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     min_clearance_m: {min: 0.07363871482116068, mean: 0.1324, std: 0.0196, worst: 0.113, n: 5}
-    occ_iou_mean: {min: 0.44170941880452114, mean: 0.4669, std: 0.008395, worst: 0.4547, n: 5}
+    occ_iou_mean: {min: 0.441685234240912, mean: 0.4669, std: 0.008402, worst: 0.4547, n: 5}
     occ_precision_final: {min: 0.9529998781428831, mean: 0.9796, std: 0.008872, worst: 0.9688, n: 5}
-    occ_precision_mean: {min: 0.9326309075021822, mean: 0.966, std: 0.01112, worst: 0.9525, n: 5}
+    occ_precision_mean: {min: 0.9325832993709858, mean: 0.966, std: 0.01114, worst: 0.9525, n: 5}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     occ_recall_mean: {min: 0.9719591162458401, mean: 0.9861, std: 0.004699, worst: 0.982, n: 5}
     path_length_m: {max: 3.8039346427397653, mean: 3.427, std: 0.1258, worst: 3.625, n: 5}
@@ -317,14 +320,14 @@ jobs:
     occ_precision: {min: 0.23857601389925553, mean: 0.6229, std: 0.1281, worst: 0.4667, n: 5}
     occ_recall: {min: 0.42389061423334173, mean: 0.5133, std: 0.02981, worst: 0.4667, n: 5}
   calib-session-v0/v0/calibration:
-    baseline_err_rel: {max: 0.0005693779509555999, mean: 0.0001452, std: 0.0001414, worst: 0.0003502,
+    baseline_err_rel: {max: 0.0005693779548132656, mean: 0.0001452, std: 0.0001414, worst: 0.0003502,
       n: 5}
-    corner_epipolar_p95_px: {max: 0.17193406462317273, mean: 0.1519, std: 0.006689, worst: 0.1634, n: 5}
-    distortion_err_px: {max: 0.37830309519522487, mean: 0.2024, std: 0.05865, worst: 0.2834, n: 5}
-    epipolar_err_px: {max: 0.01713956504054049, mean: 0.009649, std: 0.002497, worst: 0.01288, n: 5}
-    focal_err_rel: {max: 0.003234782524561894, mean: 0.00159, std: 0.0005484, worst: 0.002048, n: 5}
-    principal_point_err_px: {max: 1.2706821824408552, mean: 0.6026, std: 0.2227, worst: 0.919, n: 5}
-    rms_stereo_px: {max: 0.11235594421759966, mean: 0.08625, std: 0.008703, worst: 0.1016, n: 5}
+    corner_epipolar_p95_px: {max: 0.1719340646355357, mean: 0.1519, std: 0.006689, worst: 0.1634, n: 5}
+    distortion_err_px: {max: 0.3783030960183197, mean: 0.2024, std: 0.05865, worst: 0.2834, n: 5}
+    epipolar_err_px: {max: 0.01713956501954657, mean: 0.009649, std: 0.002497, worst: 0.01288, n: 5}
+    focal_err_rel: {max: 0.003234782523562279, mean: 0.00159, std: 0.0005484, worst: 0.002048, n: 5}
+    principal_point_err_px: {max: 1.270682182747528, mean: 0.6026, std: 0.2227, worst: 0.919, n: 5}
+    rms_stereo_px: {max: 0.1123559442175941, mean: 0.08625, std: 0.008703, worst: 0.1016, n: 5}
     views_used_pct: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 5}
   corridor-gap-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
@@ -366,6 +369,6 @@ jobs:
     epe_px[1-2m]: {max: 0.36474950825094454, mean: 0.2855, std: 0.02641, worst: 0.3273, n: 5}
     epe_px[2-3m]: {max: 1.316692359001126, mean: 1.006, std: 0.1035, worst: 1.142, n: 5}
     epe_px[3-4.5m]: {max: 1.7235323258179875, mean: 1.202, std: 0.174, worst: 1.472, n: 5}
-    occ_iou: {min: 0.06843469784921005, mean: 0.0763, std: 0.00262, worst: 0.07317, n: 5}
-    occ_precision: {min: 0.46687729273531337, mean: 0.6391, std: 0.05741, worst: 0.575, n: 5}
-    occ_recall: {min: 0.25925925925925924, mean: 0.2593, std: 0.0, worst: 0.2593, n: 5}
+    occ_iou: {min: 0.3175551183129536, mean: 0.3451, std: 0.009177, worst: 0.3333, n: 5}
+    occ_precision: {min: 0.6543194394935492, mean: 0.7813, std: 0.04233, worst: 0.7258, n: 5}
+    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}

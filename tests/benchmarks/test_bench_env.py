@@ -1,7 +1,7 @@
 """The closed loop's speed on this machine's CPUs.
 
 - ``env.stereo_step.<stage>``: one StereoAgent step at 640x480 with 128 disparities (the
-  scenario's default matcher: SGBM 3-way) in ``box-2m-v0`` — render, physics, rectify, match,
+  scenario's default matcher: SGBM 3-way) in ``box-2m-v1`` — render, physics, rectify, match,
   reproject, occupancy, plan, follow — each against a bare ``cv2.StereoSGBM.compute`` on the
   same pair with the same parameters, timed interleaved in the same rounds.
 - ``env.stereo_step.budget``: the whole step (agent + env, the safety layer and recoveries
@@ -36,7 +36,7 @@ ENV_FLOOR_S = 1 / 30
 
 @pytest.mark.parametrize("source", ["truth", "visual_odometry"])
 def test_stereo_agent_step_640x480(report, timings, source):
-    env = StereoNavEnv("box-2m-v0", width=640, height=480, randomize=False)
+    env = StereoNavEnv("box-2m-v1", width=640, height=480, randomize=False)
     obs, _ = env.reset(seed=0)
     spec = env.task.scenario
     agent_spec = spec.agent.model_copy(update={
