@@ -133,6 +133,7 @@ jobs:
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     distance_to_goal_m: {max: 0.22826335550526622, mean: 0.2283, std: 0.0, worst: 0.2283, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -156,14 +157,15 @@ jobs:
     density_pct_mean: {min: 94.21350524871144, mean: 94.68, std: 0.1554, worst: 94.51, n: 3}
     distance_to_goal_m: {max: 0.21767384106406185, mean: 0.214, std: 0.001215, worst: 0.2154, n: 3}
     epe_px_mean: {max: 0.21420448402635797, mean: 0.1927, std: 0.007155, worst: 0.2009, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     min_clearance_m: {min: 0.09344564838816179, mean: 0.1137, std: 0.006768, worst: 0.1059, n: 3}
-    occ_iou_mean: {min: 0.4415547247863085, mean: 0.4536, std: 0.00401, worst: 0.4499, n: 3}
+    occ_iou_mean: {min: 0.4416198908922659, mean: 0.4536, std: 0.003982, worst: 0.4499, n: 3}
     occ_precision_final: {min: 0.9634333569215965, mean: 0.9731, std: 0.003228, worst: 0.9703, n: 3}
-    occ_precision_mean: {min: 0.9643967572987301, mean: 0.9788, std: 0.004801, worst: 0.9733, n: 3}
+    occ_precision_mean: {min: 0.9641761070840583, mean: 0.9788, std: 0.004862, worst: 0.9731, n: 3}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     occ_recall_mean: {min: 0.9537040206393189, mean: 0.9734, std: 0.006556, worst: 0.969, n: 3}
     path_length_m: {max: 2.6017794995851555, mean: 2.447, std: 0.05161, worst: 2.477, n: 3}
@@ -308,6 +310,7 @@ jobs:
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     distance_to_goal_m: {max: 0.23308309657022264, mean: 0.2331, std: 0.0, worst: 0.2331, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -331,6 +334,7 @@ jobs:
     density_pct_mean: {min: 94.5200360334881, mean: 94.68, std: 0.05233, worst: 94.62, n: 3}
     distance_to_goal_m: {max: 0.26273735526920616, mean: 0.2405, std: 0.007405, worst: 0.2448, n: 3}
     epe_px_mean: {max: 0.20721017000260605, mean: 0.1976, std: 0.003201, worst: 0.2004, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -755,20 +759,21 @@ jobs:
     occ_precision: {min: 0.44557006780247294, mean: 0.8049, std: 0.1198, worst: 0.6667, n: 3}
     occ_recall: {min: 0.9321789211177584, mean: 0.9812, std: 0.01634, worst: 0.9706, n: 3}
   calib-session-v0/v0/calibration:
-    baseline_err_rel: {max: 0.0006797927232319783, mean: 0.0001918, std: 0.0001627, worst: 0.0003502,
+    baseline_err_rel: {max: 0.0006797927285999743, mean: 0.0001918, std: 0.0001627, worst: 0.0003502,
       n: 3}
-    corner_epipolar_p95_px: {max: 0.1566517314714157, mean: 0.149, std: 0.002534, worst: 0.1515, n: 3}
-    distortion_err_px: {max: 0.3993483469722168, mean: 0.2264, std: 0.05766, worst: 0.2834, n: 3}
-    epipolar_err_px: {max: 0.016203133490927182, mean: 0.009045, std: 0.002386, worst: 0.0118, n: 3}
-    focal_err_rel: {max: 0.002349843807487725, mean: 0.001742, std: 0.0002026, worst: 0.00189, n: 3}
-    principal_point_err_px: {max: 0.89396557105984, mean: 0.4707, std: 0.1411, worst: 0.577, n: 3}
-    rms_stereo_px: {max: 0.08813061466264059, mean: 0.08246, std: 0.001891, worst: 0.08458, n: 3}
+    corner_epipolar_p95_px: {max: 0.15665173155284262, mean: 0.149, std: 0.002534, worst: 0.1515, n: 3}
+    distortion_err_px: {max: 0.3993483474904114, mean: 0.2264, std: 0.05766, worst: 0.2834, n: 3}
+    epipolar_err_px: {max: 0.01620313344101878, mean: 0.009045, std: 0.002386, worst: 0.0118, n: 3}
+    focal_err_rel: {max: 0.002349843805657317, mean: 0.001742, std: 0.0002026, worst: 0.00189, n: 3}
+    principal_point_err_px: {max: 0.8939655731010688, mean: 0.4707, std: 0.1411, worst: 0.577, n: 3}
+    rms_stereo_px: {max: 0.08813061466263294, mean: 0.08246, std: 0.001891, worst: 0.08458, n: 3}
     views_used_pct: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
   cluttered-room-v1/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     distance_to_goal_m: {max: 0.22090343815350977, mean: 0.2209, std: 0.0, worst: 0.2209, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -792,6 +797,7 @@ jobs:
     density_pct_mean: {min: 91.85084805190662, mean: 92.49, std: 0.2119, worst: 92.32, n: 3}
     distance_to_goal_m: {max: 0.26637153709604405, mean: 0.2387, std: 0.009214, worst: 0.248, n: 3}
     epe_px_mean: {max: 0.320586511881248, mean: 0.294, std: 0.008869, worst: 0.302, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1087,6 +1093,7 @@ jobs:
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     distance_to_goal_m: {max: 0.20243010849283072, mean: 0.2024, std: 0.0, worst: 0.2024, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1110,6 +1117,7 @@ jobs:
     density_pct_mean: {min: 91.68396258587401, mean: 93.12, std: 0.4776, worst: 92.57, n: 3}
     distance_to_goal_m: {max: 0.2529530633220738, mean: 0.2262, std: 0.008915, worst: 0.2362, n: 3}
     epe_px_mean: {max: 0.41227062144518967, mean: 0.2844, std: 0.04263, worst: 0.3335, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1396,6 +1404,7 @@ jobs:
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     distance_to_goal_m: {max: 0.23308309657022264, mean: 0.2331, std: 0.0, worst: 0.2331, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1419,6 +1428,7 @@ jobs:
     density_pct_mean: {min: 89.76594652874763, mean: 90.77, std: 0.3332, worst: 90.38, n: 3}
     distance_to_goal_m: {max: 0.23141513815360634, mean: 0.2205, std: 0.003653, worst: 0.224, n: 3}
     epe_px_mean: {max: 0.980740508598471, mean: 0.918, std: 0.02092, worst: 0.9421, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1566,6 +1576,7 @@ jobs:
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     distance_to_goal_m: {max: 0.22704827648022077, mean: 0.227, std: 0.0, worst: 0.227, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1582,33 +1593,34 @@ jobs:
     time_to_goal_s: {max: 7.899999999999573, mean: 7.9, std: 0.0, worst: 7.9, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
   textureless-wall-v1/v0/episode-stereo:
-    bad2_pct_mean: {max: 33.78797650913829, mean: 29.22, std: 1.522, worst: 30.1, n: 3}
+    bad2_pct_mean: {max: 15.334816296446752, mean: 14.01, std: 0.4426, worst: 14.31, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct_mean: {min: 66.62296205669179, mean: 71.2, std: 1.526, worst: 70.32, n: 3}
-    distance_to_goal_m: {max: 0.23070551768358846, mean: 0.2219, std: 0.002931, worst: 0.2253, n: 3}
-    epe_px_mean: {max: 0.3906176236070545, mean: 0.3091, std: 0.02717, worst: 0.3258, n: 3}
+    density_pct_mean: {min: 85.00095740178561, mean: 86.41, std: 0.47, worst: 86.09, n: 3}
+    distance_to_goal_m: {max: 0.2469427708663153, mean: 0.2131, std: 0.01128, worst: 0.2257, n: 3}
+    epe_px_mean: {max: 0.1922756808696023, mean: 0.1743, std: 0.00599, worst: 0.1812, n: 3}
+    evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    min_clearance_m: {min: 0.08665811258161535, mean: 0.1458, std: 0.01972, worst: 0.1344, n: 3}
-    occ_iou_mean: {min: 0.38888206277128456, mean: 0.3906, std: 0.0005572, worst: 0.3901, n: 3}
-    occ_precision_final: {min: 0.9608980211721702, mean: 0.984, std: 0.007715, worst: 0.9769, n: 3}
-    occ_precision_mean: {min: 0.9542715819154073, mean: 0.969, std: 0.004911, worst: 0.9642, n: 3}
+    min_clearance_m: {min: 0.2141596160442965, mean: 0.3111, std: 0.03232, worst: 0.2749, n: 3}
+    occ_iou_mean: {min: 0.4676135854321096, mean: 0.4773, std: 0.003228, worst: 0.4743, n: 3}
+    occ_precision_final: {min: 0.9814518296942597, mean: 0.9893, std: 0.002606, worst: 0.9866, n: 3}
+    occ_precision_mean: {min: 0.9307968475717187, mean: 0.9724, std: 0.01385, worst: 0.9565, n: 3}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    occ_recall_mean: {min: 0.815214642979685, mean: 0.8215, std: 0.002086, worst: 0.8202, n: 3}
-    path_length_m: {max: 4.2308288580963, mean: 4.213, std: 0.006101, worst: 4.216, n: 3}
+    occ_recall_mean: {min: 0.9790177330821836, mean: 0.9824, std: 0.001144, worst: 0.9814, n: 3}
+    path_length_m: {max: 4.264389839191473, mean: 4.076, std: 0.06265, worst: 4.143, n: 3}
     provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    recoveries: {max: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    reward_total: {min: 11.165047102255835, mean: 11.38, std: 0.07212, worst: 11.34, n: 3}
-    safety_stops: {max: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    spl: {min: 0.8594710034070256, mean: 0.8632, std: 0.001251, worst: 0.8625, n: 3}
-    spl_vs_oracle: {min: 0.8997793542146045, mean: 0.9037, std: 0.00131, worst: 0.903, n: 3}
+    recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
+    reward_total: {min: 11.691659240525121, mean: 12.18, std: 0.164, worst: 11.99, n: 3}
+    safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
+    spl: {min: 0.8511645191249422, mean: 0.8922, std: 0.01367, worst: 0.8777, n: 3}
+    spl_vs_oracle: {min: 0.8910833039307681, mean: 0.934, std: 0.01431, worst: 0.9189, n: 3}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    time_to_goal_s: {max: 21.218332716506634, mean: 18.97, std: 0.7506, worst: 19.4, n: 3}
+    time_to_goal_s: {max: 15.62571833461407, mean: 11.03, std: 1.531, worst: 12.8, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
   textureless-wall-v1/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
@@ -1650,9 +1662,9 @@ jobs:
     epe_px[1-2m]: {max: 0.2919007588886858, mean: 0.2778, std: 0.004701, worst: 0.2827, n: 3}
     epe_px[2-3m]: {max: 1.355030266887566, mean: 1.044, std: 0.1038, worst: 1.147, n: 3}
     epe_px[3-4.5m]: {max: 1.8527800526353109, mean: 1.304, std: 0.1828, worst: 1.485, n: 3}
-    occ_iou: {min: 0.04197983454209392, mean: 0.0717, std: 0.009908, worst: 0.0625, n: 3}
-    occ_precision: {min: 0.40279528912684426, mean: 0.7437, std: 0.1136, worst: 0.6129, n: 3}
-    occ_recall: {min: 0.24074074074074073, mean: 0.2407, std: 0.0, worst: 0.2407, n: 3}
+    occ_iou: {min: 0.2900167195913489, mean: 0.3671, std: 0.0257, worst: 0.3375, n: 3}
+    occ_precision: {min: 0.636247896304537, mean: 0.8588, std: 0.07417, worst: 0.7736, n: 3}
+    occ_recall: {min: 0.9814814814814815, mean: 0.9815, std: 0.0, worst: 0.9815, n: 3}
   textureless-wall-v1/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.302382392861048, mean: 4.044, std: 0.08623, worst: 4.113, n: 3}
@@ -1693,9 +1705,9 @@ jobs:
     epe_px[1-2m]: {max: 0.6141902268349225, mean: 0.3372, std: 0.09235, worst: 0.4437, n: 3}
     epe_px[2-3m]: {max: 1.822783767734975, mean: 0.9152, std: 0.3025, worst: 1.142, n: 3}
     epe_px[3-4.5m]: {max: 2.65109915524762, mean: 1.033, std: 0.5394, worst: 1.372, n: 3}
-    occ_iou: {min: 0.00453139470765157, mean: 0.08975, std: 0.0284, worst: 0.05797, n: 3}
-    occ_precision: {min: 0.4603043445627886, mean: 0.7638, std: 0.1012, worst: 0.6471, n: 3}
-    occ_recall: {min: -0.07481032693794598, mean: 0.2202, std: 0.09835, worst: 0.1071, n: 3}
+    occ_iou: {min: 0.3605088072966145, mean: 0.4074, std: 0.01564, worst: 0.3913, n: 3}
+    occ_precision: {min: 0.785925240117605, mean: 0.8901, std: 0.03471, worst: 0.85, n: 3}
+    occ_recall: {min: 0.8587202738381239, mean: 0.9702, std: 0.03717, worst: 0.9286, n: 3}
   textureless-wall-v1/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.170678474572611, mean: 4.099, std: 0.02391, worst: 4.113, n: 3}
@@ -1735,6 +1747,6 @@ jobs:
     epe_px[1-2m]: {max: 0.37535017378258867, mean: 0.3004, std: 0.02498, worst: 0.3179, n: 3}
     epe_px[2-3m]: {max: 1.3732390906760579, mean: 1.118, std: 0.08517, worst: 1.214, n: 3}
     epe_px[3-4.5m]: {max: 1.6026811108344792, mean: 1.355, std: 0.08263, worst: 1.422, n: 3}
-    occ_iou: {min: 0.009415776772437531, mean: 0.08514, std: 0.02524, worst: 0.05682, n: 3}
-    occ_precision: {min: 0.08122771810925422, mean: 0.6852, std: 0.2013, worst: 0.4595, n: 3}
-    occ_recall: {min: 0.2142857142857143, mean: 0.2679, std: 0.01786, worst: 0.25, n: 3}
+    occ_iou: {min: 0.21014881996020782, mean: 0.3672, std: 0.05235, worst: 0.3068, n: 3}
+    occ_precision: {min: 0.4083499576976831, mean: 0.8131, std: 0.1349, worst: 0.661, n: 3}
+    occ_recall: {min: 0.9631181403410319, mean: 0.994, std: 0.01031, worst: 0.9821, n: 3}
