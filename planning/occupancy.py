@@ -19,7 +19,11 @@ camera's pose in the world, T_world_cam (= T_world_robot @ T_robot_cam, see
    traversal, compiled): cells it passes are *missed* (seen free), so obstacles that moved away
    are cleared; floor cells are missed too;
 5. adds ``log_odds_hit`` to every hit cell and ``log_odds_miss`` to every other missed cell (once
-   per frame, however many points or rays: hit wins), clamped to [log_odds_min, log_odds_max].
+   per frame, however many points or rays: hit wins), clamped to [log_odds_min, log_odds_max];
+   but with ``near_memory`` a cell holding obstacle evidence nearer than that to the camera is
+   not missed (an obstacle nearer than the matcher measures gives no depth, and the rays to
+   what seems to lie beyond it, mismatches, would clear it: a pillar beside a robot turning on
+   the spot was forgotten so);
    With the depth-error model (``OccupancyConfig.focal_baseline`` set: the stack sets it from its
    calibration) a hit cell whose points, at mean depth Z, are uncertain by
    ΔZ = Z²·Δd/(f·B) along the ray gets ``log_odds_hit / max(1, 2·ΔZ/cell)``: its evidence is
@@ -76,7 +80,7 @@ class UpdateStats:
 @numba.njit(cache=True)
 def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi, floor_h,
           robot_h, min_points, l_hit, l_miss, l_min, l_max, error_per_m, surface_xy,
-          surface_weight, surface_memory, frame_hits):  # pragma: no cover - compiled
+          surface_weight, surface_memory, near_memory, frame_hits):  # pragma: no cover - compiled
     """Steps 1-5 and 7 of the module docstring, in place on ``log_odds``, ``surface_xy`` and
     ``surface_weight``; ``frame_hits`` (all False on entry) is set True at the frame's hit
     cells. Returns (kept, hits, misses).
@@ -184,6 +188,9 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
                 frame_hits[gr, gc] = True
                 n_hit += 1
             elif missed[er, ec]:
+                if log_odds[gr, gc] > 0 and near_memory > 0 and res * np.hypot(
+                        er + 0.5 - (cr - r_lo), ec + 0.5 - (cc - c_lo)) < near_memory:
+                    continue  # an obstacle too near to be measured is not seen through
                 log_odds[gr, gc] = max(l_min, log_odds[gr, gc] + l_miss)
                 n_miss += 1
     return kept, n_hit, n_miss
@@ -265,7 +272,7 @@ class LogOddsMap:
             cfg.min_depth, cfg.max_depth, cfg.floor_height, cfg.robot_height, cfg.min_points,
             cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
             cfg.depth_error_per_m, self.surface_xy, self.surface_weight,
-            float(cfg.surface_memory), self.hits)
+            float(cfg.surface_memory), cfg.near_memory, self.hits)
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:

@@ -39,6 +39,8 @@ class OccupancyConfig(Config):
     (step 7). ``floor_boundary_height``: where the seen floor ends below a region with no depth
     that spans at least as many image rows as a vertical face this tall (m) would there, an
     obstacle stands (a textureless wall; :mod:`planning.floor_boundary`); 0: off.
+    ``near_memory``: cells holding obstacle evidence nearer than this (m) to the camera are not
+    seen free by its rays (step 5); 0: off.
     """
 
     min_depth: float = Field(DEFAULT_Z_RANGE[0], ge=0)
@@ -58,6 +60,7 @@ class OccupancyConfig(Config):
     focal_baseline: float | None = Field(None, gt=0)
     surface_memory: float = Field(10.0, gt=0)
     floor_boundary_height: float = Field(0.0, ge=0)
+    near_memory: float = Field(0.0, ge=0)
 
     @property
     def depth_error_per_m(self) -> float:

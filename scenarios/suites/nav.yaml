@@ -1,9 +1,10 @@
 # Closed-loop navigation on 55 generated scenes (sim.scenario.generator): cluttered rooms,
 # corridors with doors, offices with tables, benches and panels, rooms with people and carts
-# walking across the route (gen-moving-v3: the stack tracks movers and steps out of their way,
+# walking across the route (gen-moving-v4: the stack tracks movers and steps out of their way,
 # through a 102° pair: a person on a collision course with the robot holds a bearing of up to
 # asin(u/v), 53° at the family's 0.4 m/s against the robot's 0.5 m/s, outside a 60° view;
-# 32 members, since 8 and then 16 understated how often a person walks into it). Each scene
+# 32 members, since 8 and then 16 understated how often a person walks into it; and remembers
+# obstacles too near to measure). Each scene
 # is driven by the oracle (the true map: the upper bound) and by the stereo agent. Judged on:
 # the stereo agent's successes against the oracle's, no collision with a static obstacle
 # (collision_static_rate), SPL against the oracle's.
@@ -47,35 +48,35 @@ scenarios:
   - {scenario: "gen-office-v0:5"}
   - {scenario: "gen-office-v0:6"}
   - {scenario: "gen-office-v0:7"}
-  - {scenario: "gen-moving-v3:0"}
-  - {scenario: "gen-moving-v3:1"}
-  - {scenario: "gen-moving-v3:2"}
-  - {scenario: "gen-moving-v3:3"}
-  - {scenario: "gen-moving-v3:4"}
-  - {scenario: "gen-moving-v3:5"}
-  - {scenario: "gen-moving-v3:6"}
-  - {scenario: "gen-moving-v3:7"}
-  - {scenario: "gen-moving-v3:8"}
-  - {scenario: "gen-moving-v3:9"}
-  - {scenario: "gen-moving-v3:10"}
-  - {scenario: "gen-moving-v3:11"}
-  - {scenario: "gen-moving-v3:12"}
-  - {scenario: "gen-moving-v3:13"}
-  - {scenario: "gen-moving-v3:14"}
-  - {scenario: "gen-moving-v3:15"}
-  - {scenario: "gen-moving-v3:16"}
-  - {scenario: "gen-moving-v3:17"}
-  - {scenario: "gen-moving-v3:18"}
-  - {scenario: "gen-moving-v3:19"}
-  - {scenario: "gen-moving-v3:20"}
-  - {scenario: "gen-moving-v3:21"}
-  - {scenario: "gen-moving-v3:22"}
-  - {scenario: "gen-moving-v3:23"}
-  - {scenario: "gen-moving-v3:24"}
-  - {scenario: "gen-moving-v3:25"}
-  - {scenario: "gen-moving-v3:26"}
-  - {scenario: "gen-moving-v3:27"}
-  - {scenario: "gen-moving-v3:28"}
-  - {scenario: "gen-moving-v3:29"}
-  - {scenario: "gen-moving-v3:30"}
-  - {scenario: "gen-moving-v3:31"}
+  - {scenario: "gen-moving-v4:0"}
+  - {scenario: "gen-moving-v4:1"}
+  - {scenario: "gen-moving-v4:2"}
+  - {scenario: "gen-moving-v4:3"}
+  - {scenario: "gen-moving-v4:4"}
+  - {scenario: "gen-moving-v4:5"}
+  - {scenario: "gen-moving-v4:6"}
+  - {scenario: "gen-moving-v4:7"}
+  - {scenario: "gen-moving-v4:8"}
+  - {scenario: "gen-moving-v4:9"}
+  - {scenario: "gen-moving-v4:10"}
+  - {scenario: "gen-moving-v4:11"}
+  - {scenario: "gen-moving-v4:12"}
+  - {scenario: "gen-moving-v4:13"}
+  - {scenario: "gen-moving-v4:14"}
+  - {scenario: "gen-moving-v4:15"}
+  - {scenario: "gen-moving-v4:16"}
+  - {scenario: "gen-moving-v4:17"}
+  - {scenario: "gen-moving-v4:18"}
+  - {scenario: "gen-moving-v4:19"}
+  - {scenario: "gen-moving-v4:20"}
+  - {scenario: "gen-moving-v4:21"}
+  - {scenario: "gen-moving-v4:22"}
+  - {scenario: "gen-moving-v4:23"}
+  - {scenario: "gen-moving-v4:24"}
+  - {scenario: "gen-moving-v4:25"}
+  - {scenario: "gen-moving-v4:26"}
+  - {scenario: "gen-moving-v4:27"}
+  - {scenario: "gen-moving-v4:28"}
+  - {scenario: "gen-moving-v4:29"}
+  - {scenario: "gen-moving-v4:30"}
+  - {scenario: "gen-moving-v4:31"}

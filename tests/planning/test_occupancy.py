@@ -185,3 +185,24 @@ def test_a_hit_cell_keeps_where_its_surface_lies_not_its_centre():
     d = obstacle_distance(m.occupied, GRID, surface_xy=m.surface_xy, max_distance=0.5)
     assert d[robot[0], robot[1]] == pytest.approx(face - 1.825, abs=0.005)
     assert obstacle_distance(m.occupied, GRID)[robot[0], robot[1]] == pytest.approx(0.2)
+
+
+def test_near_memory_keeps_an_obstacle_too_near_to_measure_that_rays_pass():
+    """A pillar mapped from afar, then beside the camera (nearer than min_depth: no points of
+    its own) while the rays to what lies beyond cross its cells: near_memory keeps it."""
+    pillar = np.array([[0.301, 0.399, -0.049, 0.049, 0.0, 0.5]])  # 0.3 m ahead of the origin
+    cells = footprint(GRID, pillar)
+    for near in (0.0, 0.5):
+        m = LogOddsMap(GRID, OccupancyConfig(near_memory=near))
+        m.log_odds[cells] = 2.0  # seen from afar
+        pose = (0.0, 0.0, 0.0)
+        for _ in range(3):  # the floor and the box beyond, as a mismatch would put them
+            observe(m, pose, BOXES)
+        kept = m.occupied[cells].all()
+        assert kept == (near > 0)
+    far = footprint(GRID, np.array([[0.95, 1.05, -0.15, -0.05, 0.0, 0.5]]))  # 1 m ahead
+    m = LogOddsMap(GRID, OccupancyConfig(near_memory=0.5))
+    m.log_odds[far] = 2.0
+    for _ in range(3):
+        observe(m, (0.0, 0.0, 0.0), BOXES)
+    assert far.any() and not m.occupied[far].any()  # beyond near_memory: seen free
