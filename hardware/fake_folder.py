@@ -23,6 +23,7 @@ layout; :class:`FolderBackend` makes the fake Picamera2 pair of :mod:`hardware.f
 
 from __future__ import annotations
 
+import bisect
 import json
 import logging
 import os
@@ -135,7 +136,9 @@ def _skew(path: Path) -> float:
 class FolderBackend(FakeBackend):
     """Fake cameras serving ``frames``; ``cameras`` maps side -> camera number.
 
-    per_press: show view n from the n-th button press on (:meth:`press`; pi calib), and press
+    per_press: a frame exposed after the n-th button press (and before the next) shows view n
+    (:meth:`press`; pi calib): chosen by its exposure time, not by when it is read, so the two
+    cameras' frames of one instant show one view however late either is read; and press
     again only once every camera has delivered a frame exposed after the last press (a user
     waits for the feedback: on a loaded machine the capture of view n is never shown view
     n + 1). Otherwise
@@ -155,7 +158,7 @@ class FolderBackend(FakeBackend):
         self.per_press = per_press
         self.presses = 0
         self.world_start_ns: int | None = None
-        self._pressed_ns = 0
+        self._pressed_ns: list[int] = []  # monotonic ns of each press
         self._seen: set[int] = set(cameras.values())  # cameras that showed the current view
         self._shown = threading.Condition()
 
@@ -163,19 +166,22 @@ class FolderBackend(FakeBackend):
         """The next view (called just before each simulated button press), once every camera
         has shown the current one in a frame exposed after its press."""
         with self._shown:
-            self._shown.wait_for(lambda: self._seen >= set(self.side_of),
-                                 timeout=PRESS_WAIT_S)
+            if not self._shown.wait_for(lambda: self._seen >= set(self.side_of),
+                                        timeout=PRESS_WAIT_S):
+                logger.warning("fake button: pressed again after %.0f s without a frame of "
+                               "view %d from every camera", PRESS_WAIT_S, self.presses - 1)
             self.presses += 1
-            self._pressed_ns = time.monotonic_ns()
+            self._pressed_ns.append(time.monotonic_ns())
             self._seen = set()
 
     def frame_of(self, camera: int, k: int, exposed_ns: int, period_ns: int) -> int:
         if self.per_press:
             with self._shown:
-                if exposed_ns >= self._pressed_ns:
+                after = bisect.bisect_right(self._pressed_ns, exposed_ns)  # presses before it
+                if after == len(self._pressed_ns):
                     self._seen.add(camera)
                     self._shown.notify_all()
-                return max(self.presses - 1, 0)
+                return max(after - 1, 0)
         if self.world_start_ns is None:
             return 0
         since = exposed_ns - self.start_delay_ns(camera) - self.world_start_ns

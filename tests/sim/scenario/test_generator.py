@@ -32,7 +32,7 @@ FAMILIES = [e.id for e in entries("generated")]
 
 def test_the_families_are_registered():
     assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-moving-v0",
-                             "gen-moving-v1", "gen-moving-v2", "gen-moving-v3"}
+                             "gen-moving-v1", "gen-moving-v2", "gen-moving-v3", "gen-moving-v4"}
 
 
 def test_gen_moving_v1_is_v0s_rooms_with_the_mover_tracker_on():
@@ -112,6 +112,16 @@ def test_every_member_is_a_valid_solvable_room(seed, family):
             assert float(footprint_distance(fp, goal)) > r
 
 
+def test_gen_moving_v4_is_v3_remembering_obstacles_too_near_to_measure():
+    for i in range(3):
+        v3, v4 = load_scenario(f"gen-moving-v3:{i}"), load_scenario(f"gen-moving-v4:{i}")
+        assert v3.obstacles == v4.obstacles and v3.rig == v4.rig
+        n3, n4 = v3.agent.navigator, v4.agent.navigator
+        assert n3.occupancy.near_memory == 0 < n4.occupancy.near_memory
+        assert n3.model_copy(update={"occupancy": n3.occupancy.model_copy(
+            update={"near_memory": n4.occupancy.near_memory})}) == n4
+
+
 def test_the_families_have_what_they_promise():
     rooms = [load_scenario(f"{f}:{i}") for f in FAMILIES for i in range(6)]
     by = {f: [s for s in rooms if s.name.startswith(f)] for f in FAMILIES}
@@ -119,7 +129,7 @@ def test_the_families_have_what_they_promise():
              for f, ss in by.items()}
     assert {"partition"} <= names["gen-corridor-v0"] and {"partition"} <= names["gen-office-v0"]
     assert {"table", "bench", "panel"} <= names["gen-office-v0"]
-    moving = {"gen-moving-v0", "gen-moving-v1", "gen-moving-v2", "gen-moving-v3"}
+    moving = {"gen-moving-v0", "gen-moving-v1", "gen-moving-v2", "gen-moving-v3", "gen-moving-v4"}
     assert all(any(o.path is not None for o in s.obstacles) for f in moving for s in by[f])
     assert not any(o.path is not None for f in FAMILIES if f not in moving
                    for s in by[f] for o in s.obstacles)
