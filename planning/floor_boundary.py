@@ -109,11 +109,11 @@ def _boundaries(depth, fx, fy, cx, cy, R, t, plane, floor_h, error_per_m, focal_
                     continue
             # a blank strip left of a nearer surface is the floor the right camera cannot see
             # behind it (an occlusion), not a face
-            shadow = False
-            if focal_baseline > 0:
-                for k in range(1, min(OCCLUSION_ROWS, last_r) + 1):
-                    shadow |= _occluded(depth, u, last_r - k, focal_baseline,
-                                        int(focal_baseline / z_lo) + 1)
+            shadow, k = False, 1
+            while focal_baseline > 0 and not shadow and k <= min(OCCLUSION_ROWS, last_r):
+                shadow = _occluded(depth, u, last_r - k, focal_baseline,
+                                   int(focal_baseline / z_lo) + 1)
+                k += 1
             if z_lo <= last_z <= z_hi and not shadow:
                 ax, ay, _ = _world(R, t, plane, fx, fy, cx, cy, u, last_r, last_z)
                 bx, by = ax, ay

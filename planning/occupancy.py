@@ -19,11 +19,11 @@ camera's pose in the world, T_world_cam (= T_world_robot @ T_robot_cam, see
    traversal, compiled): cells it passes are *missed* (seen free), so obstacles that moved away
    are cleared; floor cells are missed too;
 5. adds ``log_odds_hit`` to every hit cell and ``log_odds_miss`` to every other missed cell (once
-   per frame, however many points or rays: hit wins), clamped to [log_odds_min, log_odds_max];
-   but with ``near_memory`` a cell holding obstacle evidence nearer than that to the camera is
-   not missed (an obstacle nearer than the matcher measures gives no depth, and the rays to
-   what seems to lie beyond it, mismatches, would clear it: a pillar beside a robot turning on
-   the spot was forgotten so);
+   per frame, however many points or rays: hit wins), clamped to [log_odds_min, log_odds_max].
+   With ``near_memory`` a cell holding obstacle evidence nearer than that to the camera is not
+   missed: an obstacle nearer than the matcher measures gives no depth, and the rays to what
+   seems to lie beyond it (mismatches) would clear it, as a pillar beside a robot turning on
+   the spot once was.
    With the depth-error model (``OccupancyConfig.focal_baseline`` set: the stack sets it from its
    calibration) a hit cell whose points, at mean depth Z, are uncertain by
    ΔZ = Z²·Δd/(f·B) along the ray gets ``log_odds_hit / max(1, 2·ΔZ/cell)``: its evidence is
