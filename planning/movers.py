@@ -56,9 +56,12 @@ class Track:
         del self.times[:keep], self.blobs[:keep]
 
     def _whole(self, config: MoversConfig) -> np.ndarray:
-        """Which observations show at least ``partial`` times the most cells of any."""
+        """Which observations show at least ``partial`` times the most cells of any over the
+        last window (not of any ever: one large early view, a person merged with what stood
+        beside it, would leave every later view partial and the track without a fit)."""
         cells = np.array([b.cells for b in self.blobs])
-        return cells >= config.partial * cells.max()
+        recent = np.asarray(self.times) >= self.times[-1] - config.window - 1e-9
+        return cells >= config.partial * cells[recent].max()
 
     @property
     def radius(self) -> float:

@@ -95,6 +95,20 @@ def test_a_mover_leaving_the_view_half_seen_keeps_its_velocity():
     assert np.hypot(*(velocity - v)) <= 0.04
 
 
+def test_a_mover_first_seen_larger_than_it_is_gets_a_fit_once_that_view_is_a_window_old():
+    """A person first seen merged with what stood beside it (one blob twice its size), then
+    alone: the large view must not leave every later one partial (gen-moving-v4:11, seed 0,
+    walked into the robot tracked for 6 s and never fitted)."""
+    v = np.array([0.0, -0.35])
+    tracker = MoverTracker(GRID)
+    shapes = [disc(np.array([1.5, 0.6]) + v * k * DT) for k in range(25)]
+    shapes[0] = disc(np.array([1.5, 0.6]), radius=0.4)
+    t = drive(tracker, shapes)
+    (xy, velocity, _, _), = tracker.moving()
+    assert np.hypot(*(velocity - v)) <= 0.04
+    assert np.hypot(*(xy - (np.array([1.5, 0.6]) + v * t))) <= 0.03
+
+
 def test_a_box_pushed_across_the_view_blocks_the_navigator_where_it_goes():
     """A 0.3 m box slides across the view at 0.4 m/s, 2 m ahead of a still robot: the cells
     it will cover within the horizon are blocked before it gets there; a box that stands still
