@@ -35,7 +35,7 @@ from planning.drive import Drive, DriveLimits
 from planning.follow import Command, FollowerConfig, PurePursuit
 from planning.grid import GridSpec, OccupancyMap
 from planning.mount import CameraMount
-from planning.movers import arc_gap, evasive_command, time_to_contact
+from planning.movers import evasive_command, time_to_contact
 from planning.navigator import Navigator, Plan
 from planning.occupancy import for_rig
 from planning.recovery import Recoveries
@@ -375,25 +375,10 @@ class NavigationStack:
             return None
         return follower.limit(0.0, omega, dt, "looking")
 
-    def _into_mover(self, pose: np.ndarray, t: float, command: Command) -> bool:
-        """Whether ``command``, held for ``movers.evade`` s, drives the robot into a tracked
-        mover's disc moving on (a turn back into a person's lane, a path cut just in front of
-        a cart): the map's predicted cells cover only ``movers.horizon`` s and the still-robot
-        test of :meth:`_evade` only a robot that stands."""
-        nav = self.navigator
-        horizon = nav.config.movers.evade
-        if horizon <= 0 or nav.movers is None or not (command.v or command.omega):
-            return False
-        discs = nav.movers.discs(t)
-        times = np.linspace(horizon / 10, horizon, 10)
-        return bool(discs) and arc_gap(discs, pose, command.v, command.omega,
-                                       nav.config.inflation.turning_radius, times) <= 0
-
     def _evade(self, pose: np.ndarray, t: float, dt: float, stereo: StereoOutput | None,
-               points_robot: np.ndarray | None, *, threatened: bool = False) -> Command | None:
+               points_robot: np.ndarray | None) -> Command | None:
         """The command that drives the robot out of a tracked mover's way when one would reach
-        it within ``movers.evade`` s (or ``threatened``: the command it was to drive would
-        meet one; :meth:`_into_mover`) (:func:`planning.movers.evasive_command`, among the
+        it within ``movers.evade`` s (:func:`planning.movers.evasive_command`, among the
         commands that neither the map's sweep check nor the safety layer would stop), or None
         when none threatens."""
         nav = self.navigator
@@ -403,8 +388,7 @@ class NavigationStack:
             return None
         discs = nav.movers.discs(t)
         reach = cfg.inflation.turning_radius
-        if not discs or (not threatened
-                         and time_to_contact(discs, pose[:2], reach, horizon) > horizon):
+        if not discs or time_to_contact(discs, pose[:2], reach, horizon) > horizon:
             return None
         lim = self.follower.limits
         sweep = cfg.sweep_horizon
@@ -441,24 +425,12 @@ class NavigationStack:
                stereo: StereoOutput | None, points_robot: np.ndarray | None
                ) -> tuple[Command, float, SafetyVerdict, str]:
         """The command of this step: a recovery's while one is under way, else the follower's
-        unless the safety layer stops it; a stop once the recoveries gave up; an evasive one
-        instead whenever a mover threatens (standing, or along that command). Returns
-        (command, speed scale, safety verdict, recovery behaviour or "")."""
+        unless the safety layer stops it; a stop once the recoveries gave up. Returns (command,
+        speed scale, safety verdict, recovery behaviour or "")."""
+        follower, rec = self.follower, self.recoveries
         evasive = self._evade(pose, t, dt, stereo, points_robot)
         if evasive is not None:
             return evasive, 1.0, GO, ""
-        drive = self._command(pose, plan, dt, t, stereo, points_robot)
-        if self._into_mover(pose, t, drive[0]):
-            evasive = self._evade(pose, t, dt, stereo, points_robot, threatened=True)
-            return evasive, 1.0, GO, ""
-        return drive
-
-    def _command(self, pose: np.ndarray, plan: Plan, dt: float, t: float,
-                 stereo: StereoOutput | None, points_robot: np.ndarray | None
-                 ) -> tuple[Command, float, SafetyVerdict, str]:
-        """:meth:`_drive`'s command when no mover is about to reach the robot: a recovery's,
-        the look toward a flank, or the follower's unless the safety layer stops it."""
-        follower, rec = self.follower, self.recoveries
         if rec.gave_up:
             return follower.limit(0.0, 0.0, dt, "gave up"), 1.0, GO, ""
         vw = rec.command(pose, t)

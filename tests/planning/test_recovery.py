@@ -208,31 +208,3 @@ def test_a_recovery_that_would_strike_a_mapped_obstacle_is_dropped_with_the_swee
         assert (statuses[-1] == "recovery: back_up") == reversed_on
         assert ("recovery: wait" in statuses) == (not reversed_on)
 
-
-def test_a_robot_driving_into_a_tracked_movers_way_evades_though_standing_it_would_be_missed():
-    """A person it tracks walks across the robot's way 1.2 m ahead at 0.4 m/s: standing, the
-    robot would be missed (the still-robot test never fires), driving on at 0.5 m/s it would
-    meet the person. The follower's command is checked against the person's disc: the robot
-    evades before it meets the person, and the person's true path never reaches it."""
-    from planning.movers import time_to_contact
-
-    walk = np.array([0.0, -0.4])
-    movers = MoversConfig(enabled=True, evade=1.5)
-    stack = build_stack(GRID, (1.8, 0.0), limits=DriveLimits(), frame_period=0.1,
-                        navigator=NavigatorConfig(movers=movers),
-                        known_occupied=np.zeros(GRID.shape, bool))
-    tracker = stack.navigator.movers
-    pose, gaps, first = np.array([-1.2, 0.0, 0.0]), [], None
-    for k in range(60):
-        t = 0.1 * k
-        person = np.array([0.4, 1.6]) + walk * t
-        hits = _disc(person, 0.25)
-        tracker.update(hits, hits, t, pose[:2])
-        still = time_to_contact(tracker.discs(t), pose[:2], 0.3, movers.evade)
-        step = stack.step(None, pose, t=t)
-        if first is None and step.command.status == "evading":
-            first = still
-        pose = arc_step(pose, step.command.v * 0.1, step.command.omega * 0.1)
-        gaps.append(float(np.hypot(*(pose[:2] - person - walk * 0.1))) - 0.25 - 0.18)
-    assert first is not None and first > movers.evade  # the drive's check, not the still one
-    assert min(gaps) > 0
