@@ -207,4 +207,3 @@ def test_a_recovery_that_would_strike_a_mapped_obstacle_is_dropped_with_the_swee
         assert statuses[:2] == ["recovery: back_up"] * 2
         assert (statuses[-1] == "recovery: back_up") == reversed_on
         assert ("recovery: wait" in statuses) == (not reversed_on)
-
