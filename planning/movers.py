@@ -93,29 +93,10 @@ class Track:
         return fit if config.min_speed <= speed <= config.max_speed else None
 
 
-def body_centre(xy: np.ndarray, camera_xy: np.ndarray, half: float) -> np.ndarray:
-    """Where the middle of a compact body lies whose seen cells' centres are ``xy`` ((K, 2),
-    m), seen from ``camera_xy``: the middle of their extent across the line of sight, and the
-    half of that extent beyond their front along it. The cameras see a body's near face only,
-    whose centroid lies 2r/π nearer than a person's middle (r = 0.25 m: 0.16 m) and swings
-    round it as the robot moves (false velocity, a disc on the robot's side of the person).
-    half: half a cell, m (cells reach that far beyond their centres)."""
-    u = xy.mean(axis=0) - np.asarray(camera_xy, float)[:2]
-    u = u / max(float(np.hypot(*u)), 1e-9)
-    across = np.array([-u[1], u[0]])
-    a, d = xy @ across, xy @ u
-    radius = (a.max() - a.min()) / 2 + half
-    front = float(np.sort(d)[:3].mean())  # the three nearest: one noisy cell does not decide
-    return across * (a.max() + a.min()) / 2 + u * (front + radius)
-
-
-def blobs(hits: np.ndarray, fresh: np.ndarray, grid: GridSpec, max_extent: float,
-          camera_xy: np.ndarray | None = None) -> list[Blob]:
+def blobs(hits: np.ndarray, fresh: np.ndarray, grid: GridSpec, max_extent: float) -> list[Blob]:
     """The frame's hit cells ((rows, cols) bool) grouped into blobs 8-connected within one cell
     (a gap of one missed cell does not split a person), those no wider than ``max_extent`` m
-    (walls are not movers); fresh: (rows, cols) bool, the hits that read free before. A blob's
-    centre is its cells' centroid, or seen from ``camera_xy`` (world x, y, m) the body's middle
-    behind its near face (:func:`body_centre`)."""
+    (walls are not movers); fresh: (rows, cols) bool, the hits that read free before."""
     rows, cols = np.flatnonzero(hits.any(axis=1)), np.flatnonzero(hits.any(axis=0))
     if not len(rows):
         return []
@@ -135,13 +116,10 @@ def blobs(hits: np.ndarray, fresh: np.ndarray, grid: GridSpec, max_extent: float
     lo, hi = np.full((n, 2), np.inf), np.full((n, 2), -np.inf)
     np.minimum.at(lo, lab, xy)
     np.maximum.at(hi, lab, xy)
-    small = (count > 0) & ((hi - lo).max(axis=1) + 2 * half <= max_extent)
-    if camera_xy is not None:
-        for i in np.flatnonzero(small):
-            centre[i] = body_centre(xy[lab == i], camera_xy, half)
     reach = np.zeros(n)
     np.maximum.at(reach, lab, np.hypot(*(xy - centre[lab]).T))
     n_fresh = np.bincount(lab, fresh[rc[:, 0], rc[:, 1]].astype(np.int64), n)
+    small = (count > 0) & ((hi - lo).max(axis=1) + 2 * half <= max_extent)
     return [Blob(centre[i], float(reach[i] + half * np.sqrt(2)), int(count[i]), int(n_fresh[i]))
             for i in np.flatnonzero(small)]
 
@@ -163,7 +141,7 @@ class MoverTracker:
         from the camera at camera_xy (world x, y, m)."""
         cfg = self.config
         self.tracks = [tr for tr in self.tracks if t - tr.last_t <= cfg.memory]
-        found = [b for b in blobs(hits, fresh, self.grid, cfg.max_extent, camera_xy)
+        found = [b for b in blobs(hits, fresh, self.grid, cfg.max_extent)
                  if np.hypot(*(b.xy - np.asarray(camera_xy, float)[:2])) <= cfg.max_range]
         matched: set[int] = set()
         if found and self.tracks:
@@ -265,16 +243,6 @@ def arc_positions(pose: np.ndarray, v: float, omega: float, times: np.ndarray) -
                             y - r * (np.cos(yaw + turn) - np.cos(yaw))])
 
 
-def arc_gap(discs: list[Disc], pose: np.ndarray, v: float, omega: float, reach: float,
-            times: np.ndarray) -> float:
-    """The least gap (m) between a robot of radius ``reach`` at ``pose`` driven at (v, ω) and
-    the discs (:meth:`MoverTracker.discs`) moving on, at each of ``times`` (s); negative: they
-    touch; inf without discs."""
-    xy = arc_positions(pose, v, omega, times)
-    return min((float(np.hypot(*(xy - (a + times[:, None] * vel)).T).min()) - r - reach
-                for a, vel, r in discs), default=np.inf)
-
-
 def evasive_command(discs: list[Disc], pose: np.ndarray, goal_xy: np.ndarray, *,
                     reach: float, horizon: float, max_v: float, max_omega: float,
                     blocked) -> tuple[float, float]:
@@ -283,23 +251,21 @@ def evasive_command(discs: list[Disc], pose: np.ndarray, goal_xy: np.ndarray, *,
     forward speeds of 0, half and all of ``max_v`` with turns of 0, ±half and ±all of
     ``max_omega``, and backing straight up at half ``max_v`` (those for which
     ``blocked(v, omega)`` is true left out: the map's sweep check, the safety layer, unseen
-    floor behind), the one that first keeps clear of them all over the horizon (or comes
-    least near), then ends it out of their way (no disc would reach it within another
-    horizon were it to stop there; else the one a disc would reach latest), then keeps
-    :data:`EVADE_ROOM` from them, then ends nearest the goal. Out of the way comes before
-    room: the most room over one horizon is often fleeing ahead of a mover along its path,
-    which ends against a wall with the mover still coming (gen-moving-v4:20, seed 0)."""
+    floor behind), the one that first keeps :data:`EVADE_ROOM` clear of them all
+    over the horizon (or as near to that as any), then ends it out of their way (no disc
+    would reach it within another horizon were it to stop there: not fleeing ahead of a
+    mover along its path), then nearest the goal."""
     times = np.linspace(horizon / 10, horizon, 10)
     goal = np.asarray(goal_xy, float)
     later = [(a + horizon * vel, vel, r) for a, vel, r in discs]
     scored = []
     for fv, fw in _EVASIONS:
         v, omega = fv * max_v, fw * max_omega
-        gap = arc_gap(discs, pose, v, omega, reach, times)
-        end = arc_positions(pose, v, omega, times[-1:])[0]
-        lasts = min(time_to_contact(later, end, reach, horizon), horizon)
-        scored.append(((min(gap, 0.0), lasts, min(gap, EVADE_ROOM),
-                        -float(np.hypot(*(end - goal))),
+        xy = arc_positions(pose, v, omega, times)
+        gap = min(float(np.hypot(*(xy - (a + times[:, None] * vel)).T).min()) - r
+                  for a, vel, r in discs) - reach
+        clear = time_to_contact(later, xy[-1], reach, horizon) > horizon
+        scored.append(((min(gap, EVADE_ROOM), clear, -float(np.hypot(*(xy[-1] - goal))),
                         -abs(omega), v >= 0), (v, omega)))
     # best first (a stable sort: ties keep the candidates' order); ``blocked`` (the safety
     # layer's check of the frame, the costly part) is asked only until one passes

@@ -26,22 +26,12 @@ def disc(centre, radius=0.2, grid=GRID):
     return np.hypot(*(grid.cell_to_world(rc) - centre).transpose(2, 0, 1)) <= radius
 
 
-def face(centre, camera, radius=0.25, grid=GRID):
-    """The cells a depth map hits on a cylinder seen from ``camera``: its near half's rind,
-    two cells thick (the cameras never see a body's far side)."""
-    rc = np.stack(np.mgrid[0:grid.shape[0], 0:grid.shape[1]], axis=-1)
-    d = grid.cell_to_world(rc) - centre
-    r = np.hypot(*d.transpose(2, 0, 1))
-    toward = d @ (np.asarray(camera, float) - centre) >= 0
-    return (r <= radius) & (r >= radius - 2 * grid.resolution) & toward
-
-
-def drive(tracker, shapes, fresh=True, camera=CAMERA):
-    """Feed one frame per shape (bool grids), DT apart, seen from ``camera``; fresh: the cells
-    new since the last frame read free before it (as when the floor there was seen)."""
+def drive(tracker, shapes, fresh=True):
+    """Feed one frame per shape (bool grids), DT apart; fresh: the cells new since the last
+    frame read free before it (as when the floor there was seen)."""
     previous = np.zeros(GRID.shape, bool)
     for k, hits in enumerate(shapes):
-        tracker.update(hits, hits & ~previous if fresh else np.zeros_like(hits), k * DT, camera)
+        tracker.update(hits, hits & ~previous if fresh else np.zeros_like(hits), k * DT, CAMERA)
         previous = hits
     return (len(shapes) - 1) * DT
 
@@ -52,13 +42,12 @@ def test_a_disc_moving_at_constant_velocity_is_tracked_and_its_way_ahead_predict
                                                                                    heading):
     v = speed * np.array([math.cos(heading), math.sin(heading)])
     start = np.array([2.5, 0.0]) - v * 0.7  # passes the camera, stays on the map
-    camera = np.array([0.5, 0.0])  # 0.9 m or more from its path, behind it to the -x side
-    tracker = MoverTracker(GRID, MoversConfig(max_range=4.0))
-    t = drive(tracker, [face(start + v * k * DT, camera) for k in range(15)], camera=camera)
+    tracker = MoverTracker(GRID)
+    t = drive(tracker, [disc(start + v * k * DT) for k in range(15)])
     (xy, velocity, radius, _), = tracker.moving()
     assert np.hypot(*(velocity - v)) <= 0.05 * speed + 0.02
-    now = start + v * t  # the body's middle, not its seen face's (0.16 m nearer the camera)
-    assert np.hypot(*(xy - now)) <= GRID.resolution and 0.25 <= radius <= 0.35  # a cell
+    now = start + v * t
+    assert np.hypot(*(xy - now)) <= 0.03 and 0.2 <= radius <= 0.3
     predicted = tracker.predicted(t)
     horizon = tracker.config.horizon
     for s in (0.0, 0.5, 1.0):  # where it is now, halfway, at the horizon
@@ -112,7 +101,7 @@ def test_a_mover_first_seen_larger_than_it_is_gets_a_fit_once_that_view_is_a_win
     walked into the robot tracked for 6 s and never fitted)."""
     v = np.array([0.0, -0.35])
     tracker = MoverTracker(GRID)
-    shapes = [face(np.array([1.5, 0.6]) + v * k * DT, CAMERA) for k in range(25)]
+    shapes = [disc(np.array([1.5, 0.6]) + v * k * DT) for k in range(25)]
     shapes[0] = disc(np.array([1.5, 0.6]), radius=0.4)
     t = drive(tracker, shapes)
     (xy, velocity, _, _), = tracker.moving()
@@ -217,17 +206,3 @@ def test_arc_positions_follow_the_arc_that_the_exact_step_takes(v, t, omega):
     pose = np.array([0.3, -0.2, 0.7])
     xy = arc_positions(pose, v, omega, np.array([t]))[0]
     assert np.allclose(xy, arc_step(pose, v * t, omega * t)[:2], atol=1e-9)
-
-
-def test_an_evasive_command_steps_out_of_the_lane_rather_than_flee_along_it():
-    """A person 0.8 m to the robot's left walks across its heading and something stands straight
-    ahead: the robot turns half right and ends out of the person's lane, not hard right, down
-    the lane ahead of the person (more room over the horizon; gen-moving-v4:20 at seed 0 fled
-    so to a wall and was caught there)."""
-    person = (np.array([0.0, 0.8]), np.array([0.0, -0.4]), 0.3)
-    pose, goal, reach, horizon = np.zeros(3), np.array([4.0, 0.0]), 0.3, 1.5
-    v, omega = evasive_command([person], pose, goal, reach=reach, horizon=horizon, max_v=0.5,
-                               max_omega=1.5, blocked=lambda v, w: v > 0 and abs(w) < 0.1)
-    xy = arc_positions(pose, v, omega, np.array([horizon]))[0]
-    later = (person[0] + horizon * person[1], person[1], person[2])
-    assert math.isinf(time_to_contact([later], xy, reach, 10.0))
