@@ -188,7 +188,7 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
                 frame_hits[gr, gc] = True
                 n_hit += 1
             elif missed[er, ec]:
-                if log_odds[gr, gc] > 0 and near_memory > 0 and res * np.hypot(
+                if near_memory > 0 and log_odds[gr, gc] > 0 and res * np.hypot(
                         er + 0.5 - (cr - r_lo), ec + 0.5 - (cc - c_lo)) < near_memory:
                     continue  # an obstacle too near to be measured is not seen through
                 log_odds[gr, gc] = max(l_min, log_odds[gr, gc] + l_miss)
