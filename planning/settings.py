@@ -16,7 +16,6 @@ from pydantic import Field, model_validator
 
 from planning.follow import FollowerConfig
 from stereo.config import Config
-from stereo.geometry import depth_error
 from stereo.matcher_config import DEFAULT_Z_RANGE, MatcherConfig
 
 
@@ -65,11 +64,12 @@ class OccupancyConfig(Config):
 
     @property
     def depth_error_per_m(self) -> float:
-        """Δd / (f·B), 1/m, of the depth-error model (ΔZ = Z² times this): 0 without
-        ``focal_baseline`` (exact points)."""
+        """Δd / (f·B), 1/m, of the depth-error model (ΔZ = Z² times this,
+        :func:`stereo.geometry.depth_error`, not imported: configuration loads without OpenCV,
+        ``tests/test_layering.py``): 0 without ``focal_baseline`` (exact points)."""
         if self.focal_baseline is None:
             return 0.0
-        return float(depth_error(1.0, self.focal_baseline, 1.0, self.disparity_error_px))
+        return self.disparity_error_px / self.focal_baseline
 
     @model_validator(mode="after")
     def _check(self) -> OccupancyConfig:
