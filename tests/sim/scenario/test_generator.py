@@ -31,8 +31,23 @@ FAMILIES = [e.id for e in entries("generated")]
 
 
 def test_the_families_are_registered():
-    assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-moving-v0",
-                             "gen-moving-v1", "gen-moving-v2", "gen-moving-v3", "gen-moving-v4"}
+    assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-room-v1",
+                             "gen-corridor-v1", "gen-office-v1", "gen-moving-v0", "gen-moving-v1",
+                             "gen-moving-v2", "gen-moving-v3", "gen-moving-v4"}
+
+
+@pytest.mark.parametrize("family", ["gen-room", "gen-corridor", "gen-office"])
+def test_a_static_v1_is_v0_checking_its_sweep_and_remembering_what_is_beside_it(family):
+    for i in range(3):
+        v0, v1 = load_scenario(f"{family}-v0:{i}"), load_scenario(f"{family}-v1:{i}")
+        assert v0.obstacles == v1.obstacles and v0.start == v1.start and v0.goal == v1.goal
+        assert v0.rig == v1.rig and v0.world == v1.world
+        n0, n1 = v0.agent.navigator, v1.agent.navigator
+        assert n0.sweep_horizon == 0 < n1.sweep_horizon
+        assert n0.occupancy.near_memory == 0 < n1.occupancy.near_memory
+        occupancy = n0.occupancy.model_copy(update={"near_memory": n1.occupancy.near_memory})
+        assert n0.model_copy(update={"sweep_horizon": n1.sweep_horizon,
+                                     "occupancy": occupancy}) == n1
 
 
 def test_gen_moving_v1_is_v0s_rooms_with_the_mover_tracker_on():
