@@ -1,5 +1,6 @@
 # Closed-loop navigation on 55 generated scenes (sim.scenario.generator): cluttered rooms,
-# corridors with doors, offices with tables, benches and panels, rooms with people and carts
+# corridors with doors, offices with tables, benches and panels (their v1s: the map's sweep
+# check and near memory, as gen-moving-v4 has them), rooms with people and carts
 # walking across the route (gen-moving-v4: the stack tracks movers and steps out of their way,
 # through a 102° pair: a person on a collision course with the robot holds a bearing of up to
 # asin(u/v), 53° at the family's 0.4 m/s against the robot's 0.5 m/s, outside a 60° view;
@@ -25,29 +26,29 @@ checks:
   - {kind: episode, agent: oracle, name: episode-oracle}
   - {kind: episode, agent: stereo, name: episode-stereo}
 scenarios:
-  - {scenario: "gen-room-v0:0"}
-  - {scenario: "gen-room-v0:1"}
-  - {scenario: "gen-room-v0:2"}
-  - {scenario: "gen-room-v0:3"}
-  - {scenario: "gen-room-v0:4"}
-  - {scenario: "gen-room-v0:5"}
-  - {scenario: "gen-room-v0:6"}
-  - {scenario: "gen-room-v0:7"}
-  - {scenario: "gen-corridor-v0:0"}
-  - {scenario: "gen-corridor-v0:1"}
-  - {scenario: "gen-corridor-v0:2"}
-  - {scenario: "gen-corridor-v0:3"}
-  - {scenario: "gen-corridor-v0:4"}
-  - {scenario: "gen-corridor-v0:5"}
-  - {scenario: "gen-corridor-v0:6"}
-  - {scenario: "gen-office-v0:0"}
-  - {scenario: "gen-office-v0:1"}
-  - {scenario: "gen-office-v0:2"}
-  - {scenario: "gen-office-v0:3"}
-  - {scenario: "gen-office-v0:4"}
-  - {scenario: "gen-office-v0:5"}
-  - {scenario: "gen-office-v0:6"}
-  - {scenario: "gen-office-v0:7"}
+  - {scenario: "gen-room-v1:0"}
+  - {scenario: "gen-room-v1:1"}
+  - {scenario: "gen-room-v1:2"}
+  - {scenario: "gen-room-v1:3"}
+  - {scenario: "gen-room-v1:4"}
+  - {scenario: "gen-room-v1:5"}
+  - {scenario: "gen-room-v1:6"}
+  - {scenario: "gen-room-v1:7"}
+  - {scenario: "gen-corridor-v1:0"}
+  - {scenario: "gen-corridor-v1:1"}
+  - {scenario: "gen-corridor-v1:2"}
+  - {scenario: "gen-corridor-v1:3"}
+  - {scenario: "gen-corridor-v1:4"}
+  - {scenario: "gen-corridor-v1:5"}
+  - {scenario: "gen-corridor-v1:6"}
+  - {scenario: "gen-office-v1:0"}
+  - {scenario: "gen-office-v1:1"}
+  - {scenario: "gen-office-v1:2"}
+  - {scenario: "gen-office-v1:3"}
+  - {scenario: "gen-office-v1:4"}
+  - {scenario: "gen-office-v1:5"}
+  - {scenario: "gen-office-v1:6"}
+  - {scenario: "gen-office-v1:7"}
   - {scenario: "gen-moving-v4:0"}
   - {scenario: "gen-moving-v4:1"}
   - {scenario: "gen-moving-v4:2"}
