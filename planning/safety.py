@@ -74,6 +74,16 @@ def arc_poses(v: float, omega: float, length: float, step: float = SAMPLE_STEP) 
     return np.column_stack([np.sin(yaw) / kappa, (1.0 - np.cos(yaw)) / kappa, yaw])
 
 
+def points_from_depth(depth: np.ndarray, K: np.ndarray, z_range: tuple[float, float]
+                      ) -> np.ndarray:
+    """(N, 3) float64 points, m, in the camera frame (OpenCV axes) of the pixels of the z-depth
+    image ``depth`` ((H, W), m, NaN = unknown) whose depth lies in [near, far) of ``z_range``,
+    back-projected through the intrinsics K ((3, 3))."""
+    v, u = np.nonzero((depth >= z_range[0]) & (depth < z_range[1]))
+    z = depth[v, u].astype(np.float64)
+    return np.column_stack([(u - K[0, 2]) * z / K[0, 0], (v - K[1, 2]) * z / K[1, 1], z])
+
+
 def _points_in_sweep(points_robot: np.ndarray, poses: np.ndarray, reach: float,
                      band: tuple[float, float]) -> int:
     z = points_robot[:, 2]

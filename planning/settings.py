@@ -156,7 +156,12 @@ class SafetyConfig(Config):
     robot's radius; min_points: obstacle points inside the swept footprint that stop the robot
     (fewer are noise); look_distance: m ahead (along the command's arc) over which the floor
     must show valid depth; max_invalid: largest fraction of those floor samples with no valid
-    depth before the robot stops (a textureless wall, glare, darkness ahead).
+    depth before the robot stops (a textureless wall, glare, darkness ahead); min_depth: the
+    nearest depth, m, of the frame's points it checks (None: the map's, ``occupancy.min_depth``).
+    The matcher measures nearer than the map fuses (down to f·B over its largest disparity:
+    0.12 m for a 6 cm pair at f = 259 px), and there a person or cart that steps within the map's
+    near limit of the cameras is seen by nothing else: the footprint the robot sweeps before it
+    can stop lies mostly nearer than 0.3 m.
     """
 
     enabled: bool = True
@@ -165,6 +170,7 @@ class SafetyConfig(Config):
     min_points: int = Field(30, ge=1)
     look_distance: float = Field(0.9, gt=0)
     max_invalid: float = Field(0.6, gt=0, le=1)
+    min_depth: float | None = Field(None, gt=0)
 
 
 class MoversConfig(Config):

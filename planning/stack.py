@@ -39,7 +39,7 @@ from planning.movers import evasive_command, time_to_contact
 from planning.navigator import Navigator, Plan
 from planning.occupancy import for_rig
 from planning.recovery import Recoveries
-from planning.safety import GO, SafetyVerdict
+from planning.safety import GO, SafetyVerdict, points_from_depth
 from planning.safety import check as safety_check
 from planning.settings import NavigatorConfig
 from planning.transforms import arc_step, pose_matrix, transform_points
@@ -323,6 +323,12 @@ class NavigationStack:
             occupancy = nav.occupancy()
             band = nav.config.occupancy
             points_robot = transform_points(self.T_robot_rect, points)
+            near = nav.config.safety.min_depth
+            if near is not None and near < band.min_depth:  # what the safety layer sees nearer
+                near_cam = points_from_depth(stereo.depth, self.pipeline.calibration.P1[:, :3],
+                                             (near, band.min_depth))
+                points_robot = np.vstack([points_robot,
+                                          transform_points(self.T_robot_rect, near_cam)])
             nearest = nearest_obstacle(points_robot, band.floor_height, band.robot_height)
             timings["occupancy"] = time.perf_counter() - t1
         t2 = time.perf_counter()

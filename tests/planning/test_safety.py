@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from planning.drive import DriveLimits
-from planning.safety import arc_poses, check, stopping_distance
+from planning.safety import arc_poses, check, points_from_depth, stopping_distance
 from planning.settings import SafetyConfig
 from planning.testing import pinhole, render_points
 from planning.transforms import camera_mount
@@ -52,6 +52,20 @@ def test_arc_poses_lie_on_the_commanded_circle(v, omega):
     r = v / omega
     np.testing.assert_allclose(np.hypot(poses[:, 0], poses[:, 1] - r), abs(r), atol=1e-9)
     np.testing.assert_allclose(poses[:, 2], np.arange(len(poses)) * 0.05 / r, atol=1e-9)
+
+
+@given(st.integers(0, 2**32 - 1))
+def test_points_from_depth_project_back_onto_their_pixels_within_the_range(seed):
+    rng = np.random.default_rng(seed)
+    depth = rng.uniform(0.05, 1.0, (SIZE[1], SIZE[0])).astype(np.float32)
+    depth[rng.random(depth.shape) < 0.2] = np.nan
+    pts = points_from_depth(depth, K, (0.15, 0.3))
+    inside = (depth >= 0.15) & (depth < 0.3)
+    assert len(pts) == np.count_nonzero(inside)
+    uvw = pts @ K.T
+    u, v = uvw[:, 0] / uvw[:, 2], uvw[:, 1] / uvw[:, 2]
+    np.testing.assert_allclose(np.column_stack([v, u]), np.argwhere(inside), atol=1e-6)
+    np.testing.assert_allclose(pts[:, 2], depth[inside], rtol=1e-6)
 
 
 def test_an_obstacle_in_the_swept_footprint_stops_the_robot():

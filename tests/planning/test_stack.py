@@ -139,6 +139,24 @@ def test_a_step_sees_the_wall_places_the_camera_and_times_every_stage():
     assert later.dt == 0.05 and not later.plan.replanned
 
 
+@pytest.mark.parametrize("near", [None, 0.15])
+def test_the_safety_layer_sees_nearer_than_the_map_when_told_to(near):
+    # a wall 0.2 m from the camera: nearer than the map fuses (0.3 m), not in the cloud, but in
+    # the matcher's range
+    pair = slanted_plane_pair(SIZE, d0=20.0, du=0.0, dv=0.0, focal=FOCAL, baseline=0.02, seed=0)
+    navigator = NavigatorConfig.model_validate({"safety": {"min_depth": near}})
+    stack = build_stack(GRID, (1.0, 0.0), limits=DriveLimits(), frame_period=0.1,
+                        navigator=navigator, calibration=pair.calibration, matcher=MATCHER,
+                        mount=CameraMount(x=0.08, y=0.0, height=0.25))
+    step = stack.step(StereoFrame(pair.left, pair.right, 0.0, 0.0), np.zeros(3))
+    if near is None:
+        assert step.nearest_obstacle > 0.3 + 0.08 and not step.safety.stop
+    else:
+        assert step.nearest_obstacle == pytest.approx(0.2 + 0.08, rel=0.03)
+        assert step.safety.stop and step.safety.reason == "obstacle ahead"
+        assert step.command.v == 0.0
+
+
 def test_without_perception_the_known_map_stays_and_the_plan_avoids_it():
     occupied = np.zeros(GRID.shape, bool)
     occupied[38:62, 50:54] = True  # a wall across x ~ 1.5..1.7 m, y -0.6..0.6 m
