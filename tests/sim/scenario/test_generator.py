@@ -33,7 +33,7 @@ FAMILIES = [e.id for e in entries("generated")]
 def test_the_families_are_registered():
     assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-room-v1",
                              "gen-corridor-v1", "gen-office-v1", "gen-moving-v0", "gen-moving-v1",
-                             "gen-moving-v2", "gen-moving-v3", "gen-moving-v4"}
+                             "gen-moving-v2", "gen-moving-v3", "gen-moving-v4", "gen-moving-v5"}
 
 
 @pytest.mark.parametrize("family", ["gen-room", "gen-corridor", "gen-office"])
@@ -137,6 +137,15 @@ def test_gen_moving_v4_is_v3_remembering_obstacles_too_near_to_measure():
             update={"near_memory": n4.occupancy.near_memory})}) == n4
 
 
+def test_gen_moving_v5_is_v4_with_a_safety_layer_that_sees_nearer_than_the_map():
+    for i in range(3):
+        v4, v5 = load_scenario(f"gen-moving-v4:{i}"), load_scenario(f"gen-moving-v5:{i}")
+        assert v4.obstacles == v5.obstacles and v4.rig == v5.rig
+        n4, n5 = v4.agent.navigator, v5.agent.navigator
+        assert n4.safety.min_depth is None and n5.safety.min_depth < n5.occupancy.min_depth
+        assert n4.model_copy(update={"safety": n5.safety}) == n5
+
+
 def test_the_families_have_what_they_promise():
     rooms = [load_scenario(f"{f}:{i}") for f in FAMILIES for i in range(6)]
     by = {f: [s for s in rooms if s.name.startswith(f)] for f in FAMILIES}
@@ -144,7 +153,7 @@ def test_the_families_have_what_they_promise():
              for f, ss in by.items()}
     assert {"partition"} <= names["gen-corridor-v0"] and {"partition"} <= names["gen-office-v0"]
     assert {"table", "bench", "panel"} <= names["gen-office-v0"]
-    moving = {"gen-moving-v0", "gen-moving-v1", "gen-moving-v2", "gen-moving-v3", "gen-moving-v4"}
+    moving = {f"gen-moving-v{k}" for k in range(6)}
     assert all(any(o.path is not None for o in s.obstacles) for f in moving for s in by[f])
     assert not any(o.path is not None for f in FAMILIES if f not in moving
                    for s in by[f] for o in s.obstacles)
