@@ -157,7 +157,8 @@ class SafetyConfig(Config):
     (fewer are noise); look_distance: m ahead (along the command's arc) over which the floor
     must show valid depth; max_invalid: largest fraction of those floor samples with no valid
     depth before the robot stops (a textureless wall, glare, darkness ahead); min_depth: the
-    nearest depth, m, of the frame's points it checks (None: the map's, ``occupancy.min_depth``).
+    nearest depth, m, of the frame's points it checks (None: the map's, ``occupancy.min_depth``;
+    else below it).
     The matcher measures nearer than the map fuses (down to f·B over its largest disparity:
     0.12 m for a 6 cm pair at f = 259 px), and there a person or cart that steps within the map's
     near limit of the cameras is seen by nothing else: the footprint the robot sweeps before it
@@ -272,6 +273,15 @@ class NavigatorConfig(Config):
     movers: MoversConfig = MoversConfig()
     recovery: RecoveryConfig = RecoveryConfig()
     safety: SafetyConfig = SafetyConfig()
+
+    @model_validator(mode="after")
+    def _check(self) -> NavigatorConfig:
+        near = self.safety.min_depth
+        if near is not None and near >= self.occupancy.min_depth:
+            raise ValueError(f"safety.min_depth {near} must be below occupancy.min_depth "
+                             f"{self.occupancy.min_depth} (the safety layer checks every "
+                             "depth the map fuses)")
+        return self
 
 
 #: The matcher an agent runs unless told otherwise: semi-global matching (3-way) without the WLS

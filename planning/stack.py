@@ -324,7 +324,7 @@ class NavigationStack:
             band = nav.config.occupancy
             points_robot = transform_points(self.T_robot_rect, points)
             near = nav.config.safety.min_depth
-            if near is not None and near < band.min_depth:  # what the safety layer sees nearer
+            if near is not None:  # what the safety layer sees nearer than the map
                 near_cam = points_from_depth(stereo.depth, self.pipeline.calibration.P1[:, :3],
                                              (near, band.min_depth))
                 points_robot = np.vstack([points_robot,

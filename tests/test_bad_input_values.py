@@ -396,6 +396,10 @@ CASES = [
     Case("episode-negative-evade", ("episode", "s.yaml", "--max-steps", "2"),
          r"s.yaml.*: agent.navigator.movers.evade: Input should be greater than or equal to 0",
          _scenario("agent: {navigator: {movers: {enabled: true, evade: -1}}}\n")),
+    Case("episode-safety-depth-beyond-the-maps", ("episode", "s.yaml", "--max-steps", "2"),
+         r"s.yaml.*: agent.navigator: Value error, safety.min_depth 0.5 must be below "
+         r"occupancy.min_depth 0.3",
+         _scenario("agent: {navigator: {safety: {min_depth: 0.5}}}\n")),
     Case("episode-negative-floor-boundary", ("episode", "s.yaml", "--max-steps", "2"),
          r"s.yaml.*: agent.navigator.occupancy.floor_boundary_height: Input should be greater "
          r"than or equal to 0",
