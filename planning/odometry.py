@@ -31,6 +31,7 @@ from planning.settings import PoseConfig, VisualOdometryConfig
 from planning.stack import DeadReckoning, PoseSource
 from planning.transforms import (
     arc_step,
+    back_project,
     compose_pose,
     homogeneous,
     invert,
@@ -274,9 +275,7 @@ class VisualOdometry:
         smooth = (patch.min(axis=(1, 2)) > 0) & (
             patch.max(axis=(1, 2)) - patch.min(axis=(1, 2)) <= cfg.depth_step * zc)
         uv, zc = uv[smooth].astype(np.float32), zc[smooth].astype(np.float64)
-        fx, fy, cx, cy = self.K[0, 0], self.K[1, 1], self.K[0, 2], self.K[1, 2]
-        self._points = np.stack([(uv[:, 0] - cx) / fx * zc, (uv[:, 1] - cy) / fy * zc, zc],
-                                axis=1)
+        self._points = back_project(uv[:, 0], uv[:, 1], zc, self.K)
         self._pixels = uv
 
 

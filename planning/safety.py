@@ -6,9 +6,10 @@ a command (v, ω) with v > 0 is sent, :func:`check` follows the arc it drives fo
 distance (:func:`stopping_distance`: reaction plus braking at the drive's ``max_accel``, plus a
 margin) and stops the robot when
 
-- at least ``min_points`` points of the cloud between the floor and the robot's height lie
-  within the robot's inscribed radius (half the width it sweeps driving; plus margin) of that
-  arc ("obstacle ahead"), or
+- at least ``min_points`` points of the cloud (with, from ``min_depth`` on, the frame's points
+  nearer than the map fuses: :func:`points_from_depth`) between the floor and the robot's
+  height lie within the robot's inscribed radius (half the width it sweeps driving; plus
+  margin) of that arc ("obstacle ahead"), or
 - of the floor points sampled under the robot's footprint along the arc out to
   ``look_distance`` that the rectified left camera sees, more than ``max_invalid`` have no valid
   disparity ("no valid depth ahead": a textureless wall, glare or darkness in the way).
@@ -29,6 +30,7 @@ import numpy as np
 
 from planning.drive import DriveLimits
 from planning.settings import SafetyConfig
+from planning.transforms import back_project
 
 #: Spacing of the samples along the arc and across the footprint, m.
 SAMPLE_STEP = 0.05
@@ -80,8 +82,7 @@ def points_from_depth(depth: np.ndarray, K: np.ndarray, z_range: tuple[float, fl
     image ``depth`` ((H, W), m, NaN = unknown) whose depth lies in [near, far) of ``z_range``,
     back-projected through the intrinsics K ((3, 3))."""
     v, u = np.nonzero((depth >= z_range[0]) & (depth < z_range[1]))
-    z = depth[v, u].astype(np.float64)
-    return np.column_stack([(u - K[0, 2]) * z / K[0, 0], (v - K[1, 2]) * z / K[1, 1], z])
+    return back_project(u, v, depth[v, u].astype(np.float64), K)
 
 
 def _points_in_sweep(points_robot: np.ndarray, poses: np.ndarray, reach: float,

@@ -54,6 +54,13 @@ def transform_points(T_a_b: np.ndarray, points_b: np.ndarray) -> np.ndarray:
     return p @ T_a_b[:3, :3].T + T_a_b[:3, 3]
 
 
+def back_project(u: np.ndarray, v: np.ndarray, z: np.ndarray, K: np.ndarray) -> np.ndarray:
+    """(N, 3) camera-frame points (OpenCV axes, m) of pixels (u, v) at z-depths z (m), through
+    the intrinsics K ((3, 3)); u, v, z: (N,) each."""
+    fx, fy, cx, cy = K[0, 0], K[1, 1], K[0, 2], K[1, 2]
+    return np.stack([(u - cx) / fx * z, (v - cy) / fy * z, z], axis=1)
+
+
 def invert(T_a_b: np.ndarray) -> np.ndarray:
     """T_b_a."""
     R = T_a_b[:3, :3]
