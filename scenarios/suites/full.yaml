@@ -24,27 +24,27 @@ checks:
   - {kind: stereo, frames: 4, drive: [0.2, 0.0]}
   - {kind: planning}
 scenarios:
-  - {scenario: empty-room-v1, n_variants: 2}
-  - {scenario: box-0.5m-v1, n_variants: 2}
-  - {scenario: box-1m-v1, n_variants: 2}
-  - {scenario: box-2m-v1, n_variants: 2}
-  - {scenario: box-4m-v1, n_variants: 2}
-  - {scenario: cluttered-room-v1, n_variants: 2}
-  - {scenario: corridor-gap-v1, n_variants: 2}
-  - {scenario: textureless-wall-v1, n_variants: 2}
-  - {scenario: low-light-v1, n_variants: 2}
+  - {scenario: empty-room-v2, n_variants: 2}
+  - {scenario: box-0.5m-v2, n_variants: 2}
+  - {scenario: box-1m-v2, n_variants: 2}
+  - {scenario: box-2m-v2, n_variants: 2}
+  - {scenario: box-4m-v2, n_variants: 2}
+  - {scenario: cluttered-room-v2, n_variants: 2}
+  - {scenario: corridor-gap-v2, n_variants: 2}
+  - {scenario: textureless-wall-v2, n_variants: 2}
+  - {scenario: low-light-v2, n_variants: 2}
   - scenario: calib-session-v0
     checks: [{kind: calibration}]
   # closed loop on the scenarios as written: the oracle bounds what the stereo agent can do
-  - {scenario: box-1m-v1, checks: &episodes [{kind: episode, agent: oracle, name: episode-oracle},
+  - {scenario: box-1m-v2, checks: &episodes [{kind: episode, agent: oracle, name: episode-oracle},
                                             {kind: episode, agent: stereo, name: episode-stereo}]}
-  - {scenario: box-2m-v1, checks: *episodes}
-  - {scenario: cluttered-room-v1, checks: *episodes}
-  - {scenario: corridor-gap-v1, checks: *episodes}
-  - {scenario: textureless-wall-v1, checks: *episodes}
-  - {scenario: low-light-v1, checks: *episodes}
+  - {scenario: box-2m-v2, checks: *episodes}
+  - {scenario: cluttered-room-v2, checks: *episodes}
+  - {scenario: corridor-gap-v2, checks: *episodes}
+  - {scenario: textureless-wall-v2, checks: *episodes}
+  - {scenario: low-light-v2, checks: *episodes}
 sweep:
   axis: camera_yaw
   values: [0.0, 0.002, 0.005, 0.01]
-  scenarios: [{scenario: box-2m-v1}, {scenario: cluttered-room-v1}]
+  scenarios: [{scenario: box-2m-v2}, {scenario: cluttered-room-v2}]
   checks: [{kind: stereo, frames: 2, drive: [0.2, 0.0]}]

@@ -21,25 +21,25 @@ tolerances:
 checks:
   - {kind: stereo, frames: 2, drive: [0.2, 0.0]}
 scenarios:
-  - scenario: box-1m-v1
+  - scenario: box-1m-v2
     n_variants: 1
-  - scenario: box-1m-v1
+  - scenario: box-1m-v2
     checks:
       - {kind: episode, agent: oracle, name: episode-oracle}
       - {kind: episode, agent: stereo, name: episode-stereo}
-  - scenario: box-2m-v1
+  - scenario: box-2m-v2
     checks:
       - {kind: stereo, frames: 2, drive: [0.2, 0.0]}
       - {kind: planning}
       # calibrate, then drive: calib-session-v0's board poses on this rig, then the episode
       - {kind: episode, agent: stereo, name: episode-calibrated, calibrate_with: calib-session-v0}
-  - scenario: textureless-wall-v1
-  - scenario: corridor-gap-v1
+  - scenario: textureless-wall-v2
+  - scenario: corridor-gap-v2
     checks: [{kind: planning}]
   - scenario: calib-session-v0
     checks: [{kind: calibration}]
 sweep:
   axis: baseline_error
   values: [0.0, 0.02, 0.05]
-  scenarios: [{scenario: box-2m-v1}]
+  scenarios: [{scenario: box-2m-v2}]
   checks: [{kind: stereo, frames: 1}]

@@ -1,0 +1,8 @@
+# corridor-gap-v2: corridor-gap-v1 with a map cell hit only by at least 8 obstacle points in a frame (was 2).
+# Stray mismatches put a few points in a cell (about half of the false cells hold fewer than 8);
+# a box face puts a median of 50 per cell at 4 m and over 1000 at 2 m. Over full's 81 stereo
+# checks (seeds 0-2), occupancy precision 0.852 -> 0.917 and recall 0.956 -> 0.946.
+extends: corridor_gap_v1.yaml
+description: >-
+  a 1.6 m wide corridor closed at x = 3 m but for a 0.5 m gap the robot must find; mapped with floor boundaries from cells of 8 points or more
+agent: {navigator: {occupancy: {min_points: 8}}}
