@@ -20,6 +20,8 @@ camera's pose in the world, T_world_cam (= T_world_robot @ T_robot_cam, see
    are cleared; floor cells are missed too;
 5. adds ``log_odds_hit`` to every hit cell and ``log_odds_miss`` to every other missed cell (once
    per frame, however many points or rays: hit wins), clamped to [log_odds_min, log_odds_max].
+   With ``opaque_points`` a cell holding that many obstacle points this frame is not missed
+   either, hit or not.
    With ``near_memory`` a cell holding obstacle evidence nearer than that to the camera is not
    missed: an obstacle nearer than the matcher measures gives no depth, and the rays to what
    seems to lie beyond it (mismatches) would clear it, as a pillar beside a robot turning on
@@ -80,13 +82,15 @@ class UpdateStats:
 @numba.njit(cache=True)
 def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi, floor_h,
           robot_h, min_points, l_hit, l_miss, l_min, l_max, error_per_m, surface_xy,
-          surface_weight, surface_memory, near_memory, frame_hits):  # pragma: no cover - compiled
+          surface_weight, surface_memory, near_memory, opaque,
+          frame_hits):  # pragma: no cover - compiled
     """Steps 1-5 and 7 of the module docstring, in place on ``log_odds``, ``surface_xy`` and
     ``surface_weight``; ``frame_hits`` (all False on entry) is set True at the frame's hit
     cells. Returns (kept, hits, misses).
 
     error_per_m: Δd / (f·B), 1/m: a point at depth z is uncertain by ΔZ = z²·error_per_m along
-    its ray (:func:`stereo.geometry.depth_error`; 0: exact points).
+    its ray (:func:`stereo.geometry.depth_error`; 0: exact points). opaque: a cell with this many
+    obstacle points is not missed (``OccupancyConfig.opaque_points``).
     """
     rows, cols = log_odds.shape
     n = points.shape[0]
@@ -187,7 +191,7 @@ def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi
                 surface_weight[gr, gc] = min(surface_memory, old + w)
                 frame_hits[gr, gc] = True
                 n_hit += 1
-            elif missed[er, ec]:
+            elif missed[er, ec] and hits[er, ec] < opaque:
                 if near_memory > 0 and log_odds[gr, gc] > 0 and res * np.hypot(
                         er + 0.5 - (cr - r_lo), ec + 0.5 - (cc - c_lo)) < near_memory:
                     continue  # an obstacle too near to be measured is not seen through
@@ -272,7 +276,8 @@ class LogOddsMap:
             cfg.min_depth, cfg.max_depth, cfg.floor_height, cfg.robot_height, cfg.min_points,
             cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
             cfg.depth_error_per_m, self.surface_xy, self.surface_weight,
-            float(cfg.surface_memory), cfg.near_memory, self.hits)
+            float(cfg.surface_memory), cfg.near_memory,
+            cfg.min_points if cfg.opaque_points is None else cfg.opaque_points, self.hits)
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:

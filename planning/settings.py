@@ -41,6 +41,11 @@ class OccupancyConfig(Config):
     obstacle stands (a textureless wall; :mod:`planning.floor_boundary`); 0: off.
     ``near_memory``: cells holding obstacle evidence nearer than this (m) to the camera are not
     seen free by its rays (step 5); 0: off.
+    ``opaque_points``: a cell holding at least this many of the frame's obstacle points is not
+    seen free by the frame's rays, hit or not (step 5); None: ``min_points`` (only hit cells).
+    A box's corner seen at a grazing angle puts a few points in its cell; with ``min_points``
+    above that, the rays cast to the floor beside it (to cell centres, not along the pixels'
+    own rays) would clear it.
     """
 
     min_depth: float = Field(DEFAULT_Z_RANGE[0], ge=0)
@@ -61,6 +66,7 @@ class OccupancyConfig(Config):
     surface_memory: float = Field(10.0, gt=0)
     floor_boundary_height: float = Field(0.0, ge=0)
     near_memory: float = Field(0.0, ge=0)
+    opaque_points: int | None = Field(None, ge=1)
 
     @property
     def depth_error_per_m(self) -> float:
@@ -75,6 +81,9 @@ class OccupancyConfig(Config):
     def _check(self) -> OccupancyConfig:
         _require_below(self, "min_depth", "max_depth")
         _require_below(self, "floor_height", "robot_height")
+        if self.opaque_points is not None and self.opaque_points > self.min_points:
+            raise ValueError(f"opaque_points {self.opaque_points} must not exceed min_points "
+                             f"{self.min_points} (a hit cell is never seen free)")
         if not self.log_odds_min < self.free_threshold < self.occupied_threshold \
                 < self.log_odds_max:
             raise ValueError("need log_odds_min < free_threshold < occupied_threshold < "

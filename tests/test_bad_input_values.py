@@ -400,6 +400,10 @@ CASES = [
          r"s.yaml.*: agent.navigator: Value error, safety.min_depth 0.5 must be below "
          r"occupancy.min_depth 0.3",
          _scenario("agent: {navigator: {safety: {min_depth: 0.5}}}\n")),
+    Case("episode-opaque-points-beyond-a-hit", ("episode", "s.yaml", "--max-steps", "2"),
+         r"s.yaml.*: agent.navigator.occupancy: Value error, opaque_points 3 must not exceed "
+         r"min_points 2",
+         _scenario("agent: {navigator: {occupancy: {opaque_points: 3}}}\n")),
     Case("episode-negative-floor-boundary", ("episode", "s.yaml", "--max-steps", "2"),
          r"s.yaml.*: agent.navigator.occupancy.floor_boundary_height: Input should be greater "
          r"than or equal to 0",

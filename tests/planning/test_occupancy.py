@@ -12,7 +12,7 @@ from planning.occupancy import LogOddsMap
 from planning.settings import NavigatorConfig, OccupancyConfig
 from planning.stack import build_stack
 from planning.testing import footprint, pinhole, render_points
-from planning.transforms import camera_mount, pose_matrix
+from planning.transforms import camera_mount, pose_matrix, transform_points
 from stereo.config import parse_config
 from stereo.errors import ConfigError
 from stereo.testing import example_rig
@@ -206,3 +206,23 @@ def test_near_memory_keeps_an_obstacle_too_near_to_measure_that_rays_pass():
     for _ in range(3):
         observe(m, (0.0, 0.0, 0.0), BOXES)
     assert far.any() and not m.occupied[far].any()  # beyond near_memory: seen free
+
+
+def test_opaque_points_keep_a_cell_with_too_few_points_to_hit_from_being_seen_through():
+    """A box's corner seen at a grazing angle: fewer obstacle points in its cell than a hit
+    needs, while the rays to the floor beyond (cast to cell centres) cross it. By default the
+    rays clear it; with opaque_points it stays as mapped, and is still not hit."""
+    T = pose_matrix(np.zeros(3)) @ MOUNT
+    rc = tuple(GRID.world_to_cell(np.array([1.025, 0.025])))
+    floor = np.column_stack([np.arange(1.2, 2.0, 0.05), np.full(16, 0.025), np.zeros(16)])
+    few = np.array([[1.02, 0.02, 0.2], [1.03, 0.03, 0.2], [1.03, 0.02, 0.3]])
+    cloud = transform_points(np.linalg.inv(T), np.vstack([floor, few]))
+    for opaque, kept in ((None, False), (3, True)):
+        m = LogOddsMap(GRID, OccupancyConfig(min_points=8, opaque_points=opaque))
+        m.log_odds[rc] = 2.0  # mapped from a better angle
+        for _ in range(5):
+            m.update(cloud, T)
+            assert not m.hits[rc]
+        assert m.occupied[rc] == kept
+    with pytest.raises(ValueError, match="opaque_points 9 must not exceed min_points 8"):
+        OccupancyConfig(min_points=8, opaque_points=9)
