@@ -1,4 +1,4 @@
-# Derived by `stereonav run full --seeds 3 --derive-thresholds` on 2026-12-16: per job (its key without the seed)
+# Derived by `stereonav run full --seeds 3 --derive-thresholds` on 2026-12-17: per job (its key without the seed)
 # and metric, a bound 3 std beyond the mean over the seeds in the worse direction (rates: the worst seen).
 # See sim/harness/thresholds.py.
 format: 1
@@ -6,12 +6,12 @@ suite: full
 k: 3.0
 seeds: 3
 jobs:
-  box-0.5m-v1/v0/planning:
+  box-0.5m-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.1227922061357853, mean: 2.123, std: 0.0, worst: 2.123, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.08361586110921, mean: 2.084, std: 0.0, worst: 2.084, n: 3}
-  box-0.5m-v1/v0/stereo:
+  box-0.5m-v2/v0/stereo:
     bad0.5_pct: {max: 11.0260378278122, mean: 10.94, std: 0.02889, worst: 10.97, n: 3}
     bad1_pct: {max: 10.987579672686833, mean: 10.91, std: 0.02638, worst: 10.94, n: 3}
     bad2_pct: {max: 10.90703663728716, mean: 10.83, std: 0.02466, worst: 10.86, n: 3}
@@ -42,15 +42,15 @@ jobs:
     epe_px[1-2m]: {max: 29.6840251190509, mean: 25.24, std: 1.481, worst: 26.63, n: 3}
     epe_px[2-3m]: {max: 14.83142451084124, mean: 13.87, std: 0.3221, worst: 14.23, n: 3}
     epe_px[3-4.5m]: {max: 8.904637744436883, mean: 7.804, std: 0.3669, worst: 8.226, n: 3}
-    occ_iou: {min: 0.3284900636368733, mean: 0.4568, std: 0.04277, worst: 0.4074, n: 3}
+    occ_iou: {min: 0.36794873552214036, mean: 0.4321, std: 0.02138, worst: 0.4074, n: 3}
     occ_precision: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     occ_recall: {min: 0.8518518518518513, mean: 0.8519, std: 1.36e-16, worst: 0.8519, n: 3}
-  box-0.5m-v1/v1/planning:
+  box-0.5m-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.3357987624268186, mean: 2.08, std: 0.08537, worst: 2.135, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.2937944951879348, mean: 2.033, std: 0.08704, worst: 2.084, n: 3}
-  box-0.5m-v1/v1/stereo:
+  box-0.5m-v2/v1/stereo:
     bad0.5_pct: {max: 15.053010643100505, mean: 12.8, std: 0.7504, worst: 13.4, n: 3}
     bad1_pct: {max: 14.493339682678869, mean: 12.43, std: 0.6871, worst: 13.03, n: 3}
     bad2_pct: {max: 14.328777626498649, mean: 12.34, std: 0.6622, worst: 12.93, n: 3}
@@ -83,15 +83,15 @@ jobs:
     epe_px[1-2m]: {max: 12.171862849741686, mean: 3.656, std: 2.839, worst: 6.32, n: 3}
     epe_px[2-3m]: {max: 24.489972319192372, mean: 7.598, std: 5.631, worst: 12.12, n: 3}
     epe_px[3-4.5m]: {max: 12.172864395179841, mean: 3.304, std: 2.956, worst: 6.654, n: 3}
-    occ_iou: {min: 0.21690672340608108, mean: 0.448, std: 0.07702, worst: 0.3793, n: 3}
-    occ_precision: {min: 0.6356403985672036, mean: 0.8835, std: 0.08263, worst: 0.7895, n: 3}
+    occ_iou: {min: 0.31268771408474694, mean: 0.4519, std: 0.0464, worst: 0.4074, n: 3}
+    occ_precision: {min: 0.7487243290553458, mean: 0.9318, std: 0.06102, worst: 0.8824, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  box-0.5m-v1/v2/planning:
+  box-0.5m-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.224707263284605, mean: 2.174, std: 0.01691, worst: 2.194, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.171709052235409, mean: 2.118, std: 0.01777, worst: 2.138, n: 3}
-  box-0.5m-v1/v2/stereo:
+  box-0.5m-v2/v2/stereo:
     bad0.5_pct: {max: 12.094079736540873, mean: 11.17, std: 0.3075, worst: 11.39, n: 3}
     bad1_pct: {max: 11.10693840890846, mean: 10.87, std: 0.07888, worst: 10.92, n: 3}
     bad2_pct: {max: 11.021273651544112, mean: 10.81, std: 0.06897, worst: 10.87, n: 3}
@@ -125,10 +125,10 @@ jobs:
     epe_px[1-2m]: {max: 48.497054506004375, mean: 9.805, std: 12.9, worst: 24.69, n: 3}
     epe_px[2-3m]: {max: 25.446240688252036, mean: 6.56, std: 6.296, worst: 13.72, n: 3}
     epe_px[3-4.5m]: {max: 13.312820881237338, mean: 3.543, std: 3.257, worst: 7.296, n: 3}
-    occ_iou: {min: 0.40015885414601177, mean: 0.4833, std: 0.02773, worst: 0.4643, n: 3}
-    occ_precision: {min: 0.7258674022334439, mean: 0.9084, std: 0.06083, worst: 0.84, n: 3}
+    occ_iou: {min: 0.3580846406737699, mean: 0.4834, std: 0.04176, worst: 0.4545, n: 3}
+    occ_precision: {min: 0.7869198354491154, mean: 0.9176, std: 0.04355, worst: 0.8696, n: 3}
     occ_recall: {min: 0.7350021766555869, mean: 0.9249, std: 0.06331, worst: 0.8519, n: 3}
-  box-1m-v1/v0/episode-oracle:
+  box-1m-v2/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -149,42 +149,42 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 5.3999999999998485, mean: 5.4, std: 0.0, worst: 5.4, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  box-1m-v1/v0/episode-stereo:
-    bad2_pct_mean: {max: 6.4177620166409355, mean: 5.885, std: 0.1776, worst: 6.078, n: 3}
+  box-1m-v2/v0/episode-stereo:
+    bad2_pct_mean: {max: 5.9638813910363995, mean: 5.778, std: 0.06197, worst: 5.848, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct_mean: {min: 94.21350524871144, mean: 94.68, std: 0.1554, worst: 94.51, n: 3}
-    distance_to_goal_m: {max: 0.21767384106406185, mean: 0.214, std: 0.001215, worst: 0.2154, n: 3}
-    epe_px_mean: {max: 0.21420448402635797, mean: 0.1927, std: 0.007155, worst: 0.2009, n: 3}
+    density_pct_mean: {min: 94.58848213444077, mean: 94.77, std: 0.0619, worst: 94.7, n: 3}
+    distance_to_goal_m: {max: 0.21332570355633343, mean: 0.2133, std: 0.0, worst: 0.2133, n: 3}
+    epe_px_mean: {max: 0.19797095168873488, mean: 0.1901, std: 0.002634, worst: 0.1929, n: 3}
     evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    min_clearance_m: {min: 0.09344564838816179, mean: 0.1137, std: 0.006768, worst: 0.1059, n: 3}
-    occ_iou_mean: {min: 0.4416198908922659, mean: 0.4536, std: 0.003982, worst: 0.4499, n: 3}
-    occ_precision_final: {min: 0.9634333569215965, mean: 0.9731, std: 0.003228, worst: 0.9703, n: 3}
-    occ_precision_mean: {min: 0.9641761070840583, mean: 0.9788, std: 0.004862, worst: 0.9731, n: 3}
+    min_clearance_m: {min: 0.11765632285405443, mean: 0.1177, std: 0.0, worst: 0.1177, n: 3}
+    occ_iou_mean: {min: 0.4425423227999981, mean: 0.4473, std: 0.00159, worst: 0.4462, n: 3}
+    occ_precision_final: {min: 0.982169681989903, mean: 0.9857, std: 0.001193, worst: 0.9844, n: 3}
+    occ_precision_mean: {min: 0.9829934232650456, mean: 0.9916, std: 0.002883, worst: 0.9893, n: 3}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    occ_recall_mean: {min: 0.9537040206393189, mean: 0.9734, std: 0.006556, worst: 0.969, n: 3}
-    path_length_m: {max: 2.6017794995851555, mean: 2.447, std: 0.05161, worst: 2.477, n: 3}
+    occ_recall_mean: {min: 0.95908515424337, mean: 0.9659, std: 0.002286, worst: 0.9633, n: 3}
+    path_length_m: {max: 2.476740787191885, mean: 2.477, std: 0.0, worst: 2.477, n: 3}
     provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    reward_total: {min: 11.129056951890828, mean: 11.22, std: 0.03008, worst: 11.18, n: 3}
+    reward_total: {min: 11.236674296443665, mean: 11.24, std: 0.0, worst: 11.24, n: 3}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    spl: {min: 0.8591109721632993, mean: 0.9179, std: 0.0196, worst: 0.9066, n: 3}
-    spl_vs_oracle: {min: 0.9598508680401892, mean: 1.026, std: 0.0219, worst: 1.013, n: 3}
+    spl: {min: 0.906594420943777, mean: 0.9066, std: 1.36e-16, worst: 0.9066, n: 3}
+    spl_vs_oracle: {min: 1.012902256052052, mean: 1.013, std: 0.0, worst: 1.013, n: 3}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    time_to_goal_s: {max: 8.33269207045063, mean: 7.467, std: 0.2887, worst: 7.8, n: 3}
+    time_to_goal_s: {max: 7.299999999999639, mean: 7.3, std: 0.0, worst: 7.3, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  box-1m-v1/v0/planning:
+  box-1m-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.564213562373095, mean: 2.564, std: 0.0, worst: 2.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.46684896504512, mean: 2.467, std: 0.0, worst: 2.467, n: 3}
-  box-1m-v1/v0/stereo:
+  box-1m-v2/v0/stereo:
     bad0.5_pct: {max: 7.495246936985444, mean: 7.222, std: 0.09092, worst: 7.327, n: 3}
     bad1_pct: {max: 6.923848247545079, mean: 6.591, std: 0.1109, worst: 6.719, n: 3}
     bad2_pct: {max: 6.768569185245395, mean: 6.434, std: 0.1115, worst: 6.563, n: 3}
@@ -218,15 +218,15 @@ jobs:
     epe_px[1-2m]: {max: 0.7120761735072951, mean: 0.6294, std: 0.02757, worst: 0.6519, n: 3}
     epe_px[2-3m]: {max: 1.1374093067823972, mean: 0.9748, std: 0.05421, worst: 1.033, n: 3}
     epe_px[3-4.5m]: {max: 1.763869777852857, mean: 1.279, std: 0.1616, worst: 1.459, n: 3}
-    occ_iou: {min: 0.30532352093541815, mean: 0.3539, std: 0.01621, worst: 0.3409, n: 3}
-    occ_precision: {min: 0.8075039564993988, mean: 0.8719, std: 0.02147, worst: 0.8571, n: 3}
+    occ_iou: {min: 0.3658536585365852, mean: 0.3659, std: 6.799e-17, worst: 0.3659, n: 3}
+    occ_precision: {min: 0.9230769230769226, mean: 0.9231, std: 1.36e-16, worst: 0.9231, n: 3}
     occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
-  box-1m-v1/v1/planning:
+  box-1m-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.740222943972527, mean: 2.55, std: 0.06327, worst: 2.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.624294115941024, mean: 2.434, std: 0.06344, worst: 2.474, n: 3}
-  box-1m-v1/v1/stereo:
+  box-1m-v2/v1/stereo:
     bad0.5_pct: {max: 8.21789706132856, mean: 7.288, std: 0.3099, worst: 7.532, n: 3}
     bad1_pct: {max: 7.686399644421628, mean: 6.734, std: 0.3176, worst: 6.959, n: 3}
     bad2_pct: {max: 7.579188821576196, mean: 6.605, std: 0.3249, worst: 6.831, n: 3}
@@ -259,15 +259,15 @@ jobs:
     epe_px[1-2m]: {max: 0.5969518400008531, mean: 0.3235, std: 0.09116, worst: 0.3904, n: 3}
     epe_px[2-3m]: {max: 1.447077023104717, mean: 1.137, std: 0.1033, worst: 1.232, n: 3}
     epe_px[3-4.5m]: {max: 1.7437430486272674, mean: 1.421, std: 0.1074, worst: 1.536, n: 3}
-    occ_iou: {min: 0.343640505346433, mean: 0.4451, std: 0.03382, worst: 0.4091, n: 3}
-    occ_precision: {min: 0.7627339854700474, mean: 0.9083, std: 0.04851, worst: 0.8667, n: 3}
+    occ_iou: {min: 0.3702654530788773, mean: 0.4593, std: 0.02968, worst: 0.4286, n: 3}
+    occ_precision: {min: 0.8286630375546041, mean: 0.9524, std: 0.04124, worst: 0.9286, n: 3}
     occ_recall: {min: 0.7569148540492907, mean: 0.9388, std: 0.06062, worst: 0.8788, n: 3}
-  box-1m-v1/v2/planning:
+  box-1m-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 2.6056349186104053, mean: 2.606, std: 4.441e-16, worst: 2.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 2.5448079216043307, mean: 2.494, std: 0.01702, worst: 2.513, n: 3}
-  box-1m-v1/v2/stereo:
+  box-1m-v2/v2/stereo:
     bad0.5_pct: {max: 9.267674081342447, mean: 7.766, std: 0.5005, worst: 8.343, n: 3}
     bad1_pct: {max: 8.258863859810111, mean: 6.871, std: 0.4625, worst: 7.367, n: 3}
     bad2_pct: {max: 7.498012913195786, mean: 6.571, std: 0.309, worst: 6.821, n: 3}
@@ -302,10 +302,10 @@ jobs:
     epe_px[1-2m]: {max: 0.43236242165819055, mean: 0.2527, std: 0.05989, worst: 0.3071, n: 3}
     epe_px[2-3m]: {max: 1.2196656977591307, mean: 0.9857, std: 0.07799, worst: 1.076, n: 3}
     epe_px[3-4.5m]: {max: 1.549788110224958, mean: 1.351, std: 0.06635, worst: 1.421, n: 3}
-    occ_iou: {min: 0.2660370765839151, mean: 0.501, std: 0.07831, worst: 0.4186, n: 3}
-    occ_precision: {min: 0.7435529731203843, mean: 0.9114, std: 0.05596, worst: 0.8621, n: 3}
+    occ_iou: {min: 0.20056706762176746, mean: 0.5072, std: 0.1022, worst: 0.3953, n: 3}
+    occ_precision: {min: 0.7430010037927731, mean: 0.9171, std: 0.05802, worst: 0.8571, n: 3}
     occ_recall: {min: 0.929708969848265, mean: 0.9806, std: 0.01696, worst: 0.9688, n: 3}
-  box-2m-v1/v0/episode-oracle:
+  box-2m-v2/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -326,42 +326,42 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 6.999999999999672, mean: 7.0, std: 0.0, worst: 7.0, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  box-2m-v1/v0/episode-stereo:
-    bad2_pct_mean: {max: 6.107667464730903, mean: 5.98, std: 0.04264, worst: 6.025, n: 3}
+  box-2m-v2/v0/episode-stereo:
+    bad2_pct_mean: {max: 6.098115468778029, mean: 5.978, std: 0.03989, worst: 6.02, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct_mean: {min: 94.5200360334881, mean: 94.68, std: 0.05233, worst: 94.62, n: 3}
-    distance_to_goal_m: {max: 0.26273735526920616, mean: 0.2405, std: 0.007405, worst: 0.2448, n: 3}
-    epe_px_mean: {max: 0.20721017000260605, mean: 0.1976, std: 0.003201, worst: 0.2004, n: 3}
+    density_pct_mean: {min: 94.54771969133792, mean: 94.68, std: 0.0452, worst: 94.63, n: 3}
+    distance_to_goal_m: {max: 0.23197289788222417, mean: 0.232, std: 0.0, worst: 0.232, n: 3}
+    epe_px_mean: {max: 0.2051239363050445, mean: 0.1988, std: 0.002118, worst: 0.2011, n: 3}
     evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    min_clearance_m: {min: 0.09015530042128311, mean: 0.1273, std: 0.01239, worst: 0.113, n: 3}
-    occ_iou_mean: {min: 0.4698384083613799, mean: 0.4729, std: 0.00102, worst: 0.4722, n: 3}
-    occ_precision_final: {min: 0.9705762705153599, mean: 0.9848, std: 0.004754, worst: 0.9799, n: 3}
-    occ_precision_mean: {min: 0.9759845005198413, mean: 0.9823, std: 0.002119, worst: 0.9807, n: 3}
+    min_clearance_m: {min: 0.11302439067043003, mean: 0.113, std: 1.7e-17, worst: 0.113, n: 3}
+    occ_iou_mean: {min: 0.463204523649151, mean: 0.471, std: 0.002596, worst: 0.4681, n: 3}
+    occ_precision_final: {min: 0.9900131967544965, mean: 0.995, std: 0.001657, worst: 0.9933, n: 3}
+    occ_precision_mean: {min: 0.9880131096777588, mean: 0.9906, std: 0.0008553, worst: 0.9897, n: 3}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    occ_recall_mean: {min: 0.9826620864573757, mean: 0.9834, std: 0.0002319, worst: 0.9831, n: 3}
-    path_length_m: {max: 3.322384428451678, mean: 3.322, std: 1.122e-06, worst: 3.322, n: 3}
+    occ_recall_mean: {min: 0.9813769851719086, mean: 0.9817, std: 0.0001242, worst: 0.9816, n: 3}
+    path_length_m: {max: 3.32238235771057, mean: 3.322, std: 0.0, worst: 3.322, n: 3}
     provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    reward_total: {min: 12.117262644730792, mean: 12.14, std: 0.007405, worst: 12.14, n: 3}
+    reward_total: {min: 12.148027102117767, mean: 12.15, std: 2.176e-15, worst: 12.15, n: 3}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    spl: {min: 0.9588880955393869, mean: 0.9589, std: 3.239e-07, worst: 0.9589, n: 3}
-    spl_vs_oracle: {min: 1.0092233532839168, mean: 1.009, std: 3.409e-07, worst: 1.009, n: 3}
+    spl: {min: 0.9588886931862509, mean: 0.9589, std: 0.0, worst: 0.9589, n: 3}
+    spl_vs_oracle: {min: 1.0092239823032727, mean: 1.009, std: 0.0, worst: 1.009, n: 3}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 7.999999999999562, mean: 8.0, std: 0.0, worst: 8.0, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  box-2m-v1/v0/planning:
+  box-2m-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.5642135623730944, mean: 3.564, std: 0.0, worst: 3.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4048562501747557, mean: 3.405, std: 0.0, worst: 3.405, n: 3}
-  box-2m-v1/v0/stereo:
+  box-2m-v2/v0/stereo:
     bad0.5_pct: {max: 7.7259267665643225, mean: 7.186, std: 0.18, worst: 7.386, n: 3}
     bad1_pct: {max: 7.0010487391183, mean: 6.518, std: 0.1609, worst: 6.699, n: 3}
     bad2_pct: {max: 6.829425192071733, mean: 6.347, std: 0.1606, worst: 6.528, n: 3}
@@ -397,10 +397,10 @@ jobs:
     epe_px[1-2m]: {max: 0.16729287180491353, mean: 0.1553, std: 0.003989, worst: 0.1584, n: 3}
     epe_px[2-3m]: {max: 0.29205514318283865, mean: 0.2243, std: 0.02258, worst: 0.2499, n: 3}
     epe_px[3-4.5m]: {max: 1.0239450994066976, mean: 0.6854, std: 0.1129, worst: 0.8056, n: 3}
-    occ_iou: {min: 0.2970911452933456, mean: 0.3616, std: 0.02149, worst: 0.34, n: 3}
-    occ_precision: {min: 0.8232678060214261, mean: 0.8771, std: 0.01795, worst: 0.8571, n: 3}
+    occ_iou: {min: 0.3168474487959241, mean: 0.3648, std: 0.01597, worst: 0.3469, n: 3}
+    occ_precision: {min: 0.8945150990127223, mean: 0.9107, std: 0.005385, worst: 0.9062, n: 3}
     occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
-  box-2m-v1/v0/stereo@camera_yaw=0:
+  box-2m-v2/v0/stereo@camera_yaw=0:
     bad0.5_pct: {max: 7.9059216969068675, mean: 7.179, std: 0.2422, worst: 7.444, n: 3}
     bad1_pct: {max: 7.07954767895343, mean: 6.5, std: 0.1931, worst: 6.714, n: 3}
     bad2_pct: {max: 6.926967961243265, mean: 6.323, std: 0.2013, worst: 6.543, n: 3}
@@ -435,10 +435,10 @@ jobs:
     epe_px[1-2m]: {max: 0.1930233390093484, mean: 0.1692, std: 0.007934, worst: 0.1778, n: 3}
     epe_px[2-3m]: {max: 0.23378383371453226, mean: 0.1782, std: 0.01854, worst: 0.1994, n: 3}
     epe_px[3-4.5m]: {max: 1.1217720834066682, mean: 0.6772, std: 0.1482, worst: 0.8247, n: 3}
-    occ_iou: {min: 0.30139717634195196, mean: 0.3423, std: 0.01362, worst: 0.3269, n: 3}
-    occ_precision: {min: 0.7574883457911642, mean: 0.8162, std: 0.01958, worst: 0.7949, n: 3}
+    occ_iou: {min: 0.3177577842361231, mean: 0.3546, std: 0.01228, worst: 0.3404, n: 3}
+    occ_precision: {min: 0.8749897178577462, mean: 0.8812, std: 0.002058, worst: 0.8788, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  box-2m-v1/v0/stereo@camera_yaw=0.002:
+  box-2m-v2/v0/stereo@camera_yaw=0.002:
     bad0.5_pct: {max: 99.76956139458224, mean: 99.52, std: 0.08275, worst: 99.62, n: 3}
     bad1_pct: {max: 92.28475235088548, mean: 91.19, std: 0.3657, worst: 91.58, n: 3}
     bad2_pct: {max: 6.945698768556902, mean: 6.486, std: 0.1533, worst: 6.66, n: 3}
@@ -470,10 +470,10 @@ jobs:
     epe_px[1-2m]: {max: 1.3568213106790665, mean: 1.31, std: 0.01564, worst: 1.327, n: 3}
     epe_px[2-3m]: {max: 1.3352679540143493, mean: 1.237, std: 0.03284, worst: 1.258, n: 3}
     epe_px[3-4.5m]: {max: 1.8299360865376317, mean: 1.609, std: 0.07368, worst: 1.692, n: 3}
-    occ_iou: {min: -0.006212333993733606, mean: 0.003887, std: 0.003367, worst: 0.0, n: 3}
-    occ_precision: {min: 0.013208939381395708, mean: 0.02584, std: 0.00421, worst: 0.02098, n: 3}
+    occ_iou: {min: -0.008121522695936727, mean: 0.005073, std: 0.004398, worst: 0.0, n: 3}
+    occ_precision: {min: 0.021120665327993306, mean: 0.03588, std: 0.00492, worst: 0.0303, n: 3}
     occ_recall: {min: 0.13115386196992626, mean: 0.1889, std: 0.01925, worst: 0.1667, n: 3}
-  box-2m-v1/v0/stereo@camera_yaw=0.005:
+  box-2m-v2/v0/stereo@camera_yaw=0.005:
     bad0.5_pct: {max: 100.00499676974403, mean: 99.98, std: 0.006702, worst: 99.99, n: 3}
     bad1_pct: {max: 99.98676178030519, mean: 99.96, std: 0.007826, worst: 99.97, n: 3}
     bad2_pct: {max: 99.8915330827802, mean: 99.67, std: 0.07339, worst: 99.76, n: 3}
@@ -506,9 +506,9 @@ jobs:
     epe_px[2-3m]: {max: 3.1141053939849344, mean: 3.033, std: 0.02688, worst: 3.056, n: 3}
     epe_px[3-4.5m]: {max: 3.4743572133274885, mean: 3.393, std: 0.02723, worst: 3.424, n: 3}
     occ_iou: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    occ_precision: {min: 0.0006383826070414306, mean: 0.002195, std: 0.0005188, worst: 0.001601, n: 3}
-    occ_recall: {min: 0.019396210508530846, mean: 0.07527, std: 0.01862, worst: 0.06452, n: 3}
-  box-2m-v1/v0/stereo@camera_yaw=0.01:
+    occ_precision: {min: -0.0036686760791601065, mean: 0.001516, std: 0.001728, worst: 0.0, n: 3}
+    occ_recall: {min: -0.06451612903225806, mean: 0.03226, std: 0.03226, worst: 0.0, n: 3}
+  box-2m-v2/v0/stereo@camera_yaw=0.01:
     bad0.5_pct: {max: 100.00265720746741, mean: 100.0, std: 0.001097, worst: 100.0, n: 3}
     bad1_pct: {max: 100.00499195230314, mean: 100.0, std: 0.002244, worst: 100.0, n: 3}
     bad2_pct: {max: 100.00473154291794, mean: 99.99, std: 0.004743, worst: 100.0, n: 3}
@@ -541,14 +541,14 @@ jobs:
     epe_px[2-3m]: {max: 5.874923573194564, mean: 5.831, std: 0.0147, worst: 5.84, n: 3}
     epe_px[3-4.5m]: {max: 6.614426757876943, mean: 6.488, std: 0.04213, worst: 6.517, n: 3}
     occ_iou: {min: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    occ_precision: {min: 0.003416508922248232, mean: 0.003614, std: 6.588e-05, worst: 0.003571, n: 3}
-    occ_recall: {min: 0.029206745596805903, mean: 0.08333, std: 0.01804, worst: 0.0625, n: 3}
-  box-2m-v1/v1/planning:
+    occ_precision: {min: -0.0007191071094204723, mean: 0.002594, std: 0.001104, worst: 0.001932, n: 3}
+    occ_recall: {min: 0.0625, mean: 0.0625, std: 0.0, worst: 0.0625, n: 3}
+  box-2m-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.7402229439725265, mean: 3.55, std: 0.06327, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.5313478423097324, mean: 3.378, std: 0.05119, worst: 3.41, n: 3}
-  box-2m-v1/v1/stereo:
+  box-2m-v2/v1/stereo:
     bad0.5_pct: {max: 8.267004807220768, mean: 7.364, std: 0.301, worst: 7.561, n: 3}
     bad1_pct: {max: 7.317514679802581, mean: 6.678, std: 0.2132, worst: 6.897, n: 3}
     bad2_pct: {max: 7.210581911964044, mean: 6.513, std: 0.2324, worst: 6.772, n: 3}
@@ -584,15 +584,15 @@ jobs:
     epe_px[1-2m]: {max: 0.18201699694169124, mean: 0.1645, std: 0.005836, worst: 0.1685, n: 3}
     epe_px[2-3m]: {max: 0.3250391229045843, mean: 0.2373, std: 0.02923, worst: 0.2555, n: 3}
     epe_px[3-4.5m]: {max: 1.0151609224005642, mean: 0.7237, std: 0.09717, worst: 0.8255, n: 3}
-    occ_iou: {min: 0.16991660824453642, mean: 0.4225, std: 0.0842, worst: 0.3654, n: 3}
-    occ_precision: {min: 0.7719711481710827, mean: 0.8842, std: 0.0374, worst: 0.8485, n: 3}
+    occ_iou: {min: 0.20919791714792418, mean: 0.4481, std: 0.07963, worst: 0.4, n: 3}
+    occ_precision: {min: 0.8180873927502716, mean: 0.9026, std: 0.02816, worst: 0.871, n: 3}
     occ_recall: {min: 0.8594179396965301, mean: 0.9611, std: 0.03391, worst: 0.9375, n: 3}
-  box-2m-v1/v2/planning:
+  box-2m-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.605634918610404, mean: 3.606, std: 0.0, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4744259576919205, mean: 3.427, std: 0.01565, worst: 3.446, n: 3}
-  box-2m-v1/v2/stereo:
+  box-2m-v2/v2/stereo:
     bad0.5_pct: {max: 8.116477759728904, mean: 7.426, std: 0.23, worst: 7.653, n: 3}
     bad1_pct: {max: 7.522337081117026, mean: 6.67, std: 0.284, worst: 6.995, n: 3}
     bad2_pct: {max: 7.3645426962072085, mean: 6.51, std: 0.2848, worst: 6.833, n: 3}
@@ -626,15 +626,15 @@ jobs:
     epe_px[1-2m]: {max: 0.19667398407440126, mean: 0.1726, std: 0.008033, worst: 0.1789, n: 3}
     epe_px[2-3m]: {max: 0.41258728270430545, mean: 0.2248, std: 0.06259, worst: 0.296, n: 3}
     epe_px[3-4.5m]: {max: 1.2180438825807156, mean: 0.7736, std: 0.1481, worst: 0.8755, n: 3}
-    occ_iou: {min: 0.2513945523600869, mean: 0.4792, std: 0.07592, worst: 0.4118, n: 3}
-    occ_precision: {min: 0.6433986080507892, mean: 0.8889, std: 0.08184, worst: 0.8205, n: 3}
+    occ_iou: {min: 0.24334529792076326, mean: 0.498, std: 0.08487, worst: 0.4286, n: 3}
+    occ_precision: {min: 0.6868634872731637, mean: 0.9008, std: 0.07132, worst: 0.8378, n: 3}
     occ_recall: {min: 0.8797029707543305, mean: 0.9708, std: 0.03036, worst: 0.9394, n: 3}
-  box-4m-v1/v0/planning:
+  box-4m-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.564213562373094, mean: 5.564, std: 0.0, worst: 5.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.373678722978602, mean: 5.374, std: 0.0, worst: 5.374, n: 3}
-  box-4m-v1/v0/stereo:
+  box-4m-v2/v0/stereo:
     bad0.5_pct: {max: 7.745159430664424, mean: 7.133, std: 0.204, worst: 7.357, n: 3}
     bad1_pct: {max: 7.0751563701823725, mean: 6.475, std: 0.2001, worst: 6.698, n: 3}
     bad2_pct: {max: 6.818125759262152, mean: 6.228, std: 0.1966, worst: 6.447, n: 3}
@@ -669,15 +669,15 @@ jobs:
     epe_px[1-2m]: {max: 0.22799174205851264, mean: 0.2101, std: 0.005951, worst: 0.2148, n: 3}
     epe_px[2-3m]: {max: 0.30397838014231915, mean: 0.2247, std: 0.02642, worst: 0.254, n: 3}
     epe_px[3-4.5m]: {max: 0.5013408547726717, mean: 0.3179, std: 0.06116, worst: 0.385, n: 3}
-    occ_iou: {min: 0.30873929734193784, mean: 0.3514, std: 0.01424, worst: 0.3385, n: 3}
-    occ_precision: {min: 0.7630547687431536, mean: 0.8854, std: 0.04077, worst: 0.8421, n: 3}
+    occ_iou: {min: 0.26419187287201035, mean: 0.3453, std: 0.02705, worst: 0.322, n: 3}
+    occ_precision: {min: 0.7946368074333365, mean: 0.8962, std: 0.03387, worst: 0.8571, n: 3}
     occ_recall: {min: 0.9666666666666667, mean: 0.9667, std: 0.0, worst: 0.9667, n: 3}
-  box-4m-v1/v1/planning:
+  box-4m-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.740222943972527, mean: 5.55, std: 0.06327, worst: 5.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.479021524941387, mean: 5.349, std: 0.04326, worst: 5.375, n: 3}
-  box-4m-v1/v1/stereo:
+  box-4m-v2/v1/stereo:
     bad0.5_pct: {max: 7.600396190499161, mean: 6.849, std: 0.2506, worst: 7.099, n: 3}
     bad1_pct: {max: 6.888053099687027, mean: 6.191, std: 0.2324, worst: 6.444, n: 3}
     bad2_pct: {max: 6.686291091535951, mean: 5.955, std: 0.2437, worst: 6.224, n: 3}
@@ -712,15 +712,15 @@ jobs:
     epe_px[1-2m]: {max: 0.26547038963192277, mean: 0.2242, std: 0.01376, worst: 0.2387, n: 3}
     epe_px[2-3m]: {max: 0.2503697591023832, mean: 0.2242, std: 0.008724, worst: 0.231, n: 3}
     epe_px[3-4.5m]: {max: 0.4615858918173698, mean: 0.341, std: 0.04019, worst: 0.3777, n: 3}
-    occ_iou: {min: 0.21084861510755926, mean: 0.3686, std: 0.05259, worst: 0.3117, n: 3}
-    occ_precision: {min: 0.6060964717495236, mean: 0.8112, std: 0.06838, worst: 0.7353, n: 3}
+    occ_iou: {min: 0.24008550171763032, mean: 0.3556, std: 0.03849, worst: 0.3333, n: 3}
+    occ_precision: {min: 0.6572691695553557, mean: 0.8284, std: 0.05705, worst: 0.7627, n: 3}
     occ_recall: {min: 0.8621080971768118, mean: 0.9621, std: 0.03332, worst: 0.9375, n: 3}
-  box-4m-v1/v2/planning:
+  box-4m-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.605634918610407, mean: 5.606, std: 6.28e-16, worst: 5.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.438716781443896, mean: 5.395, std: 0.01465, worst: 5.412, n: 3}
-  box-4m-v1/v2/stereo:
+  box-4m-v2/v2/stereo:
     bad0.5_pct: {max: 7.618489193374727, mean: 6.857, std: 0.2539, worst: 7.137, n: 3}
     bad1_pct: {max: 6.86251543363081, mean: 6.111, std: 0.2504, worst: 6.395, n: 3}
     bad2_pct: {max: 6.62558520407574, mean: 5.864, std: 0.2539, worst: 6.155, n: 3}
@@ -755,20 +755,20 @@ jobs:
     epe_px[1-2m]: {max: 0.24699554384741024, mean: 0.2199, std: 0.009032, worst: 0.2253, n: 3}
     epe_px[2-3m]: {max: 0.33466451687911214, mean: 0.2575, std: 0.02573, worst: 0.2838, n: 3}
     epe_px[3-4.5m]: {max: 0.5294565427746831, mean: 0.3541, std: 0.05847, worst: 0.3884, n: 3}
-    occ_iou: {min: 0.23505262481352548, mean: 0.4082, std: 0.05771, worst: 0.3418, n: 3}
-    occ_precision: {min: 0.44557006780247294, mean: 0.8049, std: 0.1198, worst: 0.6667, n: 3}
+    occ_iou: {min: 0.2750481630395994, mean: 0.4265, std: 0.05049, worst: 0.3714, n: 3}
+    occ_precision: {min: 0.5204216091090925, mean: 0.828, std: 0.1025, worst: 0.7097, n: 3}
     occ_recall: {min: 0.9321789211177584, mean: 0.9812, std: 0.01634, worst: 0.9706, n: 3}
   calib-session-v0/v0/calibration:
-    baseline_err_rel: {max: 0.0006797927285999743, mean: 0.0001918, std: 0.0001627, worst: 0.0003502,
+    baseline_err_rel: {max: 0.0006797927232319783, mean: 0.0001918, std: 0.0001627, worst: 0.0003502,
       n: 3}
-    corner_epipolar_p95_px: {max: 0.15665173155284262, mean: 0.149, std: 0.002534, worst: 0.1515, n: 3}
-    distortion_err_px: {max: 0.3993483474904114, mean: 0.2264, std: 0.05766, worst: 0.2834, n: 3}
-    epipolar_err_px: {max: 0.01620313344101878, mean: 0.009045, std: 0.002386, worst: 0.0118, n: 3}
-    focal_err_rel: {max: 0.002349843805657317, mean: 0.001742, std: 0.0002026, worst: 0.00189, n: 3}
-    principal_point_err_px: {max: 0.8939655731010688, mean: 0.4707, std: 0.1411, worst: 0.577, n: 3}
-    rms_stereo_px: {max: 0.08813061466263294, mean: 0.08246, std: 0.001891, worst: 0.08458, n: 3}
+    corner_epipolar_p95_px: {max: 0.1566517314714157, mean: 0.149, std: 0.002534, worst: 0.1515, n: 3}
+    distortion_err_px: {max: 0.3993483469722168, mean: 0.2264, std: 0.05766, worst: 0.2834, n: 3}
+    epipolar_err_px: {max: 0.016203133490927182, mean: 0.009045, std: 0.002386, worst: 0.0118, n: 3}
+    focal_err_rel: {max: 0.002349843807487725, mean: 0.001742, std: 0.0002026, worst: 0.00189, n: 3}
+    principal_point_err_px: {max: 0.89396557105984, mean: 0.4707, std: 0.1411, worst: 0.577, n: 3}
+    rms_stereo_px: {max: 0.08813061466264059, mean: 0.08246, std: 0.001891, worst: 0.08458, n: 3}
     views_used_pct: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 3}
-  cluttered-room-v1/v0/episode-oracle:
+  cluttered-room-v2/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -789,42 +789,42 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 11.099999999999222, mean: 11.1, std: 0.0, worst: 11.1, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  cluttered-room-v1/v0/episode-stereo:
-    bad2_pct_mean: {max: 9.055604340411458, mean: 8.437, std: 0.2063, worst: 8.619, n: 3}
+  cluttered-room-v2/v0/episode-stereo:
+    bad2_pct_mean: {max: 8.581798895032632, mean: 8.298, std: 0.09472, worst: 8.381, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct_mean: {min: 91.85084805190662, mean: 92.49, std: 0.2119, worst: 92.32, n: 3}
-    distance_to_goal_m: {max: 0.26637153709604405, mean: 0.2387, std: 0.009214, worst: 0.248, n: 3}
-    epe_px_mean: {max: 0.320586511881248, mean: 0.294, std: 0.008869, worst: 0.302, n: 3}
+    density_pct_mean: {min: 92.48542180998275, mean: 92.68, std: 0.06606, worst: 92.64, n: 3}
+    distance_to_goal_m: {max: 0.25042077237284704, mean: 0.2349, std: 0.005181, worst: 0.2384, n: 3}
+    epe_px_mean: {max: 0.3163881332822668, mean: 0.3047, std: 0.003885, worst: 0.3092, n: 3}
     evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    min_clearance_m: {min: 0.13984653799002217, mean: 0.1412, std: 0.0004508, worst: 0.1408, n: 3}
-    occ_iou_mean: {min: 0.48018323370238714, mean: 0.4959, std: 0.005232, worst: 0.4907, n: 3}
-    occ_precision_final: {min: 0.9661784135575247, mean: 0.9882, std: 0.007345, worst: 0.9822, n: 3}
-    occ_precision_mean: {min: 0.9141162308643913, mean: 0.9335, std: 0.006465, worst: 0.9268, n: 3}
+    min_clearance_m: {min: 0.11658100591115338, mean: 0.1224, std: 0.001951, worst: 0.1213, n: 3}
+    occ_iou_mean: {min: 0.48595536855832056, mean: 0.5103, std: 0.008103, worst: 0.503, n: 3}
+    occ_precision_final: {min: 0.9822014190495211, mean: 0.9952, std: 0.00433, worst: 0.9916, n: 3}
+    occ_precision_mean: {min: 0.9299804759078092, mean: 0.9518, std: 0.007265, worst: 0.9437, n: 3}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    occ_recall_mean: {min: 0.9865880584178432, mean: 0.9879, std: 0.0004307, worst: 0.9876, n: 3}
-    path_length_m: {max: 5.734385946515678, mean: 5.607, std: 0.0424, worst: 5.641, n: 3}
+    occ_recall_mean: {min: 0.9799411264059973, mean: 0.9883, std: 0.002788, worst: 0.9852, n: 3}
+    path_length_m: {max: 5.799194298790617, mean: 5.259, std: 0.1801, worst: 5.416, n: 3}
     provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    reward_total: {min: 13.323628478290324, mean: 13.38, std: 0.01921, worst: 13.36, n: 3}
+    reward_total: {min: 13.126308464238447, mean: 13.51, std: 0.1274, worst: 13.41, n: 3}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    spl: {min: 0.8477673231034957, mean: 0.8675, std: 0.006582, worst: 0.8623, n: 3}
-    spl_vs_oracle: {min: 0.9408976716706006, mean: 0.9628, std: 0.007306, worst: 0.957, n: 3}
+    spl: {min: 0.829481408964243, mean: 0.9256, std: 0.03205, worst: 0.8982, n: 3}
+    spl_vs_oracle: {min: 0.920602982822478, mean: 1.027, std: 0.03558, worst: 0.9968, n: 3}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    time_to_goal_s: {max: 14.099999999998891, mean: 13.8, std: 0.1, worst: 13.9, n: 3}
+    time_to_goal_s: {max: 16.424126971062485, mean: 12.57, std: 1.286, worst: 13.5, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  cluttered-room-v1/v0/planning:
+  cluttered-room-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.405634918610406, mean: 5.406, std: 0.0, worst: 5.406, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.174097117868951, mean: 5.174, std: 0.0, worst: 5.174, n: 3}
-  cluttered-room-v1/v0/stereo:
+  cluttered-room-v2/v0/stereo:
     bad0.5_pct: {max: 10.062262282438633, mean: 9.699, std: 0.1209, worst: 9.836, n: 3}
     bad1_pct: {max: 8.873848332718241, mean: 8.584, std: 0.09677, worst: 8.69, n: 3}
     bad2_pct: {max: 8.537502894075503, mean: 8.272, std: 0.08838, worst: 8.372, n: 3}
@@ -859,10 +859,10 @@ jobs:
     epe_px[1-2m]: {max: 0.11759462752784636, mean: 0.1066, std: 0.003681, worst: 0.1107, n: 3}
     epe_px[2-3m]: {max: 0.23247154553004173, mean: 0.2251, std: 0.002468, worst: 0.2273, n: 3}
     epe_px[3-4.5m]: {max: 1.596943601036057, mean: 1.168, std: 0.1431, worst: 1.302, n: 3}
-    occ_iou: {min: 0.3358551008245865, mean: 0.4297, std: 0.0313, worst: 0.4062, n: 3}
-    occ_precision: {min: 0.600855675538533, mean: 0.7576, std: 0.05224, worst: 0.7214, n: 3}
+    occ_iou: {min: 0.410298911817211, mean: 0.4933, std: 0.02766, worst: 0.4643, n: 3}
+    occ_precision: {min: 0.7365229047159149, mean: 0.8668, std: 0.04343, worst: 0.8167, n: 3}
     occ_recall: {min: 0.9411764705882347, mean: 0.9412, std: 1.36e-16, worst: 0.9412, n: 3}
-  cluttered-room-v1/v0/stereo@camera_yaw=0:
+  cluttered-room-v2/v0/stereo@camera_yaw=0:
     bad0.5_pct: {max: 10.153616107913706, mean: 9.818, std: 0.1119, worst: 9.943, n: 3}
     bad1_pct: {max: 8.94036967422335, mean: 8.7, std: 0.08021, worst: 8.792, n: 3}
     bad2_pct: {max: 8.637370854211452, mean: 8.394, std: 0.08114, worst: 8.488, n: 3}
@@ -896,10 +896,10 @@ jobs:
     epe_px[1-2m]: {max: 0.1408411357616602, mean: 0.1096, std: 0.01041, worst: 0.1215, n: 3}
     epe_px[2-3m]: {max: 0.2780359998600603, mean: 0.2552, std: 0.007622, worst: 0.2639, n: 3}
     epe_px[3-4.5m]: {max: 1.9375215777014636, mean: 1.313, std: 0.208, worst: 1.465, n: 3}
-    occ_iou: {min: 0.3604615312006606, mean: 0.4373, std: 0.02562, worst: 0.4172, n: 3}
-    occ_precision: {min: 0.6105918403084337, mean: 0.7758, std: 0.05508, worst: 0.7402, n: 3}
+    occ_iou: {min: 0.427360601778388, mean: 0.4784, std: 0.01701, worst: 0.4593, n: 3}
+    occ_precision: {min: 0.6922335710840803, mean: 0.8637, std: 0.05714, worst: 0.7982, n: 3}
     occ_recall: {min: 0.9397590361445783, mean: 0.9398, std: 0.0, worst: 0.9398, n: 3}
-  cluttered-room-v1/v0/stereo@camera_yaw=0.002:
+  cluttered-room-v2/v0/stereo@camera_yaw=0.002:
     bad0.5_pct: {max: 99.68023381544201, mean: 99.51, std: 0.05789, worst: 99.57, n: 3}
     bad1_pct: {max: 92.10613050786732, mean: 90.84, std: 0.4204, worst: 91.19, n: 3}
     bad2_pct: {max: 8.868557400755018, mean: 8.762, std: 0.03565, worst: 8.801, n: 3}
@@ -931,10 +931,10 @@ jobs:
     epe_px[1-2m]: {max: 1.2938888915050084, mean: 1.279, std: 0.00486, worst: 1.283, n: 3}
     epe_px[2-3m]: {max: 1.2340389707773063, mean: 1.21, std: 0.007887, worst: 1.216, n: 3}
     epe_px[3-4.5m]: {max: 2.4685197184970824, mean: 2.104, std: 0.1216, worst: 2.226, n: 3}
-    occ_iou: {min: 0.032063524232790755, mean: 0.04861, std: 0.005514, worst: 0.04365, n: 3}
-    occ_precision: {min: 0.25687821828102686, mean: 0.2728, std: 0.005293, worst: 0.2667, n: 3}
-    occ_recall: {min: 0.6016218778204552, mean: 0.6225, std: 0.006956, worst: 0.6145, n: 3}
-  cluttered-room-v1/v0/stereo@camera_yaw=0.005:
+    occ_iou: {min: 0.031452456836688215, mean: 0.04416, std: 0.004235, worst: 0.04072, n: 3}
+    occ_precision: {min: 0.2611275355283822, mean: 0.2962, std: 0.0117, worst: 0.2857, n: 3}
+    occ_recall: {min: 0.4749598634731118, mean: 0.5502, std: 0.02508, worst: 0.5301, n: 3}
+  cluttered-room-v2/v0/stereo@camera_yaw=0.005:
     bad0.5_pct: {max: 100.0052931894582, mean: 99.99, std: 0.004757, worst: 99.99, n: 3}
     bad1_pct: {max: 99.9973354320521, mean: 99.98, std: 0.006764, worst: 99.98, n: 3}
     bad2_pct: {max: 99.8652875486719, mean: 99.69, std: 0.05686, worst: 99.76, n: 3}
@@ -966,10 +966,10 @@ jobs:
     epe_px[1-2m]: {max: 3.1079354852342127, mean: 3.09, std: 0.00599, worst: 3.095, n: 3}
     epe_px[2-3m]: {max: 2.954108379869479, mean: 2.945, std: 0.002905, worst: 2.947, n: 3}
     epe_px[3-4.5m]: {max: 3.9098580127205267, mean: 3.786, std: 0.04132, worst: 3.816, n: 3}
-    occ_iou: {min: 0.0017802613507363462, mean: 0.006207, std: 0.001475, worst: 0.004644, n: 3}
-    occ_precision: {min: 0.054456008404927606, mean: 0.065, std: 0.003516, worst: 0.06195, n: 3}
-    occ_recall: {min: 0.24922161737021173, mean: 0.2698, std: 0.006873, worst: 0.2619, n: 3}
-  cluttered-room-v1/v0/stereo@camera_yaw=0.01:
+    occ_iou: {min: 0.001562550094741929, mean: 0.00518, std: 0.001206, worst: 0.003788, n: 3}
+    occ_precision: {min: 0.047178044562415165, mean: 0.06137, std: 0.00473, worst: 0.05605, n: 3}
+    occ_recall: {min: 0.02963356890367666, mean: 0.1984, std: 0.05626, worst: 0.1548, n: 3}
+  cluttered-room-v2/v0/stereo@camera_yaw=0.01:
     bad0.5_pct: {max: 100.01279176838688, mean: 100.0, std: 0.00528, worst: 100.0, n: 3}
     bad1_pct: {max: 100.01871966105396, mean: 100.0, std: 0.007727, worst: 100.0, n: 3}
     bad2_pct: {max: 100.01975363435565, mean: 100.0, std: 0.008245, worst: 100.0, n: 3}
@@ -1001,15 +1001,15 @@ jobs:
     epe_px[1-2m]: {max: 6.1917713858765255, mean: 6.18, std: 0.00392, worst: 6.183, n: 3}
     epe_px[2-3m]: {max: 5.736958006913188, mean: 5.72, std: 0.005795, worst: 5.726, n: 3}
     epe_px[3-4.5m]: {max: 6.847529228202222, mean: 6.695, std: 0.05075, worst: 6.742, n: 3}
-    occ_iou: {min: 0.00794432337779737, mean: 0.008082, std: 4.592e-05, worst: 0.008039, n: 3}
-    occ_precision: {min: 0.05704276435698293, mean: 0.06249, std: 0.001817, worst: 0.06122, n: 3}
-    occ_recall: {min: 0.1835445003031113, mean: 0.2039, std: 0.006792, worst: 0.2, n: 3}
-  cluttered-room-v1/v1/planning:
+    occ_iou: {min: 0.0014182323571638924, mean: 0.007378, std: 0.001987, worst: 0.005085, n: 3}
+    occ_precision: {min: 0.05665511449375527, mean: 0.06049, std: 0.001278, worst: 0.05906, n: 3}
+    occ_recall: {min: 0.18823529411764706, mean: 0.1882, std: 0.0, worst: 0.1882, n: 3}
+  cluttered-room-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.281370849898478, mean: 5.281, std: 6.28e-16, worst: 5.281, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.107484662254864, mean: 5.057, std: 0.01683, worst: 5.07, n: 3}
-  cluttered-room-v1/v1/stereo:
+  cluttered-room-v2/v1/stereo:
     bad0.5_pct: {max: 10.511423717242202, mean: 9.879, std: 0.2109, worst: 10.09, n: 3}
     bad1_pct: {max: 8.748251672716357, mean: 8.558, std: 0.06348, worst: 8.628, n: 3}
     bad2_pct: {max: 8.360193505598556, mean: 8.193, std: 0.05568, worst: 8.243, n: 3}
@@ -1043,15 +1043,15 @@ jobs:
     epe_px[1-2m]: {max: 0.282076835865435, mean: 0.2298, std: 0.01741, worst: 0.2485, n: 3}
     epe_px[2-3m]: {max: 0.1919463827972378, mean: 0.1328, std: 0.01971, worst: 0.1544, n: 3}
     epe_px[3-4.5m]: {max: 0.6138162269574484, mean: 0.5123, std: 0.03385, worst: 0.5514, n: 3}
-    occ_iou: {min: 0.3201907340980019, mean: 0.449, std: 0.04295, worst: 0.4125, n: 3}
-    occ_precision: {min: 0.602605119997545, mean: 0.7882, std: 0.06188, worst: 0.7468, n: 3}
+    occ_iou: {min: 0.36380593081686896, mean: 0.4792, std: 0.03846, worst: 0.4514, n: 3}
+    occ_precision: {min: 0.7035938824274707, mean: 0.8342, std: 0.04353, worst: 0.8058, n: 3}
     occ_recall: {min: 0.9350516603371689, mean: 0.9789, std: 0.01462, worst: 0.962, n: 3}
-  cluttered-room-v1/v2/planning:
+  cluttered-room-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.538023886700076, mean: 5.323, std: 0.07174, worst: 5.406, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.523909169000638, mean: 5.137, std: 0.1291, worst: 5.286, n: 3}
-  cluttered-room-v1/v2/stereo:
+  cluttered-room-v2/v2/stereo:
     bad0.5_pct: {max: 10.414007019172285, mean: 9.951, std: 0.1542, worst: 10.12, n: 3}
     bad1_pct: {max: 8.894502907404643, mean: 8.678, std: 0.0721, worst: 8.761, n: 3}
     bad2_pct: {max: 8.489880402310936, mean: 8.3, std: 0.06344, worst: 8.362, n: 3}
@@ -1085,10 +1085,10 @@ jobs:
     epe_px[1-2m]: {max: 0.3467769913996235, mean: 0.1642, std: 0.06085, worst: 0.218, n: 3}
     epe_px[2-3m]: {max: 0.18583244239566135, mean: 0.1677, std: 0.006039, worst: 0.1739, n: 3}
     epe_px[3-4.5m]: {max: 1.308521338368213, mean: 0.7064, std: 0.2007, worst: 0.9329, n: 3}
-    occ_iou: {min: 0.3825757456354395, mean: 0.4435, std: 0.02029, worst: 0.4211, n: 3}
-    occ_precision: {min: 0.6816328102873633, mean: 0.7973, std: 0.03855, worst: 0.7667, n: 3}
-    occ_recall: {min: 0.848523208904228, mean: 0.9618, std: 0.03774, worst: 0.9186, n: 3}
-  corridor-gap-v1/v0/episode-oracle:
+    occ_iou: {min: 0.45159775912893607, mean: 0.4879, std: 0.01209, worst: 0.4741, n: 3}
+    occ_precision: {min: 0.7590088989371575, mean: 0.8503, std: 0.03042, worst: 0.8258, n: 3}
+    occ_recall: {min: 0.8505056687897778, mean: 0.9581, std: 0.03586, worst: 0.9186, n: 3}
+  corridor-gap-v2/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1109,42 +1109,42 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 10.899999999999244, mean: 10.9, std: 0.0, worst: 10.9, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  corridor-gap-v1/v0/episode-stereo:
-    bad2_pct_mean: {max: 8.955854122537142, mean: 7.505, std: 0.4837, worst: 8.063, n: 3}
+  corridor-gap-v2/v0/episode-stereo:
+    bad2_pct_mean: {max: 8.810716839451654, mean: 7.935, std: 0.292, worst: 8.116, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct_mean: {min: 91.68396258587401, mean: 93.12, std: 0.4776, worst: 92.57, n: 3}
-    distance_to_goal_m: {max: 0.2529530633220738, mean: 0.2262, std: 0.008915, worst: 0.2362, n: 3}
-    epe_px_mean: {max: 0.41227062144518967, mean: 0.2844, std: 0.04263, worst: 0.3335, n: 3}
+    density_pct_mean: {min: 91.88846562640342, mean: 92.7, std: 0.2717, worst: 92.53, n: 3}
+    distance_to_goal_m: {max: 0.24008849461113127, mean: 0.2105, std: 0.009865, worst: 0.2219, n: 3}
+    epe_px_mean: {max: 0.3796700705491675, mean: 0.322, std: 0.01922, worst: 0.3353, n: 3}
     evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    min_clearance_m: {min: 0.06694025838017556, mean: 0.09041, std: 0.007823, worst: 0.08583, n: 3}
-    occ_iou_mean: {min: 0.33783150327998634, mean: 0.3797, std: 0.01396, worst: 0.3707, n: 3}
+    min_clearance_m: {min: 0.04572962448816847, mean: 0.07877, std: 0.01101, worst: 0.06699, n: 3}
+    occ_iou_mean: {min: 0.3449561250644337, mean: 0.4071, std: 0.0207, worst: 0.3832, n: 3}
     occ_precision_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    occ_precision_mean: {min: 0.9406074115302192, mean: 0.9514, std: 0.003604, worst: 0.9474, n: 3}
+    occ_precision_mean: {min: 0.9751754190048542, mean: 0.9794, std: 0.001407, worst: 0.9783, n: 3}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    occ_recall_mean: {min: 0.9733840141403922, mean: 0.9888, std: 0.005151, worst: 0.9845, n: 3}
-    path_length_m: {max: 5.9638570207064046, mean: 5.432, std: 0.1774, worst: 5.636, n: 3}
-    provisional_steps: {max: 29.04896671653443, mean: 6.333, std: 7.572, worst: 15.0, n: 3}
+    occ_recall_mean: {min: 0.9884535721132967, mean: 0.9918, std: 0.001116, worst: 0.991, n: 3}
+    path_length_m: {max: 5.938713644375716, mean: 5.576, std: 0.1209, worst: 5.646, n: 3}
+    provisional_steps: {max: 6.196152422706632, mean: 1.0, std: 1.732, worst: 3.0, n: 3}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    reward_total: {min: 13.906314697939406, mean: 14.04, std: 0.04583, worst: 13.99, n: 3}
+    reward_total: {min: 13.939004131542577, mean: 14.01, std: 0.0235, worst: 13.99, n: 3}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    spl: {min: 0.8741997663376506, mean: 0.9672, std: 0.03101, worst: 0.9315, n: 3}
-    spl_vs_oracle: {min: 0.8824665855592146, mean: 0.9764, std: 0.03131, worst: 0.9403, n: 3}
+    spl: {min: 0.8797892096425247, mean: 0.9419, std: 0.02069, worst: 0.9298, n: 3}
+    spl_vs_oracle: {min: 0.8881088851094574, mean: 0.9508, std: 0.02088, worst: 0.9386, n: 3}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    time_to_goal_s: {max: 13.887450786637668, mean: 12.3, std: 0.5292, worst: 12.9, n: 3}
+    time_to_goal_s: {max: 13.319615242269641, mean: 12.8, std: 0.1732, worst: 12.9, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  corridor-gap-v1/v0/planning:
+  corridor-gap-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
-  corridor-gap-v1/v0/stereo:
+  corridor-gap-v2/v0/stereo:
     bad0.5_pct: {max: 8.015718010776157, mean: 7.766, std: 0.08322, worst: 7.861, n: 3}
     bad1_pct: {max: 6.581036877161049, mean: 6.469, std: 0.03751, worst: 6.494, n: 3}
     bad2_pct: {max: 6.4520422090575185, mean: 6.362, std: 0.03014, worst: 6.383, n: 3}
@@ -1179,15 +1179,15 @@ jobs:
     epe_px[1-2m]: {max: 0.49286683459268654, mean: 0.3542, std: 0.04621, worst: 0.3926, n: 3}
     epe_px[2-3m]: {max: 0.2431532958311571, mean: 0.1441, std: 0.03301, worst: 0.1813, n: 3}
     epe_px[3-4.5m]: {max: 0.6846142744889978, mean: 0.434, std: 0.08353, worst: 0.5191, n: 3}
-    occ_iou: {min: 0.39117356995532554, mean: 0.3987, std: 0.002524, worst: 0.3962, n: 3}
-    occ_precision: {min: 0.9053309900696006, mean: 0.9338, std: 0.009485, worst: 0.9236, n: 3}
+    occ_iou: {min: 0.3965102230372261, mean: 0.4056, std: 0.003028, worst: 0.4038, n: 3}
+    occ_precision: {min: 0.9215689018924419, mean: 0.9435, std: 0.007309, worst: 0.9351, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  corridor-gap-v1/v1/planning:
+  corridor-gap-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
-  corridor-gap-v1/v1/stereo:
+  corridor-gap-v2/v1/stereo:
     bad0.5_pct: {max: 8.22856610691123, mean: 7.714, std: 0.1714, worst: 7.815, n: 3}
     bad1_pct: {max: 6.5933130496665635, mean: 6.527, std: 0.02205, worst: 6.553, n: 3}
     bad2_pct: {max: 6.500416918067051, mean: 6.422, std: 0.02629, worst: 6.452, n: 3}
@@ -1221,15 +1221,15 @@ jobs:
     epe_px[1-2m]: {max: 0.4739391414793763, mean: 0.3786, std: 0.03177, worst: 0.4142, n: 3}
     epe_px[2-3m]: {max: 0.1874351409455159, mean: 0.1036, std: 0.02795, worst: 0.1359, n: 3}
     epe_px[3-4.5m]: {max: 0.5623656782629252, mean: 0.3835, std: 0.05961, worst: 0.4463, n: 3}
-    occ_iou: {min: 0.3720354009570953, mean: 0.3976, std: 0.00853, worst: 0.3879, n: 3}
-    occ_precision: {min: 0.8622337774044891, mean: 0.9122, std: 0.01667, worst: 0.8957, n: 3}
+    occ_iou: {min: 0.3981836851800938, mean: 0.4042, std: 0.002016, worst: 0.4025, n: 3}
+    occ_precision: {min: 0.8856253426265043, mean: 0.9213, std: 0.01188, worst: 0.9119, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  corridor-gap-v1/v2/planning:
+  corridor-gap-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 3}
-  corridor-gap-v1/v2/stereo:
+  corridor-gap-v2/v2/stereo:
     bad0.5_pct: {max: 7.859535989411106, mean: 7.735, std: 0.04144, worst: 7.761, n: 3}
     bad1_pct: {max: 6.692531180929971, mean: 6.46, std: 0.07761, worst: 6.511, n: 3}
     bad2_pct: {max: 6.601215292674849, mean: 6.361, std: 0.08011, worst: 6.414, n: 3}
@@ -1264,15 +1264,15 @@ jobs:
     epe_px[1-2m]: {max: 0.4611523148969137, mean: 0.3617, std: 0.03314, worst: 0.3892, n: 3}
     epe_px[2-3m]: {max: 0.15746557152906177, mean: 0.09874, std: 0.01957, worst: 0.1213, n: 3}
     epe_px[3-4.5m]: {max: 0.6733921123011498, mean: 0.373, std: 0.1001, worst: 0.4589, n: 3}
-    occ_iou: {min: 0.37606976588729374, mean: 0.4044, std: 0.009439, worst: 0.3937, n: 3}
-    occ_precision: {min: 0.8928059549977796, mean: 0.9288, std: 0.01201, worst: 0.9161, n: 3}
+    occ_iou: {min: 0.3817653802159121, mean: 0.4074, std: 0.00856, worst: 0.4013, n: 3}
+    occ_precision: {min: 0.8860512292021883, mean: 0.9322, std: 0.01538, worst: 0.9156, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  empty-room-v1/v0/planning:
+  empty-room-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
-  empty-room-v1/v0/stereo:
+  empty-room-v2/v0/stereo:
     bad0.5_pct: {max: 7.594294930004405, mean: 6.809, std: 0.2618, worst: 7.097, n: 3}
     bad1_pct: {max: 7.127357793463774, mean: 6.408, std: 0.2398, worst: 6.676, n: 3}
     bad2_pct: {max: 6.990195060450517, mean: 6.277, std: 0.2378, worst: 6.544, n: 3}
@@ -1308,15 +1308,15 @@ jobs:
     epe_px[1-2m]: {max: 0.2279807092753638, mean: 0.2101, std: 0.00595, worst: 0.2148, n: 3}
     epe_px[2-3m]: {max: 0.30406106544538225, mean: 0.2247, std: 0.02644, worst: 0.2541, n: 3}
     epe_px[3-4.5m]: {max: 0.7903301704319088, mean: 0.4665, std: 0.108, worst: 0.585, n: 3}
-    occ_iou: {min: 0.08010993077981057, mean: 0.2286, std: 0.04949, worst: 0.2, n: 3}
-    occ_precision: {min: 0.6334402104803712, mean: 0.7778, std: 0.04811, worst: 0.75, n: 3}
+    occ_iou: {min: 0.21428571428571427, mean: 0.2143, std: 0.0, worst: 0.2143, n: 3}
+    occ_precision: {min: 0.8181818181818182, mean: 0.8182, std: 0.0, worst: 0.8182, n: 3}
     occ_recall: {min: 0.8333333333333334, mean: 0.8333, std: 0.0, worst: 0.8333, n: 3}
-  empty-room-v1/v1/planning:
+  empty-room-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
-  empty-room-v1/v1/stereo:
+  empty-room-v2/v1/stereo:
     bad0.5_pct: {max: 7.230434412797138, mean: 6.576, std: 0.2181, worst: 6.793, n: 3}
     bad1_pct: {max: 6.671292521108024, mean: 6.105, std: 0.1888, worst: 6.258, n: 3}
     bad2_pct: {max: 6.588142397115893, mean: 6.0, std: 0.1959, worst: 6.161, n: 3}
@@ -1352,15 +1352,15 @@ jobs:
     epe_px[1-2m]: {max: 0.2590623321724968, mean: 0.2204, std: 0.0129, worst: 0.2326, n: 3}
     epe_px[2-3m]: {max: 0.3809714133996941, mean: 0.2804, std: 0.03351, worst: 0.3022, n: 3}
     epe_px[3-4.5m]: {max: 0.44176664012345945, mean: 0.3049, std: 0.04564, worst: 0.3404, n: 3}
-    occ_iou: {min: 0.3909231940723117, mean: 0.4645, std: 0.02451, worst: 0.4444, n: 3}
-    occ_precision: {min: 0.8850846284089716, mean: 0.9709, std: 0.02859, worst: 0.9429, n: 3}
+    occ_iou: {min: 0.44091438338169525, mean: 0.4777, std: 0.01225, worst: 0.4706, n: 3}
+    occ_precision: {min: 0.9374126017908422, mean: 0.9899, std: 0.0175, worst: 0.9697, n: 3}
     occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-  empty-room-v1/v2/planning:
+  empty-room-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.9500000000000024, mean: 3.95, std: 5.439e-16, worst: 3.95, n: 3}
-  empty-room-v1/v2/stereo:
+  empty-room-v2/v2/stereo:
     bad0.5_pct: {max: 7.414321070716724, mean: 6.823, std: 0.197, worst: 7.048, n: 3}
     bad1_pct: {max: 6.645435747773364, mean: 6.178, std: 0.1557, worst: 6.348, n: 3}
     bad2_pct: {max: 6.4682808779831715, mean: 6.058, std: 0.1366, worst: 6.212, n: 3}
@@ -1396,10 +1396,10 @@ jobs:
     epe_px[1-2m]: {max: 0.24164230024695318, mean: 0.2123, std: 0.009775, worst: 0.2193, n: 3}
     epe_px[2-3m]: {max: 0.29818444467745764, mean: 0.2316, std: 0.02218, worst: 0.2473, n: 3}
     epe_px[3-4.5m]: {max: 0.5685154811381697, mean: 0.3925, std: 0.05868, worst: 0.4566, n: 3}
-    occ_iou: {min: 0.004803317690085462, mean: 0.384, std: 0.1264, worst: 0.2381, n: 3}
-    occ_precision: {min: 0.26280705708118746, mean: 0.8587, std: 0.1986, worst: 0.6316, n: 3}
-    occ_recall: {min: 0.40989024545651126, mean: 0.9048, std: 0.165, worst: 0.7143, n: 3}
-  low-light-v1/v0/episode-oracle:
+    occ_iou: {min: 0.11373228152294335, mean: 0.4067, std: 0.09765, worst: 0.2941, n: 3}
+    occ_precision: {min: 0.5998548305788904, mean: 0.9232, std: 0.1078, worst: 0.8, n: 3}
+    occ_recall: {min: 0.4325411873559025, mean: 0.8852, std: 0.1509, worst: 0.7143, n: 3}
+  low-light-v2/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1420,42 +1420,42 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 6.999999999999672, mean: 7.0, std: 0.0, worst: 7.0, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  low-light-v1/v0/episode-stereo:
-    bad2_pct_mean: {max: 17.433547289144784, mean: 15.78, std: 0.5495, worst: 16.4, n: 3}
+  low-light-v2/v0/episode-stereo:
+    bad2_pct_mean: {max: 18.143325991369462, mean: 16.2, std: 0.647, worst: 16.92, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct_mean: {min: 89.76594652874763, mean: 90.77, std: 0.3332, worst: 90.38, n: 3}
-    distance_to_goal_m: {max: 0.23141513815360634, mean: 0.2205, std: 0.003653, worst: 0.224, n: 3}
-    epe_px_mean: {max: 0.980740508598471, mean: 0.918, std: 0.02092, worst: 0.9421, n: 3}
+    density_pct_mean: {min: 89.11063187137106, mean: 90.54, std: 0.4768, worst: 90.01, n: 3}
+    distance_to_goal_m: {max: 0.2797766799275715, mean: 0.2304, std: 0.01645, worst: 0.2478, n: 3}
+    epe_px_mean: {max: 1.0496757875812486, mean: 0.9399, std: 0.03658, worst: 0.9821, n: 3}
     evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    min_clearance_m: {min: -0.10951880340324682, mean: 0.1934, std: 0.101, worst: 0.1127, n: 3}
-    occ_iou_mean: {min: 0.3799682081690345, mean: 0.4094, std: 0.009811, worst: 0.4011, n: 3}
-    occ_precision_final: {min: 0.7600754969626448, mean: 0.7795, std: 0.00647, worst: 0.772, n: 3}
-    occ_precision_mean: {min: 0.7707893750683197, mean: 0.8112, std: 0.01348, worst: 0.8032, n: 3}
-    occ_recall_final: {min: 0.9639653846068369, mean: 0.992, std: 0.009333, worst: 0.9812, n: 3}
-    occ_recall_mean: {min: 0.9428485828364354, mean: 0.9717, std: 0.009626, worst: 0.9606, n: 3}
-    path_length_m: {max: 3.9057490082880157, mean: 3.542, std: 0.1213, worst: 3.66, n: 3}
-    provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
+    min_clearance_m: {min: 0.021071311917766483, mean: 0.1609, std: 0.04662, worst: 0.1193, n: 3}
+    occ_iou_mean: {min: 0.403314908547166, mean: 0.4222, std: 0.006288, worst: 0.4178, n: 3}
+    occ_precision_final: {min: 0.7051526752297382, mean: 0.8377, std: 0.04419, worst: 0.8072, n: 3}
+    occ_precision_mean: {min: 0.8147730209307934, mean: 0.8533, std: 0.01284, worst: 0.8386, n: 3}
+    occ_recall_final: {min: 0.9545300643180974, mean: 0.9914, std: 0.01231, worst: 0.9773, n: 3}
+    occ_recall_mean: {min: 0.9334265343543813, mean: 0.9656, std: 0.01071, worst: 0.9532, n: 3}
+    path_length_m: {max: 3.508988550818884, mean: 3.475, std: 0.01145, worst: 3.483, n: 3}
+    provisional_steps: {max: 2.065384140902211, mean: 0.3333, std: 0.5774, worst: 1.0, n: 3}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    reward_total: {min: 11.2621709705139, mean: 11.86, std: 0.1991, worst: 11.68, n: 3}
+    reward_total: {min: 11.711513777420262, mean: 11.99, std: 0.0938, worst: 11.89, n: 3}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    spl: {min: 0.807421864513016, mean: 0.9002, std: 0.03093, worst: 0.8704, n: 3}
-    spl_vs_oracle: {min: 0.84980615090461, mean: 0.9475, std: 0.03255, worst: 0.9161, n: 3}
+    spl: {min: 0.9077979577291808, mean: 0.9169, std: 0.003026, worst: 0.9147, n: 3}
+    spl_vs_oracle: {min: 0.9554513224907408, mean: 0.965, std: 0.003185, worst: 0.9627, n: 3}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    time_to_goal_s: {max: 16.901694671870384, mean: 11.0, std: 1.967, worst: 12.8, n: 3}
+    time_to_goal_s: {max: 12.645627530333849, mean: 9.567, std: 1.026, worst: 10.7, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  low-light-v1/v0/planning:
+  low-light-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.5642135623730944, mean: 3.564, std: 0.0, worst: 3.564, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4048562501747557, mean: 3.405, std: 0.0, worst: 3.405, n: 3}
-  low-light-v1/v0/stereo:
+  low-light-v2/v0/stereo:
     bad0.5_pct: {max: 42.171533820560455, mean: 41.6, std: 0.1905, worst: 41.81, n: 3}
     bad1_pct: {max: 32.54193531578214, mean: 31.9, std: 0.2153, worst: 32.12, n: 3}
     bad2_pct: {max: 19.738841625581028, mean: 19.15, std: 0.1949, worst: 19.35, n: 3}
@@ -1487,15 +1487,15 @@ jobs:
     epe_px[1-2m]: {max: 0.9574399440874414, mean: 0.8748, std: 0.02755, worst: 0.8907, n: 3}
     epe_px[2-3m]: {max: 1.7835344894986584, mean: 1.521, std: 0.08736, worst: 1.621, n: 3}
     epe_px[3-4.5m]: {max: 4.0610080392946495, mean: 3.639, std: 0.1406, worst: 3.788, n: 3}
-    occ_iou: {min: 0.1563679390110007, mean: 0.3113, std: 0.05166, worst: 0.2535, n: 3}
-    occ_precision: {min: 0.34679108549547516, mean: 0.6911, std: 0.1148, worst: 0.5593, n: 3}
+    occ_iou: {min: 0.18067866596236296, mean: 0.3133, std: 0.04422, worst: 0.2656, n: 3}
+    occ_precision: {min: 0.47448316312083494, mean: 0.7231, std: 0.08288, worst: 0.6275, n: 3}
     occ_recall: {min: 0.795641057273186, mean: 0.9111, std: 0.03849, worst: 0.8667, n: 3}
-  low-light-v1/v1/planning:
+  low-light-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.7402229439725265, mean: 3.55, std: 0.06327, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.5313478423097324, mean: 3.378, std: 0.05119, worst: 3.41, n: 3}
-  low-light-v1/v1/stereo:
+  low-light-v2/v1/stereo:
     bad0.5_pct: {max: 46.914288041647254, mean: 42.76, std: 1.384, worst: 43.59, n: 3}
     bad1_pct: {max: 36.35736868946906, mean: 32.92, std: 1.144, worst: 33.7, n: 3}
     bad2_pct: {max: 22.65979241730905, mean: 19.93, std: 0.9114, worst: 20.63, n: 3}
@@ -1527,15 +1527,15 @@ jobs:
     epe_px[1-2m]: {max: 0.9804402290633575, mean: 0.9152, std: 0.02176, worst: 0.9368, n: 3}
     epe_px[2-3m]: {max: 3.6958007349497066, mean: 1.937, std: 0.5863, worst: 2.413, n: 3}
     epe_px[3-4.5m]: {max: 5.085456876623819, mean: 3.542, std: 0.5145, worst: 4.09, n: 3}
-    occ_iou: {min: 0.2384894631709473, mean: 0.31, std: 0.02382, worst: 0.2857, n: 3}
-    occ_precision: {min: 0.5069582154615546, mean: 0.6279, std: 0.04031, worst: 0.5862, n: 3}
-    occ_recall: {min: 0.8594179396965301, mean: 0.9611, std: 0.03391, worst: 0.9375, n: 3}
-  low-light-v1/v2/planning:
+    occ_iou: {min: 0.21050574705705077, mean: 0.3466, std: 0.04537, worst: 0.3, n: 3}
+    occ_precision: {min: 0.5285732111200732, mean: 0.6748, std: 0.04875, worst: 0.6415, n: 3}
+    occ_recall: {min: 0.8044715503156155, mean: 0.9015, std: 0.03233, worst: 0.875, n: 3}
+  low-light-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 3.605634918610404, mean: 3.606, std: 0.0, worst: 3.606, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.4744259576919205, mean: 3.427, std: 0.01565, worst: 3.446, n: 3}
-  low-light-v1/v2/stereo:
+  low-light-v2/v2/stereo:
     bad0.5_pct: {max: 46.957337558086245, mean: 42.56, std: 1.466, worst: 44.08, n: 3}
     bad1_pct: {max: 36.89266562462785, mean: 32.46, std: 1.477, worst: 34.05, n: 3}
     bad2_pct: {max: 23.620367347798524, mean: 19.73, std: 1.298, worst: 21.13, n: 3}
@@ -1568,10 +1568,10 @@ jobs:
     epe_px[1-2m]: {max: 0.9784404241552944, mean: 0.926, std: 0.01749, worst: 0.944, n: 3}
     epe_px[2-3m]: {max: 3.0634801206242166, mean: 1.475, std: 0.5295, worst: 2.085, n: 3}
     epe_px[3-4.5m]: {max: 4.908374404111541, mean: 3.502, std: 0.4687, worst: 4.043, n: 3}
-    occ_iou: {min: 0.05827692507565718, mean: 0.4031, std: 0.115, worst: 0.2973, n: 3}
-    occ_precision: {min: 0.4238591942413913, mean: 0.776, std: 0.1174, worst: 0.6667, n: 3}
-    occ_recall: {min: 0.8745150383333687, mean: 0.9003, std: 0.008604, worst: 0.8919, n: 3}
-  textureless-wall-v1/v0/episode-oracle:
+    occ_iou: {min: 0.07598617993255874, mean: 0.4169, std: 0.1136, worst: 0.3077, n: 3}
+    occ_precision: {min: 0.4537180333483089, mean: 0.7962, std: 0.1141, worst: 0.6923, n: 3}
+    occ_recall: {min: 0.7970257275078161, mean: 0.8801, std: 0.0277, worst: 0.8485, n: 3}
+  textureless-wall-v2/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
@@ -1592,42 +1592,42 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     time_to_goal_s: {max: 7.899999999999573, mean: 7.9, std: 0.0, worst: 7.9, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  textureless-wall-v1/v0/episode-stereo:
-    bad2_pct_mean: {max: 15.334816296446752, mean: 14.01, std: 0.4426, worst: 14.31, n: 3}
+  textureless-wall-v2/v0/episode-stereo:
+    bad2_pct_mean: {max: 19.615694113603247, mean: 15.5, std: 1.371, worst: 16.87, n: 3}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    density_pct_mean: {min: 85.00095740178561, mean: 86.41, std: 0.47, worst: 86.09, n: 3}
-    distance_to_goal_m: {max: 0.2469427708663153, mean: 0.2131, std: 0.01128, worst: 0.2257, n: 3}
-    epe_px_mean: {max: 0.1922756808696023, mean: 0.1743, std: 0.00599, worst: 0.1812, n: 3}
+    density_pct_mean: {min: 80.92390840599998, mean: 84.93, std: 1.334, worst: 83.6, n: 3}
+    distance_to_goal_m: {max: 0.22464950467442515, mean: 0.2174, std: 0.002413, worst: 0.22, n: 3}
+    epe_px_mean: {max: 0.22447388951435152, mean: 0.18, std: 0.01482, worst: 0.197, n: 3}
     evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    min_clearance_m: {min: 0.2141596160442965, mean: 0.3111, std: 0.03232, worst: 0.2749, n: 3}
-    occ_iou_mean: {min: 0.4676135854321096, mean: 0.4773, std: 0.003228, worst: 0.4743, n: 3}
-    occ_precision_final: {min: 0.9814518296942597, mean: 0.9893, std: 0.002606, worst: 0.9866, n: 3}
-    occ_precision_mean: {min: 0.9307968475717187, mean: 0.9724, std: 0.01385, worst: 0.9565, n: 3}
+    min_clearance_m: {min: 0.25359561514496404, mean: 0.2852, std: 0.01054, worst: 0.2766, n: 3}
+    occ_iou_mean: {min: 0.4591824015940638, mean: 0.4693, std: 0.00338, worst: 0.4662, n: 3}
+    occ_precision_final: {min: 0.9901994554126546, mean: 0.9924, std: 0.0007288, worst: 0.9915, n: 3}
+    occ_precision_mean: {min: 0.9798213935651754, mean: 0.9867, std: 0.002288, worst: 0.9851, n: 3}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    occ_recall_mean: {min: 0.9790177330821836, mean: 0.9824, std: 0.001144, worst: 0.9814, n: 3}
-    path_length_m: {max: 4.264389839191473, mean: 4.076, std: 0.06265, worst: 4.143, n: 3}
+    occ_recall_mean: {min: 0.9369746719213525, mean: 0.9588, std: 0.007269, worst: 0.9533, n: 3}
+    path_length_m: {max: 4.326151944652865, mean: 4.068, std: 0.08601, worst: 4.167, n: 3}
     provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    reward_total: {min: 11.691659240525121, mean: 12.18, std: 0.164, worst: 11.99, n: 3}
+    reward_total: {min: 11.983498431346707, mean: 12.21, std: 0.07636, worst: 12.12, n: 3}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-    spl: {min: 0.8511645191249422, mean: 0.8922, std: 0.01367, worst: 0.8777, n: 3}
-    spl_vs_oracle: {min: 0.8910833039307681, mean: 0.934, std: 0.01431, worst: 0.9189, n: 3}
+    spl: {min: 0.8380997964688272, mean: 0.8941, std: 0.01868, worst: 0.8726, n: 3}
+    spl_vs_oracle: {min: 0.8774058585394605, mean: 0.9361, std: 0.01955, worst: 0.9135, n: 3}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
-    time_to_goal_s: {max: 15.62571833461407, mean: 11.03, std: 1.531, worst: 12.8, n: 3}
+    time_to_goal_s: {max: 13.043074902771002, mean: 10.7, std: 0.781, worst: 11.6, n: 3}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 3}
-  textureless-wall-v1/v0/planning:
+  textureless-wall-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.112741699796952, mean: 4.113, std: 0.0, worst: 4.113, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.8337120820892276, mean: 3.834, std: 5.439e-16, worst: 3.834, n: 3}
-  textureless-wall-v1/v0/stereo:
+  textureless-wall-v2/v0/stereo:
     bad0.5_pct: {max: 56.51613881432594, mean: 56.27, std: 0.08205, worst: 56.36, n: 3}
     bad1_pct: {max: 56.01822332159181, mean: 55.84, std: 0.05786, worst: 55.91, n: 3}
     bad2_pct: {max: 55.86629524169085, mean: 55.69, std: 0.05785, worst: 55.75, n: 3}
@@ -1662,15 +1662,15 @@ jobs:
     epe_px[1-2m]: {max: 0.2919007588886858, mean: 0.2778, std: 0.004701, worst: 0.2827, n: 3}
     epe_px[2-3m]: {max: 1.355030266887566, mean: 1.044, std: 0.1038, worst: 1.147, n: 3}
     epe_px[3-4.5m]: {max: 1.8527800526353109, mean: 1.304, std: 0.1828, worst: 1.485, n: 3}
-    occ_iou: {min: 0.2900167195913489, mean: 0.3671, std: 0.0257, worst: 0.3375, n: 3}
-    occ_precision: {min: 0.636247896304537, mean: 0.8588, std: 0.07417, worst: 0.7736, n: 3}
+    occ_iou: {min: 0.330122777400926, mean: 0.3708, std: 0.01355, worst: 0.3553, n: 3}
+    occ_precision: {min: 0.7227808876701922, mean: 0.9066, std: 0.06127, worst: 0.8367, n: 3}
     occ_recall: {min: 0.9814814814814815, mean: 0.9815, std: 0.0, worst: 0.9815, n: 3}
-  textureless-wall-v1/v1/planning:
+  textureless-wall-v2/v1/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.302382392861048, mean: 4.044, std: 0.08623, worst: 4.113, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 4.016808067601546, mean: 3.765, std: 0.08399, worst: 3.834, n: 3}
-  textureless-wall-v1/v1/stereo:
+  textureless-wall-v2/v1/stereo:
     bad0.5_pct: {max: 57.40435569565973, mean: 56.21, std: 0.3967, worst: 56.56, n: 3}
     bad1_pct: {max: 56.549553726454945, mean: 55.77, std: 0.2585, worst: 55.96, n: 3}
     bad2_pct: {max: 56.344151313568474, mean: 55.66, std: 0.2281, worst: 55.83, n: 3}
@@ -1705,15 +1705,15 @@ jobs:
     epe_px[1-2m]: {max: 0.6141902268349225, mean: 0.3372, std: 0.09235, worst: 0.4437, n: 3}
     epe_px[2-3m]: {max: 1.822783767734975, mean: 0.9152, std: 0.3025, worst: 1.142, n: 3}
     epe_px[3-4.5m]: {max: 2.65109915524762, mean: 1.033, std: 0.5394, worst: 1.372, n: 3}
-    occ_iou: {min: 0.3605088072966145, mean: 0.4074, std: 0.01564, worst: 0.3913, n: 3}
-    occ_precision: {min: 0.785925240117605, mean: 0.8901, std: 0.03471, worst: 0.85, n: 3}
+    occ_iou: {min: 0.3802567658226961, mean: 0.4115, std: 0.01042, worst: 0.4, n: 3}
+    occ_precision: {min: 0.874905050707731, mean: 0.9323, std: 0.01913, worst: 0.9143, n: 3}
     occ_recall: {min: 0.8587202738381239, mean: 0.9702, std: 0.03717, worst: 0.9286, n: 3}
-  textureless-wall-v1/v2/planning:
+  textureless-wall-v2/v2/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     astar_length_m: {max: 4.170678474572611, mean: 4.099, std: 0.02391, worst: 4.113, n: 3}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 3}
     smoothed_length_m: {max: 3.895541273155353, mean: 3.819, std: 0.02552, worst: 3.834, n: 3}
-  textureless-wall-v1/v2/stereo:
+  textureless-wall-v2/v2/stereo:
     bad0.5_pct: {max: 56.936621996944446, mean: 56.48, std: 0.1525, worst: 56.61, n: 3}
     bad1_pct: {max: 55.90785931106818, mean: 55.88, std: 0.009354, worst: 55.89, n: 3}
     bad2_pct: {max: 55.78995640396539, mean: 55.73, std: 0.019, worst: 55.75, n: 3}
@@ -1747,6 +1747,6 @@ jobs:
     epe_px[1-2m]: {max: 0.37535017378258867, mean: 0.3004, std: 0.02498, worst: 0.3179, n: 3}
     epe_px[2-3m]: {max: 1.3732390906760579, mean: 1.118, std: 0.08517, worst: 1.214, n: 3}
     epe_px[3-4.5m]: {max: 1.6026811108344792, mean: 1.355, std: 0.08263, worst: 1.422, n: 3}
-    occ_iou: {min: 0.21014881996020782, mean: 0.3672, std: 0.05235, worst: 0.3068, n: 3}
-    occ_precision: {min: 0.4083499576976831, mean: 0.8131, std: 0.1349, worst: 0.661, n: 3}
-    occ_recall: {min: 0.9631181403410319, mean: 0.994, std: 0.01031, worst: 0.9821, n: 3}
+    occ_iou: {min: 0.292253909823064, mean: 0.3874, std: 0.03173, worst: 0.3514, n: 3}
+    occ_precision: {min: 0.7533056300254114, mean: 0.8948, std: 0.04716, worst: 0.8409, n: 3}
+    occ_recall: {min: 0.957165759388651, mean: 0.9881, std: 0.01031, worst: 0.9821, n: 3}

@@ -1,4 +1,4 @@
-# Derived by `stereonav run smoke --seeds 5 --derive-thresholds` on 2026-12-16: per job (its key without the seed)
+# Derived by `stereonav run smoke --seeds 5 --derive-thresholds` on 2026-12-17: per job (its key without the seed)
 # and metric, a bound 3 std beyond the mean over the seeds in the worse direction (rates: the worst seen).
 # See sim/harness/thresholds.py.
 format: 1
@@ -6,7 +6,7 @@ suite: smoke
 k: 3.0
 seeds: 5
 jobs:
-  box-1m-v1/v0/episode-oracle:
+  box-1m-v2/v0/episode-oracle:
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
@@ -27,37 +27,37 @@ jobs:
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     time_to_goal_s: {max: 5.3999999999998485, mean: 5.4, std: 0.0, worst: 5.4, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-  box-1m-v1/v0/episode-stereo:
-    bad2_pct_mean: {max: 6.2514756028745655, mean: 5.858, std: 0.1313, worst: 6.078, n: 5}
+  box-1m-v2/v0/episode-stereo:
+    bad2_pct_mean: {max: 5.94108250451996, mean: 5.793, std: 0.04923, worst: 5.848, n: 5}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    density_pct_mean: {min: 94.35888583785275, mean: 94.71, std: 0.1158, worst: 94.51, n: 5}
-    distance_to_goal_m: {max: 0.21657123352554095, mean: 0.2137, std: 0.0009415, worst: 0.2154, n: 5}
-    epe_px_mean: {max: 0.20883078903143354, mean: 0.1921, std: 0.005578, worst: 0.2009, n: 5}
+    density_pct_mean: {min: 94.62365059187161, mean: 94.76, std: 0.04644, worst: 94.7, n: 5}
+    distance_to_goal_m: {max: 0.21332570355633354, mean: 0.2133, std: 3.103e-17, worst: 0.2133, n: 5}
+    epe_px_mean: {max: 0.1992651949594247, mean: 0.1905, std: 0.002924, worst: 0.1942, n: 5}
     evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    min_clearance_m: {min: 0.09958502924521175, mean: 0.1153, std: 0.005242, worst: 0.1059, n: 5}
-    occ_iou_mean: {min: 0.44397170215039344, mean: 0.4529, std: 0.002972, worst: 0.4499, n: 5}
-    occ_precision_final: {min: 0.9661338072057126, mean: 0.9736, std: 0.002478, worst: 0.9703, n: 5}
-    occ_precision_mean: {min: 0.9657536132535174, mean: 0.9804, std: 0.004888, worst: 0.9731, n: 5}
+    min_clearance_m: {min: 0.11765632285405443, mean: 0.1177, std: 0.0, worst: 0.1177, n: 5}
+    occ_iou_mean: {min: 0.4438997524707781, mean: 0.4477, std: 0.001261, worst: 0.4462, n: 5}
+    occ_precision_final: {min: 0.9795255903020792, mean: 0.9857, std: 0.002064, worst: 0.983, n: 5}
+    occ_precision_mean: {min: 0.9856537647926268, mean: 0.9918, std: 0.002056, worst: 0.9893, n: 5}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    occ_recall_mean: {min: 0.9571644847304783, mean: 0.9721, std: 0.00497, worst: 0.969, n: 5}
-    path_length_m: {max: 2.5787980622235014, mean: 2.459, std: 0.03998, worst: 2.477, n: 5}
+    occ_recall_mean: {min: 0.9609231897601255, mean: 0.9665, std: 0.001866, worst: 0.9633, n: 5}
+    path_length_m: {max: 2.476740787191885, mean: 2.477, std: 0.0, worst: 2.477, n: 5}
     provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    reward_total: {min: 11.156346727149465, mean: 11.23, std: 0.0233, worst: 11.18, n: 5}
+    reward_total: {min: 11.236674296443665, mean: 11.24, std: 0.0, worst: 11.24, n: 5}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    spl: {min: 0.8678381725876905, mean: 0.9134, std: 0.01518, worst: 0.9066, n: 5}
-    spl_vs_oracle: {min: 0.9696014255052151, mean: 1.02, std: 0.01696, worst: 1.013, n: 5}
+    spl: {min: 0.9065944209437775, mean: 0.9066, std: 0.0, worst: 0.9066, n: 5}
+    spl_vs_oracle: {min: 1.012902256052052, mean: 1.013, std: 0.0, worst: 1.013, n: 5}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    time_to_goal_s: {max: 8.070820393249491, mean: 7.4, std: 0.2236, worst: 7.8, n: 5}
+    time_to_goal_s: {max: 7.299999999999639, mean: 7.3, std: 0.0, worst: 7.3, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-  box-1m-v1/v0/stereo:
+  box-1m-v2/v0/stereo:
     bad0.5_pct: {max: 7.574534472368098, mean: 7.273, std: 0.1005, worst: 7.431, n: 5}
     bad1_pct: {max: 6.857975998095263, mean: 6.56, std: 0.09926, worst: 6.726, n: 5}
     bad2_pct: {max: 6.703180069559314, mean: 6.392, std: 0.1038, worst: 6.566, n: 5}
@@ -91,10 +91,10 @@ jobs:
     epe_px[1-2m]: {max: 0.7391335281046965, mean: 0.6217, std: 0.03914, worst: 0.6774, n: 5}
     epe_px[2-3m]: {max: 1.2877373471191098, mean: 0.973, std: 0.1049, worst: 1.135, n: 5}
     epe_px[3-4.5m]: {max: 2.147851978862625, mean: 1.361, std: 0.2622, worst: 1.767, n: 5}
-    occ_iou: {min: 0.30966923805913543, mean: 0.3464, std: 0.01224, worst: 0.3333, n: 5}
-    occ_precision: {min: 0.7230556242090126, mean: 0.8251, std: 0.03403, worst: 0.7879, n: 5}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-  box-1m-v1/v1/stereo:
+    occ_iou: {min: 0.30700936199185747, mean: 0.3662, std: 0.01973, worst: 0.3333, n: 5}
+    occ_precision: {min: 0.8607848045907391, mean: 0.9036, std: 0.01427, worst: 0.8929, n: 5}
+    occ_recall: {min: 0.9486119737833376, mean: 0.9933, std: 0.01491, worst: 0.9667, n: 5}
+  box-1m-v2/v1/stereo:
     bad0.5_pct: {max: 8.219643534406497, mean: 7.354, std: 0.2886, worst: 7.675, n: 5}
     bad1_pct: {max: 7.37015373687701, mean: 6.727, std: 0.2144, worst: 6.98, n: 5}
     bad2_pct: {max: 7.237958955710165, mean: 6.581, std: 0.2191, worst: 6.847, n: 5}
@@ -128,51 +128,51 @@ jobs:
     epe_px[1-2m]: {max: 0.3241973401451198, mean: 0.2154, std: 0.03628, worst: 0.2644, n: 5}
     epe_px[2-3m]: {max: 1.3785497489382044, mean: 1.044, std: 0.1114, worst: 1.191, n: 5}
     epe_px[3-4.5m]: {max: 1.8374057086084594, mean: 1.446, std: 0.1304, worst: 1.645, n: 5}
-    occ_iou: {min: 0.3356270129429102, mean: 0.4238, std: 0.0294, worst: 0.3913, n: 5}
-    occ_precision: {min: 0.8420521858301775, mean: 0.9113, std: 0.02308, worst: 0.8788, n: 5}
-    occ_recall: {min: 0.9065672250606138, mean: 0.9879, std: 0.0271, worst: 0.9394, n: 5}
-  box-2m-v1/v0/episode-calibrated:
-    calib_baseline_err_rel: {max: 0.0004493067743543197, mean: 0.0001369, std: 0.0001041, worst: 0.0002497,
+    occ_iou: {min: 0.3508115441116434, mean: 0.4433, std: 0.03084, worst: 0.4091, n: 5}
+    occ_precision: {min: 0.8861102539994399, mean: 0.9791, std: 0.03098, worst: 0.931, n: 5}
+    occ_recall: {min: 0.8999903331323363, mean: 0.9816, std: 0.02721, worst: 0.9394, n: 5}
+  box-2m-v2/v0/episode-calibrated:
+    calib_baseline_err_rel: {max: 0.0004493067743640726, mean: 0.0001369, std: 0.0001041, worst: 0.0002497,
       n: 5}
-    calib_distortion_err_px: {max: 0.30585362795439075, mean: 0.09579, std: 0.07002, worst: 0.1884, n: 5}
-    calib_epipolar_err_px: {max: 0.008702641834117234, mean: 0.004538, std: 0.001388, worst: 0.006619,
+    calib_distortion_err_px: {max: 0.3058523976786153, mean: 0.09579, std: 0.07002, worst: 0.1884, n: 5}
+    calib_epipolar_err_px: {max: 0.008702641834528426, mean: 0.004538, std: 0.001388, worst: 0.006619,
       n: 5}
-    calib_focal_err_rel: {max: 0.0015849321148744115, mean: 0.0004807, std: 0.0003681, worst: 0.00109,
+    calib_focal_err_rel: {max: 0.001584932114870312, mean: 0.0004807, std: 0.0003681, worst: 0.00109,
       n: 5}
-    calib_principal_point_err_px: {max: 1.0467440855248769, mean: 0.4327, std: 0.2047, worst: 0.6404,
+    calib_principal_point_err_px: {max: 1.0467440855490706, mean: 0.4327, std: 0.2047, worst: 0.6404,
       n: 5}
     collision_moving_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     collision_static_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    distance_to_goal_m: {max: 0.2655709462660137, mean: 0.2294, std: 0.01206, worst: 0.2455, n: 5}
+    distance_to_goal_m: {max: 0.23967494580446017, mean: 0.2334, std: 0.002084, worst: 0.2365, n: 5}
     evasions: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_calibration_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_perception_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     failure_planning_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     left_world_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    min_clearance_m: {min: 0.07363871482116068, mean: 0.1324, std: 0.0196, worst: 0.113, n: 5}
-    occ_iou_mean: {min: 0.441685234240912, mean: 0.4669, std: 0.008402, worst: 0.4547, n: 5}
-    occ_precision_final: {min: 0.9529998781428831, mean: 0.9796, std: 0.008872, worst: 0.9688, n: 5}
-    occ_precision_mean: {min: 0.9325832993709858, mean: 0.966, std: 0.01114, worst: 0.9525, n: 5}
+    min_clearance_m: {min: 0.09438229233398972, mean: 0.1156, std: 0.007073, worst: 0.1108, n: 5}
+    occ_iou_mean: {min: 0.45079231175448387, mean: 0.4706, std: 0.006607, worst: 0.4601, n: 5}
+    occ_precision_final: {min: 0.9613887667183126, mean: 0.9881, std: 0.008915, worst: 0.9748, n: 5}
+    occ_precision_mean: {min: 0.9691736299766348, mean: 0.9826, std: 0.004479, worst: 0.9752, n: 5}
     occ_recall_final: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    occ_recall_mean: {min: 0.9719591162458401, mean: 0.9861, std: 0.004699, worst: 0.982, n: 5}
-    path_length_m: {max: 3.8039346427397653, mean: 3.427, std: 0.1258, worst: 3.625, n: 5}
-    provisional_steps: {max: 4.7115214431215895, mean: 0.8, std: 1.304, worst: 3.0, n: 5}
+    occ_recall_mean: {min: 0.9735437860338937, mean: 0.9832, std: 0.003233, worst: 0.9812, n: 5}
+    path_length_m: {max: 3.475135036807646, mean: 3.342, std: 0.04431, worst: 3.421, n: 5}
+    provisional_steps: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     recoveries: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    reward_total: {min: 11.75536040326119, mean: 12.03, std: 0.09175, worst: 11.93, n: 5}
+    reward_total: {min: 12.079645591372552, mean: 12.14, std: 0.01964, worst: 12.1, n: 5}
     safety_stops: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-    spl: {min: 0.8309310491975114, mean: 0.9307, std: 0.03325, worst: 0.8788, n: 5}
-    spl_vs_oracle: {min: 0.8745494116778196, mean: 0.9795, std: 0.035, worst: 0.9249, n: 5}
+    spl: {min: 0.9160787259193557, mean: 0.9533, std: 0.01242, worst: 0.9311, n: 5}
+    spl_vs_oracle: {min: 0.9641667760244031, mean: 1.003, std: 0.01307, worst: 0.98, n: 5}
     stopped_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
     success_rate: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-    time_to_goal_s: {max: 11.80672207954656, mean: 9.2, std: 0.8689, worst: 10.1, n: 5}
+    time_to_goal_s: {max: 8.616656314599446, mean: 8.08, std: 0.1789, worst: 8.4, n: 5}
     timeout_rate: {max: 0.0, mean: 0.0, std: 0.0, worst: 0.0, n: 5}
-  box-2m-v1/v0/planning:
+  box-2m-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     astar_length_m: {max: 3.5642135623730944, mean: 3.564, std: 0.0, worst: 3.564, n: 5}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     smoothed_length_m: {max: 3.4048562501747566, mean: 3.405, std: 4.965e-16, worst: 3.405, n: 5}
-  box-2m-v1/v0/stereo:
+  box-2m-v2/v0/stereo:
     bad0.5_pct: {max: 7.698087393796391, mean: 7.175, std: 0.1743, worst: 7.444, n: 5}
     bad1_pct: {max: 6.913978329183174, mean: 6.493, std: 0.1404, worst: 6.714, n: 5}
     bad2_pct: {max: 6.75397951234332, mean: 6.322, std: 0.1441, worst: 6.543, n: 5}
@@ -208,10 +208,10 @@ jobs:
     epe_px[1-2m]: {max: 0.2187412626551617, mean: 0.1775, std: 0.01375, worst: 0.1976, n: 5}
     epe_px[2-3m]: {max: 0.2354612110652321, mean: 0.1771, std: 0.01946, worst: 0.1994, n: 5}
     epe_px[3-4.5m]: {max: 0.9978072500551329, mean: 0.6726, std: 0.1084, worst: 0.8247, n: 5}
-    occ_iou: {min: 0.28965626835532343, mean: 0.3419, std: 0.0174, worst: 0.3208, n: 5}
-    occ_precision: {min: 0.7484876495387752, mean: 0.8203, std: 0.02395, worst: 0.7949, n: 5}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
-  box-2m-v1/v0/stereo@baseline_error=0:
+    occ_iou: {min: 0.31067138007334866, mean: 0.3666, std: 0.01865, worst: 0.3404, n: 5}
+    occ_precision: {min: 0.8574687645008321, mean: 0.8865, std: 0.009673, worst: 0.8788, n: 5}
+    occ_recall: {min: 0.9486119737833376, mean: 0.9933, std: 0.01491, worst: 0.9667, n: 5}
+  box-2m-v2/v0/stereo@baseline_error=0:
     bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
     bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
     bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
@@ -246,10 +246,10 @@ jobs:
     epe_px[1-2m]: {max: 0.3211059514319764, mean: 0.2282, std: 0.03098, worst: 0.2786, n: 5}
     epe_px[2-3m]: {max: 0.1473807257828019, mean: 0.1274, std: 0.006652, worst: 0.1369, n: 5}
     epe_px[3-4.5m]: {max: 0.9651738321167702, mean: 0.6549, std: 0.1034, worst: 0.7915, n: 5}
-    occ_iou: {min: 0.27598296937731864, mean: 0.3359, std: 0.01998, worst: 0.3043, n: 5}
-    occ_precision: {min: 0.6110944980627008, mean: 0.8909, std: 0.09327, worst: 0.7333, n: 5}
+    occ_iou: {min: 0.32982508693410595, mean: 0.3519, std: 0.007352, worst: 0.3415, n: 5}
+    occ_precision: {min: 0.8777299707636499, mean: 0.9416, std: 0.02129, worst: 0.9167, n: 5}
     occ_recall: {min: 0.8, mean: 0.8, std: 0.0, worst: 0.8, n: 5}
-  box-2m-v1/v0/stereo@baseline_error=0.02:
+  box-2m-v2/v0/stereo@baseline_error=0.02:
     bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
     bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
     bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
@@ -281,10 +281,10 @@ jobs:
     epe_px[1-2m]: {max: 0.3211059514319764, mean: 0.2282, std: 0.03098, worst: 0.2786, n: 5}
     epe_px[2-3m]: {max: 0.1473807257828019, mean: 0.1274, std: 0.006652, worst: 0.1369, n: 5}
     epe_px[3-4.5m]: {max: 0.9651738321167702, mean: 0.6549, std: 0.1034, worst: 0.7915, n: 5}
-    occ_iou: {min: 0.24337270232093663, mean: 0.3471, std: 0.03458, worst: 0.2889, n: 5}
-    occ_precision: {min: 0.5211445328900711, mean: 0.9109, std: 0.1299, worst: 0.7143, n: 5}
+    occ_iou: {min: 0.3095953042852149, mean: 0.3654, std: 0.0186, worst: 0.3333, n: 5}
+    occ_precision: {min: 0.8598508375909205, mean: 0.9818, std: 0.04066, worst: 0.9091, n: 5}
     occ_recall: {min: 0.8, mean: 0.8, std: 0.0, worst: 0.8, n: 5}
-  box-2m-v1/v0/stereo@baseline_error=0.05:
+  box-2m-v2/v0/stereo@baseline_error=0.05:
     bad0.5_pct: {max: 7.6025223783402085, mean: 7.131, std: 0.1572, worst: 7.385, n: 5}
     bad1_pct: {max: 6.765974035270383, mean: 6.4, std: 0.1219, worst: 6.581, n: 5}
     bad2_pct: {max: 6.6230583774810485, mean: 6.217, std: 0.1355, worst: 6.407, n: 5}
@@ -316,25 +316,25 @@ jobs:
     epe_px[1-2m]: {max: 0.3211059514319764, mean: 0.2282, std: 0.03098, worst: 0.2786, n: 5}
     epe_px[2-3m]: {max: 0.1473807257828019, mean: 0.1274, std: 0.006652, worst: 0.1369, n: 5}
     epe_px[3-4.5m]: {max: 0.9651738321167702, mean: 0.6549, std: 0.1034, worst: 0.7915, n: 5}
-    occ_iou: {min: 0.01839601055511532, mean: 0.06412, std: 0.01524, worst: 0.04651, n: 5}
-    occ_precision: {min: 0.23857601389925553, mean: 0.6229, std: 0.1281, worst: 0.4667, n: 5}
-    occ_recall: {min: 0.42389061423334173, mean: 0.5133, std: 0.02981, worst: 0.4667, n: 5}
+    occ_iou: {min: 0.048038063350546736, mean: 0.05565, std: 0.002538, worst: 0.05128, n: 5}
+    occ_precision: {min: 0.5134735477434752, mean: 0.8166, std: 0.101, worst: 0.6364, n: 5}
+    occ_recall: {min: 0.4666666666666667, mean: 0.4667, std: 0.0, worst: 0.4667, n: 5}
   calib-session-v0/v0/calibration:
-    baseline_err_rel: {max: 0.0005693779548132656, mean: 0.0001452, std: 0.0001414, worst: 0.0003502,
+    baseline_err_rel: {max: 0.0005693779509555999, mean: 0.0001452, std: 0.0001414, worst: 0.0003502,
       n: 5}
-    corner_epipolar_p95_px: {max: 0.1719340646355357, mean: 0.1519, std: 0.006689, worst: 0.1634, n: 5}
-    distortion_err_px: {max: 0.3783030960183197, mean: 0.2024, std: 0.05865, worst: 0.2834, n: 5}
-    epipolar_err_px: {max: 0.01713956501954657, mean: 0.009649, std: 0.002497, worst: 0.01288, n: 5}
-    focal_err_rel: {max: 0.003234782523562279, mean: 0.00159, std: 0.0005484, worst: 0.002048, n: 5}
-    principal_point_err_px: {max: 1.270682182747528, mean: 0.6026, std: 0.2227, worst: 0.919, n: 5}
-    rms_stereo_px: {max: 0.1123559442175941, mean: 0.08625, std: 0.008703, worst: 0.1016, n: 5}
+    corner_epipolar_p95_px: {max: 0.17193406462317273, mean: 0.1519, std: 0.006689, worst: 0.1634, n: 5}
+    distortion_err_px: {max: 0.37830309519522487, mean: 0.2024, std: 0.05865, worst: 0.2834, n: 5}
+    epipolar_err_px: {max: 0.01713956504054049, mean: 0.009649, std: 0.002497, worst: 0.01288, n: 5}
+    focal_err_rel: {max: 0.003234782524561894, mean: 0.00159, std: 0.0005484, worst: 0.002048, n: 5}
+    principal_point_err_px: {max: 1.2706821824408552, mean: 0.6026, std: 0.2227, worst: 0.919, n: 5}
+    rms_stereo_px: {max: 0.11235594421759966, mean: 0.08625, std: 0.008703, worst: 0.1016, n: 5}
     views_used_pct: {min: 100.0, mean: 100.0, std: 0.0, worst: 100.0, n: 5}
-  corridor-gap-v1/v0/planning:
+  corridor-gap-v2/v0/planning:
     agrees: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     astar_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 5}
     collision_free: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
     smoothed_length_m: {max: 5.45, mean: 5.45, std: 0.0, worst: 5.45, n: 5}
-  textureless-wall-v1/v0/stereo:
+  textureless-wall-v2/v0/stereo:
     bad0.5_pct: {max: 56.015329806841244, mean: 55.74, std: 0.09327, worst: 55.89, n: 5}
     bad1_pct: {max: 55.472301905644656, mean: 55.27, std: 0.06802, worst: 55.37, n: 5}
     bad2_pct: {max: 55.32772265743347, mean: 55.12, std: 0.06912, worst: 55.22, n: 5}
@@ -369,6 +369,6 @@ jobs:
     epe_px[1-2m]: {max: 0.36474950825094454, mean: 0.2855, std: 0.02641, worst: 0.3273, n: 5}
     epe_px[2-3m]: {max: 1.316692359001126, mean: 1.006, std: 0.1035, worst: 1.142, n: 5}
     epe_px[3-4.5m]: {max: 1.7235323258179875, mean: 1.202, std: 0.174, worst: 1.472, n: 5}
-    occ_iou: {min: 0.3175551183129536, mean: 0.3451, std: 0.009177, worst: 0.3333, n: 5}
-    occ_precision: {min: 0.6543194394935492, mean: 0.7813, std: 0.04233, worst: 0.7258, n: 5}
-    occ_recall: {min: 1.0, mean: 1.0, std: 0.0, worst: 1.0, n: 5}
+    occ_iou: {min: 0.3087432886496216, mean: 0.36, std: 0.0171, worst: 0.3415, n: 5}
+    occ_precision: {min: 0.7025596136148238, mean: 0.8457, std: 0.0477, worst: 0.7679, n: 5}
+    occ_recall: {min: 0.9714510965462986, mean: 0.9963, std: 0.008282, worst: 0.9815, n: 5}

@@ -44,7 +44,7 @@ def test_a_second_run_is_identical_and_a_regression_is_named(first_run, capsys):
     (d / "smoke.yaml").write_text(yaml.safe_dump(suite))
     base_path = d / "baseline.json"
     base = json.loads(base_path.read_text())
-    key = next(k for k in base["metrics"] if k.startswith("corridor-gap-v1") and "planning" in k)
+    key = next(k for k in base["metrics"] if k.startswith("corridor-gap-v2") and "planning" in k)
     truth = base["metrics"][key]["astar_length_m"]
     base["metrics"][key]["astar_length_m"] = truth * 0.9  # pretend it used to be shorter
     base_path.write_text(json.dumps(base))

@@ -189,3 +189,26 @@ def test_box_scenarios_sweep_the_range():
 def test_a_room_over_100_m_on_a_side_is_refused():
     with pytest.raises(ConfigError, match=r"world.bounds: .*a room of 1000 x 5 m is over 100 m"):
         parse_config(ScenarioSpec, {"world": {"bounds": [-1, 999, -2.5, 2.5]}}, "x.yaml")
+
+
+def test_the_starter_v2s_are_their_v1s_with_the_hit_rule_and_the_generated_families_memory():
+    """Each starter scene's -v2 is its -v1 but for the map's hit and opaque counts and the near
+    memory and map sweep the static generated families drive with (gen-room-v1)."""
+    from sim.scenario.loading import load_scenario
+
+    family = load_scenario("gen-room-v1:0").agent.navigator
+    for name in ("empty-room", "box-0.5m", "box-1m", "box-2m", "box-4m", "cluttered-room",
+                 "corridor-gap", "textureless-wall", "low-light"):
+        v1, v2 = load_scenario(f"{name}-v1"), load_scenario(f"{name}-v2")
+        assert v1.model_copy(update={"agent": v2.agent, "description": v2.description,
+                                     "name": v2.name}) == v2
+        n1, n2 = v1.agent.navigator, v2.agent.navigator
+        assert (n1.occupancy.min_points, n2.occupancy.min_points) == (2, 8)
+        assert n1.occupancy.opaque_points is None and n2.occupancy.opaque_points == 2
+        assert n2.occupancy.near_memory == family.occupancy.near_memory > 0
+        assert n2.sweep_horizon == family.sweep_horizon > 0
+        assert n1.model_copy(update={
+            "occupancy": n1.occupancy.model_copy(update={
+                "min_points": 8, "opaque_points": 2, "near_memory": n2.occupancy.near_memory}),
+            "sweep_horizon": n2.sweep_horizon}) == n2
+        assert v1.agent.model_copy(update={"navigator": n2}) == v2.agent
