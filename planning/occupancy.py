@@ -276,8 +276,7 @@ class LogOddsMap:
             cfg.min_depth, cfg.max_depth, cfg.floor_height, cfg.robot_height, cfg.min_points,
             cfg.log_odds_hit, cfg.log_odds_miss, cfg.log_odds_min, cfg.log_odds_max,
             cfg.depth_error_per_m, self.surface_xy, self.surface_weight,
-            float(cfg.surface_memory), cfg.near_memory,
-            cfg.min_points if cfg.opaque_points is None else cfg.opaque_points, self.hits)
+            float(cfg.surface_memory), cfg.near_memory, cfg.opaque_count, self.hits)
         return UpdateStats(len(pts), int(kept), int(hits), int(misses), plane)
 
     def clear_disc(self, center_xy: np.ndarray, radius: float) -> None:

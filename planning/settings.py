@@ -69,6 +69,12 @@ class OccupancyConfig(Config):
     opaque_points: int | None = Field(None, ge=1)
 
     @property
+    def opaque_count(self) -> int:
+        """The obstacle points that keep a cell from being seen free (``opaque_points``, by
+        default ``min_points``)."""
+        return self.min_points if self.opaque_points is None else self.opaque_points
+
+    @property
     def depth_error_per_m(self) -> float:
         """Δd / (f·B), 1/m, of the depth-error model (ΔZ = Z² times this,
         :func:`stereo.geometry.depth_error`, not imported: configuration loads without OpenCV,
