@@ -1,9 +1,4 @@
-# cluttered-room-v2: cluttered-room-v1 with hits of 8 points, opaque cells, near memory and the map's sweep
-# check (why, and what they changed: README, "Hits and opaque cells" and the held-out figures).
-extends: cluttered_room_v1.yaml
+# cluttered-room-v2: cluttered-room-v1 with the starter v2s' map settings (starter_v2_map.yaml).
+extends: [cluttered_room_v1.yaml, starter_v2_map.yaml]
 description: >-
   boxes and cylinders scattered between the robot and its goal; mapped with floor boundaries from cells of 8 points or more, near memory and the map's sweep check
-agent:
-  navigator:
-    occupancy: {min_points: 8, opaque_points: 2, near_memory: 0.5}
-    sweep_horizon: 0.5

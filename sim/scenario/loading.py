@@ -6,6 +6,8 @@ Two file-level keys are handled here:
 - ``extends: base.yaml`` (path relative to the file, chains allowed; a cycle is an error): the
   base file is read first and this file is deep-merged onto it (:func:`deep_merge`: mappings
   merge key by key; lists and scalars are replaced as a whole), then the result is validated.
+  ``extends: [a.yaml, b.yaml]`` merges the bases in order (b over a), then the file over them:
+  one section shared by several scenarios lives in one file.
   ``name`` is never inherited: it defaults to the file's stem.
 
   Where a base may be (:func:`extends_target`): the path is taken relative to the extending
@@ -133,15 +135,22 @@ def _read_merged(path: Path, chain: tuple[Path, ...] = (), tree: Path | None = N
         data = {}
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: expected a mapping of fields, got {type(data).__name__}")
-    base_name = data.pop("extends", None)
-    if base_name is None:
+    names = data.pop("extends", None)
+    if names is None:
         return data, str(path)
-    if not isinstance(base_name, str) or not base_name.strip():
-        raise ConfigError(f"{path}: extends: expected a file name, got {base_name!r}")
-    base_path = extends_target(path, base_name, tree)
-    base, base_source = _read_merged(base_path, (*chain, path), tree)
-    base.pop("name", None)  # a scenario is named by its own file, never by its base
-    return deep_merge(base, data), f"{path} (extends {base_source})"
+    if isinstance(names, str) or not isinstance(names, list) or not names:
+        names = [names]
+    merged: dict[str, Any] = {}
+    sources = []
+    for name in names:
+        if not isinstance(name, str) or not name.strip():
+            raise ConfigError(f"{path}: extends: expected a file name or a list of them, got "
+                              f"{name!r}")
+        base, source = _read_merged(extends_target(path, name, tree), (*chain, path), tree)
+        base.pop("name", None)  # a scenario is named by its own file, never by its base
+        merged = deep_merge(merged, base)
+        sources.append(source)
+    return deep_merge(merged, data), f"{path} (extends {', '.join(sources)})"
 
 
 class _Generate(Config):

@@ -94,7 +94,17 @@ def test_a_chain_step_cannot_leave_the_roots(tree):
     refused(tree / "top.yaml", "mid.yaml: extends: '../../secret.yaml'", "outside")
 
 
-@pytest.mark.parametrize("value", ["", "  ", 3, [1], {"a": 1}, None])
+def test_a_list_of_bases_merges_in_order_under_the_file(tree):
+    (tree / "a.yaml").write_text("lighting: {ambient: 0.1}\nepisode: {time_limit: 10}\n")
+    (tree / "b.yaml").write_text("lighting: {ambient: 0.2}\n")
+    (tree / "s.yaml").write_text("extends: [a.yaml, b.yaml]\nepisode: {time_limit: 20}\n")
+    spec = load_scenario_file(tree / "s.yaml")
+    assert spec.name == "s" and spec.lighting.ambient == 0.2 and spec.episode.time_limit == 20
+    (tree / "s.yaml").write_text("extends: [b.yaml, a.yaml]\n")
+    assert load_scenario_file(tree / "s.yaml").lighting.ambient == 0.1
+
+
+@pytest.mark.parametrize("value", ["", "  ", 3, [1], [], ["", "a.yaml"], {"a": 1}, None])
 def test_extends_must_be_a_file_name(tree, value):
     import yaml
 

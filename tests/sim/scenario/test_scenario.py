@@ -174,7 +174,7 @@ def test_registry_ids_resolve_and_unknown_ids_suggest():
 def test_every_scenario_file_is_registered_or_a_base():
     registered = {e.path.name for e in list_scenarios()}
     files = {p.name for p in SCENARIOS_DIR.glob("*.yaml")}
-    assert files - registered == {"base.yaml"}
+    assert files - registered == {"base.yaml", "starter_v2_map.yaml"}
 
 
 def test_box_scenarios_sweep_the_range():
