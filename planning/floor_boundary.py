@@ -35,7 +35,7 @@ NEIGHBOUR_DEPTH = 0.05
 OCCLUSION_ROWS = 3
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _world(R, t, plane, fx, fy, cx, cy, u, r, z):  # pragma: no cover - compiled
     """World x, y of pixel (u, r) at z-depth z and its height above the floor plane."""
     x, y = (u - cx) * z / fx, (r - cy) * z / fy
@@ -45,7 +45,7 @@ def _world(R, t, plane, fx, fy, cx, cy, u, r, z):  # pragma: no cover - compiled
     return wx, wy, wz - (plane[0] * wx + plane[1] * wy + plane[2])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _floor_depth(R, t, plane, fx, fy, cx, cy, u, r):  # pragma: no cover - compiled
     """z-depth at which pixel (u, r)'s ray meets the floor plane (inf: it never does)."""
     dx = R[0, 0] * (u - cx) / fx + R[0, 1] * (r - cy) / fy + R[0, 2]
@@ -56,7 +56,7 @@ def _floor_depth(R, t, plane, fx, fy, cx, cy, u, r):  # pragma: no cover - compi
     return above / down if down > 0 and above > 0 else np.inf
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _occluded(depth, u, r, focal_baseline, k_max):  # pragma: no cover - compiled
     """Whether the right camera's view of pixel (u, r) may be hidden by a nearer surface to its
     right in the same row: one with disparity d >= k at column u + k (k <= k_max)."""
@@ -67,7 +67,7 @@ def _occluded(depth, u, r, focal_baseline, k_max):  # pragma: no cover - compile
     return False
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _boundaries(depth, fx, fy, cx, cy, R, t, plane, floor_h, error_per_m, focal_baseline, face_h,
                 z_lo, z_hi):  # pragma: no cover - compiled
     """Per column, the first floor boundary from the bottom up: world x, y (the middle of the

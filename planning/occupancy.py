@@ -79,7 +79,7 @@ class UpdateStats:
     floor_plane: tuple[float, float, float]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _fuse(log_odds, points, R, t, plane, cam_rc, origin, res, depth_lo, depth_hi, floor_h,
           robot_h, min_points, l_hit, l_miss, l_min, l_max, error_per_m, surface_xy,
           surface_weight, surface_memory, near_memory, opaque,

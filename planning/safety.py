@@ -85,10 +85,15 @@ def points_from_depth(depth: np.ndarray, K: np.ndarray, z_range: tuple[float, fl
     return back_project(u, v, depth[v, u].astype(np.float64), K)
 
 
-def _points_in_sweep(points_robot: np.ndarray, poses: np.ndarray, reach: float,
-                     band: tuple[float, float]) -> int:
+def obstacle_xy(points_robot: np.ndarray, band: tuple[float, float]) -> np.ndarray:
+    """(K, 2) float64 robot-frame x, y (m) of the points (N, 3) (robot frame, m) whose height
+    lies in (floor, robot] of ``band``: what the robot would run into."""
+    points_robot = np.asarray(points_robot, np.float64)
     z = points_robot[:, 2]
-    xy = points_robot[(z > band[0]) & (z <= band[1]), :2]
+    return points_robot[(z > band[0]) & (z <= band[1]), :2]
+
+
+def _points_in_sweep(xy: np.ndarray, poses: np.ndarray, reach: float) -> int:
     lo, hi = poses[:, :2].min(axis=0) - reach, poses[:, :2].max(axis=0) + reach
     xy = xy[((xy >= lo) & (xy <= hi)).all(axis=1)]
     if not len(xy):
@@ -121,16 +126,17 @@ def _blind_floor(disparity: np.ndarray, P_rect: np.ndarray, T_robot_rect: np.nda
     return float(np.mean(blind)), floor[seen][inside][blind, :2]
 
 
-def check(v: float, omega: float, *, points_robot: np.ndarray, disparity: np.ndarray,
+def check(v: float, omega: float, *, obstacles_xy: np.ndarray, disparity: np.ndarray,
           P_rect: np.ndarray, T_robot_rect: np.ndarray, radius: float,
-          band: tuple[float, float], min_depth: float, columns: tuple[int, int],
+          min_depth: float, columns: tuple[int, int],
           limits: DriveLimits, dt: float, config: SafetyConfig) -> SafetyVerdict:
     """Whether the command (v, ω) (m/s, rad/s) is safe on this frame (module docstring).
 
-    points_robot: (N, 3) the frame's cloud in the robot frame, m; disparity: (H, W) float32 px,
+    obstacles_xy: (K, 2) robot-frame x, y (m) of the frame's points between the floor and the
+    robot's height (:func:`obstacle_xy`); disparity: (H, W) float32 px,
     NaN = invalid, of the rectified left image whose projection is P_rect ((3, 4)), the camera
     sitting at T_robot_rect ((4, 4)) in the robot frame; radius: the robot's inscribed radius, m;
-    band: (floor, robot) heights, m, of obstacle points; min_depth: nearest depth the matcher
+    min_depth: nearest depth the matcher
     measures, m; columns: (first, stop) image columns where it can measure at all
     (:meth:`stereo.matcher_config.MatcherConfig.matchable_range`); dt: s per frame.
     """
@@ -139,7 +145,7 @@ def check(v: float, omega: float, *, points_robot: np.ndarray, disparity: np.nda
     distance = stopping_distance(v, limits, config, dt)
     reach = radius + config.margin
     poses = arc_poses(v, omega, distance)
-    n = _points_in_sweep(np.asarray(points_robot, np.float64), poses, reach, band)
+    n = _points_in_sweep(np.asarray(obstacles_xy, np.float64), poses, reach)
     ahead = arc_poses(v, omega, max(distance, config.look_distance))
     invalid, blind = _blind_floor(disparity, P_rect, T_robot_rect, ahead, radius, min_depth,
                                   columns)

@@ -10,6 +10,10 @@ goal and turns it into (v, ω) with the pure-pursuit follower (:class:`planning.
 two stages run. The simulator's agents (:mod:`sim.episodes.agents`) and the Pi's live loop
 (:mod:`hardware.live`) are thin shells over it, built by the same :func:`build_stack`.
 
+Cores: the map's fusion and the frame's obstacle points in the robot frame (the safety layer's
+input) share nothing and run side by side (:func:`stereo.concurrent.both`), as the matcher's
+threads do; the results are those of running them one after the other.
+
 Time: the follower's acceleration limits need the seconds since the previous command; the stack
 takes them from the frames' timestamps (:func:`frame_interval`), the first frame counting as
 one nominal ``frame_period``.
@@ -39,10 +43,11 @@ from planning.movers import evasive_command, time_to_contact
 from planning.navigator import Navigator, Plan
 from planning.occupancy import for_rig
 from planning.recovery import Recoveries
-from planning.safety import GO, SafetyVerdict, points_from_depth
+from planning.safety import GO, SafetyVerdict, obstacle_xy, points_from_depth
 from planning.safety import check as safety_check
 from planning.settings import NavigatorConfig
 from planning.transforms import arc_step, pose_matrix, transform_points
+from stereo.concurrent import both
 from stereo.frame import StereoFrame
 from stereo.matcher_config import MatcherConfig
 from stereo.pipeline import StereoOutput, StereoPipeline
@@ -143,13 +148,12 @@ def ramp(start: float, target: float, rate: float, dt: float) -> tuple[float, fl
     return (start + end) / 2 * t + end * (dt - t), end
 
 
-def nearest_obstacle(points_robot: np.ndarray, floor_height: float, robot_height: float
-                     ) -> float:
-    """Smallest horizontal distance of points (N, 3) in the robot frame (m) whose height lies in
-    (floor_height, robot_height]; inf when there are none."""
-    z = points_robot[:, 2]
-    obstacle = points_robot[(z > floor_height) & (z <= robot_height)]
-    return float(np.hypot(obstacle[:, 0], obstacle[:, 1]).min()) if len(obstacle) else math.inf
+def nearest_obstacle(obstacles_xy: np.ndarray) -> float:
+    """Smallest horizontal distance from the robot's origin of the obstacle points (K, 2)
+    (robot-frame x, y, m: :func:`planning.safety.obstacle_xy`); inf when there are none."""
+    if not len(obstacles_xy):
+        return math.inf
+    return float(np.hypot(obstacles_xy[:, 0], obstacles_xy[:, 1]).min())
 
 
 def path_heading(pose: np.ndarray, path_xy: np.ndarray, distance: float) -> float:
@@ -303,7 +307,7 @@ class NavigationStack:
         timings: dict[str, float] = {}
         stereo = T_world_cam = None
         nearest = math.inf
-        points_robot = None
+        obstacles_xy = None
         if self.pipeline is not None:
             if frame is None:
                 raise ValueError("a stack with a pipeline needs a frame at every step")
@@ -318,24 +322,21 @@ class NavigationStack:
             t1 = time.perf_counter()
             points = stereo.cloud.points
             T_world_cam = pose_matrix(pose) @ self.T_robot_rect
-            nav.update(points, T_world_cam=T_world_cam, pose=pose, t=t, depth=stereo.depth,
-                       K=self.pipeline.calibration.P1[:, :3])
+            K = self.pipeline.calibration.P1[:, :3]
+            # the map's fusion and the frame's obstacle points in the robot frame (what the
+            # safety layer checks) share no state: side by side on two cores
+            _, obstacles_xy = both(
+                lambda: nav.update(points, T_world_cam=T_world_cam, pose=pose, t=t,
+                                   depth=stereo.depth, K=K),
+                lambda: self._obstacles_xy(points, stereo.depth, K))
             occupancy = nav.occupancy()
-            band = nav.config.occupancy
-            points_robot = transform_points(self.T_robot_rect, points)
-            near = nav.config.safety.min_depth
-            if near is not None:  # what the safety layer sees nearer than the map
-                near_cam = points_from_depth(stereo.depth, self.pipeline.calibration.P1[:, :3],
-                                             (near, band.min_depth))
-                points_robot = np.vstack([points_robot,
-                                          transform_points(self.T_robot_rect, near_cam)])
-            nearest = nearest_obstacle(points_robot, band.floor_height, band.robot_height)
+            nearest = nearest_obstacle(obstacles_xy)
             timings["occupancy"] = time.perf_counter() - t1
         t2 = time.perf_counter()
         plan = nav.plan(pose, self.goal_xy)
         self.provisional_steps += plan.status == "provisional"
         t3 = time.perf_counter()
-        command, scale, safety, recovery = self._drive(pose, plan, dt, t, stereo, points_robot)
+        command, scale, safety, recovery = self._drive(pose, plan, dt, t, stereo, obstacles_xy)
         t4 = time.perf_counter()
         timings["plan"], timings["follow"] = t3 - t2, t4 - t3
         heading = path_heading(pose, plan.path_xy, self.follower.config.lookahead)
@@ -351,6 +352,21 @@ class NavigationStack:
                          safety_stops=self.safety_stops, evasions=self.evasions,
                          provisional_steps=self.provisional_steps, gave_up=rec.gave_up,
                          timings=timings)
+
+    def _obstacles_xy(self, points: np.ndarray, depth: np.ndarray, K: np.ndarray
+                      ) -> np.ndarray:
+        """(K, 2) robot-frame x, y (m) of the frame's points between the floor and the robot's
+        height (:func:`planning.safety.obstacle_xy`, the map's band): of its cloud
+        (``points``, rectified camera frame) and, with ``safety.min_depth``, of the depth
+        image's pixels nearer than the map fuses (``depth``, z-depth, m; K its camera matrix).
+        What the safety layer checks."""
+        cfg = self.navigator.config
+        points_robot = transform_points(self.T_robot_rect, points)
+        near = cfg.safety.min_depth
+        if near is not None:
+            near_cam = points_from_depth(depth, K, (near, cfg.occupancy.min_depth))
+            points_robot = np.vstack([points_robot, transform_points(self.T_robot_rect, near_cam)])
+        return obstacle_xy(points_robot, (cfg.occupancy.floor_height, cfg.occupancy.robot_height))
 
     def _look(self, pose: np.ndarray, plan: Plan, dt: float) -> Command | None:
         """Turn the cameras toward the unseen flank the path will pass (once per flank) while
@@ -382,7 +398,7 @@ class NavigationStack:
         return follower.limit(0.0, omega, dt, "looking")
 
     def _evade(self, pose: np.ndarray, t: float, dt: float, stereo: StereoOutput | None,
-               points_robot: np.ndarray | None) -> Command | None:
+               obstacles_xy: np.ndarray | None) -> Command | None:
         """The command that drives the robot out of a tracked mover's way when one would reach
         it within ``movers.evade`` s (:func:`planning.movers.evasive_command`, among the
         commands that neither the map's sweep check nor the safety layer would stop), or None
@@ -405,7 +421,7 @@ class NavigationStack:
             if v < 0 and not self.recoveries.clear_behind(pose, -v * horizon):
                 return True
             return v > 0 and stereo is not None and self._safety(v, omega, stereo,
-                                                                 points_robot, dt).stop
+                                                                 obstacles_xy, dt).stop
 
         v, omega = evasive_command(discs, pose, self.goal_xy, reach=reach, horizon=horizon,
                                    max_v=lim.max_v, max_omega=lim.max_omega, blocked=blocked)
@@ -415,26 +431,25 @@ class NavigationStack:
         return self.follower.limit(v, omega, dt, "evading")
 
     def _safety(self, v: float, omega: float, stereo: StereoOutput,
-                points_robot: np.ndarray, dt: float) -> SafetyVerdict:
+                obstacles_xy: np.ndarray, dt: float) -> SafetyVerdict:
         """The safety layer's verdict on (v, ω) for this frame (:func:`planning.safety.check`)."""
         cfg = self.navigator.config
         band = cfg.occupancy
         return safety_check(
-            v, omega, points_robot=points_robot, disparity=stereo.disparity,
+            v, omega, obstacles_xy=obstacles_xy, disparity=stereo.disparity,
             P_rect=self.pipeline.calibration.P1, T_robot_rect=self.T_robot_rect,
-            radius=cfg.inflation.inscribed_radius, band=(band.floor_height, band.robot_height),
-            min_depth=band.min_depth,
+            radius=cfg.inflation.inscribed_radius, min_depth=band.min_depth,
             columns=self.pipeline.matcher.config.matchable_range(stereo.disparity.shape[1]),
             limits=self.follower.limits, dt=dt, config=cfg.safety)
 
     def _drive(self, pose: np.ndarray, plan: Plan, dt: float, t: float,
-               stereo: StereoOutput | None, points_robot: np.ndarray | None
+               stereo: StereoOutput | None, obstacles_xy: np.ndarray | None
                ) -> tuple[Command, float, SafetyVerdict, str]:
         """The command of this step: a recovery's while one is under way, else the follower's
         unless the safety layer stops it; a stop once the recoveries gave up. Returns (command,
         speed scale, safety verdict, recovery behaviour or "")."""
         follower, rec = self.follower, self.recoveries
-        evasive = self._evade(pose, t, dt, stereo, points_robot)
+        evasive = self._evade(pose, t, dt, stereo, obstacles_xy)
         if evasive is not None:
             return evasive, 1.0, GO, ""
         if rec.gave_up:
@@ -460,7 +475,7 @@ class NavigationStack:
                 pose, command.v, command.omega, cfg.sweep_horizon):
             safety = SafetyVerdict(True, "map sweep", 0, math.nan, 0.0)
         elif stereo is not None:
-            safety = self._safety(command.v, command.omega, stereo, points_robot, dt)
+            safety = self._safety(command.v, command.omega, stereo, obstacles_xy, dt)
         if safety.stop:
             self.safety_stops += 1
             if len(safety.blind_xy):

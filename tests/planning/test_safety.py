@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from planning.drive import DriveLimits
-from planning.safety import arc_poses, check, points_from_depth, stopping_distance
+from planning.safety import arc_poses, check, obstacle_xy, points_from_depth, stopping_distance
 from planning.settings import SafetyConfig
 from planning.testing import pinhole, render_points
 from planning.transforms import camera_mount
@@ -34,8 +34,9 @@ def frame(boxes, *, floor=True):
 
 def verdict(v, omega, boxes, *, disparity=None, floor=True, config=CFG):
     pts, disp = frame(boxes, floor=floor)
-    return check(v, omega, points_robot=pts, disparity=disp if disparity is None else disparity,
-                 P_rect=P, T_robot_rect=T_ROBOT_CAM, radius=RADIUS, band=BAND, min_depth=0.3,
+    return check(v, omega, obstacles_xy=obstacle_xy(pts, BAND),
+                 disparity=disp if disparity is None else disparity,
+                 P_rect=P, T_robot_rect=T_ROBOT_CAM, radius=RADIUS, min_depth=0.3,
                  columns=COLUMNS, limits=LIMITS, dt=0.1, config=config)
 
 
@@ -97,8 +98,8 @@ def test_no_valid_depth_on_the_floor_ahead_stops_it():
     # columns the matcher cannot measure (its left band) say nothing
     band = disp.copy()
     band[:, : SIZE[0] // 2 + 20] = np.nan
-    pts_ok = check(0.3, 0.0, points_robot=pts, disparity=band, P_rect=P,
-                   T_robot_rect=T_ROBOT_CAM, radius=RADIUS, band=BAND, min_depth=0.3,
+    pts_ok = check(0.3, 0.0, obstacles_xy=obstacle_xy(pts, BAND), disparity=band, P_rect=P,
+                   T_robot_rect=T_ROBOT_CAM, radius=RADIUS, min_depth=0.3,
                    columns=(SIZE[0] // 2 + 20, SIZE[0]), limits=LIMITS, dt=0.1, config=CFG)
     assert not pts_ok.stop and (math.isnan(pts_ok.invalid) or pts_ok.invalid == 0.0)
 

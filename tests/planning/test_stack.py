@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from planning.drive import DriveLimits
 from planning.grid import GridSpec
 from planning.mount import CameraMount
+from planning.safety import obstacle_xy
 from planning.settings import NavigatorConfig
 from planning.stack import (
     STAGES,
@@ -180,8 +181,8 @@ def test_without_perception_the_known_map_stays_and_the_plan_avoids_it():
 
 def test_nearest_obstacle_ignores_floor_and_overhead_points():
     pts = np.array([[1.0, 0.0, 0.01], [3.0, 4.0, 0.2], [0.5, 0.0, 0.9], [6.0, 8.0, 0.3]])
-    assert nearest_obstacle(pts, 0.05, 0.5) == pytest.approx(5.0)
-    assert nearest_obstacle(pts[:1], 0.05, 0.5) == math.inf
+    assert nearest_obstacle(obstacle_xy(pts, (0.05, 0.5))) == pytest.approx(5.0)
+    assert nearest_obstacle(obstacle_xy(pts[:1], (0.05, 0.5))) == math.inf
 
 
 def test_path_heading_is_relative_to_the_robot_and_left_positive():
