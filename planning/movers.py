@@ -208,6 +208,39 @@ EVADE_ROOM = 0.2
 #: turns, turns in place, and backing straight up at half speed.
 _EVASIONS = (*((fv, fw) for fv in (0.0, 0.5, 1.0) for fw in (-1.0, -0.5, 0.0, 0.5, 1.0)),
              (-0.5, 0.0))
+#: The step (rad) between the headings a turn-then-drive evasion may turn to.
+TURN_STEP = np.pi / 8
+
+
+@dataclass(frozen=True)
+class Evasion:
+    """An evasive manoeuvre: turn in place by ``turn`` rad (at the top turn rate; 0: no turn),
+    then drive at (v, omega) (m/s, rad/s) for the rest of the horizon."""
+
+    turn: float
+    v: float
+    omega: float
+
+    def command(self, max_omega: float) -> tuple[float, float]:
+        """The (v, ω) to drive now."""
+        return (0.0, float(np.copysign(max_omega, self.turn))) if self.turn else (self.v, self.omega)
+
+    def positions(self, pose: np.ndarray, max_omega: float, times: np.ndarray) -> np.ndarray:
+        """(K, 2) world x, y at each of ``times`` (s) from ``pose`` (x, y, yaw)."""
+        spin = abs(self.turn) / max_omega
+        turned = np.asarray(pose, float)[:3] + (0.0, 0.0, self.turn)
+        return arc_positions(turned, self.v, self.omega, np.maximum(times - spin, 0.0))
+
+
+def evasions(max_v: float, max_omega: float, max_turn: float) -> list[Evasion]:
+    """The evasions :func:`evasive_command` weighs: forward speeds of 0, half and all of
+    ``max_v`` with turns of 0, ±half and ±all of ``max_omega``, backing straight up at half
+    ``max_v``, and turning in place to each heading :data:`TURN_STEP` apart up to ``max_turn``
+    rad either way before driving straight on at ``max_v``."""
+    out = [Evasion(0.0, fv * max_v, fw * max_omega) for fv, fw in _EVASIONS]
+    for k in range(1, int(max_turn / TURN_STEP + 1e-9) + 1):
+        out += [Evasion(side * k * TURN_STEP, max_v, 0.0) for side in (1.0, -1.0)]
+    return out
 
 
 def time_to_contact(discs: list[Disc], xy: np.ndarray, reach: float, horizon: float) -> float:
@@ -245,29 +278,29 @@ def arc_positions(pose: np.ndarray, v: float, omega: float, times: np.ndarray) -
 
 def evasive_command(discs: list[Disc], pose: np.ndarray, goal_xy: np.ndarray, *,
                     reach: float, horizon: float, max_v: float, max_omega: float,
-                    blocked) -> tuple[float, float]:
-    """The (v, ω) (m/s, rad/s) that, held for ``horizon`` s from ``pose``, takes a robot of
-    radius ``reach`` out of the way of the discs (:meth:`MoverTracker.discs`) moving on: from
-    forward speeds of 0, half and all of ``max_v`` with turns of 0, ±half and ±all of
-    ``max_omega``, and backing straight up at half ``max_v`` (those for which
-    ``blocked(v, omega)`` is true left out: the map's sweep check, the safety layer, unseen
+                    blocked, max_turn: float = 0.0) -> tuple[float, float]:
+    """The (v, ω) (m/s, rad/s) to drive now so that a robot of radius ``reach`` at ``pose``
+    gets out of the way of the discs (:meth:`MoverTracker.discs`) moving on over the next
+    ``horizon`` s: the first command of one of the :func:`evasions` (those for which
+    ``blocked(evasion)`` is true left out: the map's sweep check, the safety layer, unseen
     floor behind), the one that first keeps :data:`EVADE_ROOM` clear of them all
     over the horizon (or as near to that as any), then ends it out of their way (no disc
     would reach it within another horizon were it to stop there: not fleeing ahead of a
-    mover along its path), then nearest the goal."""
+    mover along its path), then nearest the goal; standing still when every one is blocked."""
     times = np.linspace(horizon / 10, horizon, 10)
     goal = np.asarray(goal_xy, float)
     later = [(a + horizon * vel, vel, r) for a, vel, r in discs]
     scored = []
-    for fv, fw in _EVASIONS:
-        v, omega = fv * max_v, fw * max_omega
-        xy = arc_positions(pose, v, omega, times)
+    for ev in evasions(max_v, max_omega, max_turn):
+        xy = ev.positions(pose, max_omega, times)
         gap = min(float(np.hypot(*(xy - (a + times[:, None] * vel)).T).min()) - r
                   for a, vel, r in discs) - reach
         clear = time_to_contact(later, xy[-1], reach, horizon) > horizon
+        v, omega = ev.command(max_omega)
         scored.append(((min(gap, EVADE_ROOM), clear, -float(np.hypot(*(xy[-1] - goal))),
-                        -abs(omega), v >= 0), (v, omega)))
+                        -abs(omega), v >= 0), ev))
     # best first (a stable sort: ties keep the candidates' order); ``blocked`` (the safety
     # layer's check of the frame, the costly part) is asked only until one passes
-    ranked = (vw for _, vw in sorted(scored, key=lambda c: c[0], reverse=True))
-    return next((v, omega) for v, omega in ranked if not (v or omega) or not blocked(v, omega))
+    ranked = (ev for _, ev in sorted(scored, key=lambda c: c[0], reverse=True))
+    best = next(ev for ev in ranked if not (ev.turn or ev.v or ev.omega) or not blocked(ev))
+    return best.command(max_omega)

@@ -217,6 +217,11 @@ class MoversConfig(Config):
     included), the command that keeps it farthest from every moving track over that time
     (:func:`planning.movers.evasive_command`; command status "evading"): a person walking
     into a robot that stops or spins in place for a recovery walks into it (0: never).
+    ``evade_turn`` (rad): the evasions also include turning in place by up to this much either
+    way (in steps of 22.5°) and then driving straight on at full speed, judged by the map's sweep
+    check alone until the cameras face the way (0: only commands held as they are: a robot
+    facing a wall, a person walking up behind it, had no held command that got out of the way
+    and stood still).
     """
 
     enabled: bool = False
@@ -234,6 +239,7 @@ class MoversConfig(Config):
     margin: float = Field(0.1, ge=0)
     spread: float = Field(0.0, ge=0)
     evade: float = Field(0.0, ge=0)
+    evade_turn: float = Field(0.0, ge=0, le=3.1416)
 
     @model_validator(mode="after")
     def _check(self) -> MoversConfig:

@@ -39,7 +39,7 @@ from planning.drive import Drive, DriveLimits
 from planning.follow import Command, FollowerConfig, PurePursuit
 from planning.grid import GridSpec, OccupancyMap
 from planning.mount import CameraMount
-from planning.movers import evasive_command, time_to_contact
+from planning.movers import Evasion, evasive_command, time_to_contact
 from planning.navigator import Navigator, Plan
 from planning.occupancy import for_rig
 from planning.recovery import Recoveries
@@ -415,7 +415,14 @@ class NavigationStack:
         lim = self.follower.limits
         sweep = cfg.sweep_horizon
 
-        def blocked(v: float, omega: float) -> bool:
+        def blocked(ev: Evasion) -> bool:
+            if ev.turn:  # a turn in place, then a drive where the cameras do not look yet:
+                # only the map can judge it (the safety layer does once the robot faces it)
+                spin = lim.max_omega if ev.turn > 0 else -lim.max_omega
+                turned = pose + (0.0, 0.0, ev.turn)
+                return sweep > 0 and (nav.sweep_blocked(pose, 0.0, spin, ev.turn / spin)
+                                      or nav.sweep_blocked(turned, ev.v, ev.omega, sweep))
+            v, omega = ev.v, ev.omega
             if sweep > 0 and nav.sweep_blocked(pose, v, omega, sweep):
                 return True
             if v < 0 and not self.recoveries.clear_behind(pose, -v * horizon):
@@ -424,7 +431,8 @@ class NavigationStack:
                                                                  obstacles_xy, dt).stop
 
         v, omega = evasive_command(discs, pose, self.goal_xy, reach=reach, horizon=horizon,
-                                   max_v=lim.max_v, max_omega=lim.max_omega, blocked=blocked)
+                                   max_v=lim.max_v, max_omega=lim.max_omega, blocked=blocked,
+                                   max_turn=cfg.movers.evade_turn)
         self.evasions += 1
         self.recoveries.cancel(t)
         nav.forget_path()

@@ -150,6 +150,7 @@ SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("gen-moving-v3", "gen_moving_v3.yaml", ("generated",)),
     ("gen-moving-v4", "gen_moving_v4.yaml", ("generated",)),
     ("gen-moving-v5", "gen_moving_v5.yaml", ("generated",)),
+    ("gen-moving-v6", "gen_moving_v6.yaml", ("generated",)),
 )
 
 for _id, _file, _tags in SCENARIOS:

@@ -189,7 +189,7 @@ def test_an_evasive_command_steps_out_of_a_crossing_movers_way(side):
     person = (np.array([0.0, side * 1.2]), np.array([0.0, -side * 0.4]), 0.3)
     pose, goal, reach, horizon = np.zeros(3), np.array([4.0, 0.0]), 0.3, 1.5
     kwargs = {"reach": reach, "horizon": horizon, "max_v": 0.5, "max_omega": 1.5}
-    v, omega = evasive_command([person], pose, goal, blocked=lambda v, w: False, **kwargs)
+    v, omega = evasive_command([person], pose, goal, blocked=lambda ev: False, **kwargs)
     assert v > 0
     times = np.linspace(0.0, horizon, 50)
     xy = arc_positions(pose, v, omega, times)
@@ -197,7 +197,35 @@ def test_an_evasive_command_steps_out_of_a_crossing_movers_way(side):
     assert gap.min() > 0
     later = (person[0] + horizon * person[1], person[1], person[2])
     assert time_to_contact([later], xy[-1], reach, horizon) > horizon
-    assert evasive_command([person], pose, goal, blocked=lambda v, w: True, **kwargs) == (0, 0)
+    assert evasive_command([person], pose, goal, blocked=lambda ev: True, **kwargs) == (0, 0)
+
+
+@pytest.mark.parametrize("max_turn, escapes", [(0.0, False), (math.pi / 2, True)])
+def test_a_robot_facing_a_wall_turns_away_from_a_person_walking_up_behind_it(max_turn, escapes):
+    """A robot 0.3 m from a wall, facing it, with nothing seen behind it to back into, and a
+    person walking straight at its back: no command held as it is gets out of the way, so with
+    ``max_turn`` 0 it stands and is walked into; turning first and then driving along the wall
+    keeps it clear (closed loop: a command every DT, the robot moved along the exact arc and the
+    person along its line, every gap measured against both)."""
+    reach, horizon, max_v, max_omega, wall_x = 0.3, 1.5, 0.5, 1.5, 0.3
+    person, speed, radius = np.array([-2.0, 0.0]), np.array([0.4, 0.0]), 0.3
+    pose = np.zeros(3)
+
+    def blocked(ev):
+        times = np.linspace(0.0, horizon, 31)
+        xy = ev.positions(pose, max_omega, times)
+        return ev.v < 0 or bool((xy[:, 0] + reach > wall_x).any())
+
+    gaps = []
+    for _ in range(int(5.0 / DT)):
+        v, omega = evasive_command([(person, speed, radius)], pose, np.array([0.0, 3.0]),
+                                   reach=reach, horizon=horizon, max_v=max_v,
+                                   max_omega=max_omega, blocked=blocked, max_turn=max_turn)
+        pose = arc_step(pose, v * DT, omega * DT)
+        person = person + speed * DT
+        gaps.append(float(np.hypot(*(pose[:2] - person))) - radius - reach)
+        assert pose[0] + reach <= wall_x + 1e-9
+    assert (min(gaps) > 0) == escapes
 
 
 @settings(deadline=None, max_examples=40)

@@ -33,7 +33,8 @@ FAMILIES = [e.id for e in entries("generated")]
 def test_the_families_are_registered():
     assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-room-v1",
                              "gen-corridor-v1", "gen-office-v1", "gen-moving-v0", "gen-moving-v1",
-                             "gen-moving-v2", "gen-moving-v3", "gen-moving-v4", "gen-moving-v5"}
+                             "gen-moving-v2", "gen-moving-v3", "gen-moving-v4", "gen-moving-v5",
+                             "gen-moving-v6"}
 
 
 @pytest.mark.parametrize("family", ["gen-room", "gen-corridor", "gen-office"])
@@ -146,6 +147,15 @@ def test_gen_moving_v5_is_v4_with_a_safety_layer_that_sees_nearer_than_the_map()
         assert n4.model_copy(update={"safety": n5.safety}) == n5
 
 
+def test_gen_moving_v6_is_v5_with_evasions_that_turn_and_then_drive():
+    for i in range(3):
+        v5, v6 = load_scenario(f"gen-moving-v5:{i}"), load_scenario(f"gen-moving-v6:{i}")
+        assert v5.obstacles == v6.obstacles and v5.rig == v6.rig
+        n5, n6 = v5.agent.navigator, v6.agent.navigator
+        assert n5.movers.evade_turn == 0 < n6.movers.evade_turn
+        assert n5.model_copy(update={"movers": n6.movers}) == n6
+
+
 def test_the_families_have_what_they_promise():
     rooms = [load_scenario(f"{f}:{i}") for f in FAMILIES for i in range(6)]
     by = {f: [s for s in rooms if s.name.startswith(f)] for f in FAMILIES}
@@ -153,7 +163,7 @@ def test_the_families_have_what_they_promise():
              for f, ss in by.items()}
     assert {"partition"} <= names["gen-corridor-v0"] and {"partition"} <= names["gen-office-v0"]
     assert {"table", "bench", "panel"} <= names["gen-office-v0"]
-    moving = {f"gen-moving-v{k}" for k in range(6)}
+    moving = {f"gen-moving-v{k}" for k in range(7)}
     assert all(any(o.path is not None for o in s.obstacles) for f in moving for s in by[f])
     assert not any(o.path is not None for f in FAMILIES if f not in moving
                    for s in by[f] for o in s.obstacles)
