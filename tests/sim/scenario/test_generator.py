@@ -128,14 +128,19 @@ def test_every_member_is_a_valid_solvable_room(seed, family):
             assert float(footprint_distance(fp, goal)) > r
 
 
-def test_gen_moving_v4_is_v3_remembering_obstacles_too_near_to_measure():
+@pytest.mark.parametrize("old, new, section, setting", [
+    ("gen-moving-v3", "gen-moving-v4", "occupancy", "near_memory"),  # obstacles too near to measure
+    ("gen-moving-v5", "gen-moving-v6", "movers", "evade_turn"),  # evasions that turn, then drive
+])
+def test_a_gen_moving_version_is_the_last_with_one_setting_turned_on(old, new, section, setting):
     for i in range(3):
-        v3, v4 = load_scenario(f"gen-moving-v3:{i}"), load_scenario(f"gen-moving-v4:{i}")
-        assert v3.obstacles == v4.obstacles and v3.rig == v4.rig
-        n3, n4 = v3.agent.navigator, v4.agent.navigator
-        assert n3.occupancy.near_memory == 0 < n4.occupancy.near_memory
-        assert n3.model_copy(update={"occupancy": n3.occupancy.model_copy(
-            update={"near_memory": n4.occupancy.near_memory})}) == n4
+        a, b = load_scenario(f"{old}:{i}"), load_scenario(f"{new}:{i}")
+        assert a.obstacles == b.obstacles and a.rig == b.rig
+        na, nb = a.agent.navigator, b.agent.navigator
+        was, now = getattr(getattr(na, section), setting), getattr(getattr(nb, section), setting)
+        assert was == 0 < now
+        changed = getattr(na, section).model_copy(update={setting: now})
+        assert na.model_copy(update={section: changed}) == nb
 
 
 def test_gen_moving_v5_is_v4_with_a_safety_layer_that_sees_nearer_than_the_map():
@@ -145,15 +150,6 @@ def test_gen_moving_v5_is_v4_with_a_safety_layer_that_sees_nearer_than_the_map()
         n4, n5 = v4.agent.navigator, v5.agent.navigator
         assert n4.safety.min_depth is None and n5.safety.min_depth < n5.occupancy.min_depth
         assert n4.model_copy(update={"safety": n5.safety}) == n5
-
-
-def test_gen_moving_v6_is_v5_with_evasions_that_turn_and_then_drive():
-    for i in range(3):
-        v5, v6 = load_scenario(f"gen-moving-v5:{i}"), load_scenario(f"gen-moving-v6:{i}")
-        assert v5.obstacles == v6.obstacles and v5.rig == v6.rig
-        n5, n6 = v5.agent.navigator, v6.agent.navigator
-        assert n5.movers.evade_turn == 0 < n6.movers.evade_turn
-        assert n5.model_copy(update={"movers": n6.movers}) == n6
 
 
 def test_the_families_have_what_they_promise():
