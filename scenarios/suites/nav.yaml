@@ -1,8 +1,8 @@
 # Closed-loop navigation on 55 generated scenes (sim.scenario.generator): cluttered rooms,
 # corridors with doors, offices with tables, benches and panels (their v1s: the map's sweep
 # check and near memory, as gen-moving-v4 has them), rooms with people and carts
-# walking across the route (gen-moving-v5: the stack tracks movers and steps out of their way,
-# through a 102° pair: a person on a collision course with the robot holds a bearing of up to
+# walking across the route (gen-moving-v6: the stack tracks movers and steps out of their way,
+# turning first where no held command gets clear, through a 102° pair: a person on a collision course with the robot holds a bearing of up to
 # asin(u/v), 53° at the family's 0.4 m/s against the robot's 0.5 m/s, outside a 60° view;
 # 32 members, since 8 and then 16 understated how often a person walks into it; remembers
 # obstacles too near to measure, and its safety layer sees them). Each scene
@@ -49,35 +49,35 @@ scenarios:
   - {scenario: "gen-office-v1:5"}
   - {scenario: "gen-office-v1:6"}
   - {scenario: "gen-office-v1:7"}
-  - {scenario: "gen-moving-v5:0"}
-  - {scenario: "gen-moving-v5:1"}
-  - {scenario: "gen-moving-v5:2"}
-  - {scenario: "gen-moving-v5:3"}
-  - {scenario: "gen-moving-v5:4"}
-  - {scenario: "gen-moving-v5:5"}
-  - {scenario: "gen-moving-v5:6"}
-  - {scenario: "gen-moving-v5:7"}
-  - {scenario: "gen-moving-v5:8"}
-  - {scenario: "gen-moving-v5:9"}
-  - {scenario: "gen-moving-v5:10"}
-  - {scenario: "gen-moving-v5:11"}
-  - {scenario: "gen-moving-v5:12"}
-  - {scenario: "gen-moving-v5:13"}
-  - {scenario: "gen-moving-v5:14"}
-  - {scenario: "gen-moving-v5:15"}
-  - {scenario: "gen-moving-v5:16"}
-  - {scenario: "gen-moving-v5:17"}
-  - {scenario: "gen-moving-v5:18"}
-  - {scenario: "gen-moving-v5:19"}
-  - {scenario: "gen-moving-v5:20"}
-  - {scenario: "gen-moving-v5:21"}
-  - {scenario: "gen-moving-v5:22"}
-  - {scenario: "gen-moving-v5:23"}
-  - {scenario: "gen-moving-v5:24"}
-  - {scenario: "gen-moving-v5:25"}
-  - {scenario: "gen-moving-v5:26"}
-  - {scenario: "gen-moving-v5:27"}
-  - {scenario: "gen-moving-v5:28"}
-  - {scenario: "gen-moving-v5:29"}
-  - {scenario: "gen-moving-v5:30"}
-  - {scenario: "gen-moving-v5:31"}
+  - {scenario: "gen-moving-v6:0"}
+  - {scenario: "gen-moving-v6:1"}
+  - {scenario: "gen-moving-v6:2"}
+  - {scenario: "gen-moving-v6:3"}
+  - {scenario: "gen-moving-v6:4"}
+  - {scenario: "gen-moving-v6:5"}
+  - {scenario: "gen-moving-v6:6"}
+  - {scenario: "gen-moving-v6:7"}
+  - {scenario: "gen-moving-v6:8"}
+  - {scenario: "gen-moving-v6:9"}
+  - {scenario: "gen-moving-v6:10"}
+  - {scenario: "gen-moving-v6:11"}
+  - {scenario: "gen-moving-v6:12"}
+  - {scenario: "gen-moving-v6:13"}
+  - {scenario: "gen-moving-v6:14"}
+  - {scenario: "gen-moving-v6:15"}
+  - {scenario: "gen-moving-v6:16"}
+  - {scenario: "gen-moving-v6:17"}
+  - {scenario: "gen-moving-v6:18"}
+  - {scenario: "gen-moving-v6:19"}
+  - {scenario: "gen-moving-v6:20"}
+  - {scenario: "gen-moving-v6:21"}
+  - {scenario: "gen-moving-v6:22"}
+  - {scenario: "gen-moving-v6:23"}
+  - {scenario: "gen-moving-v6:24"}
+  - {scenario: "gen-moving-v6:25"}
+  - {scenario: "gen-moving-v6:26"}
+  - {scenario: "gen-moving-v6:27"}
+  - {scenario: "gen-moving-v6:28"}
+  - {scenario: "gen-moving-v6:29"}
+  - {scenario: "gen-moving-v6:30"}
+  - {scenario: "gen-moving-v6:31"}
