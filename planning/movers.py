@@ -223,12 +223,14 @@ class Evasion:
 
     def command(self, max_omega: float) -> tuple[float, float]:
         """The (v, ω) to drive now."""
-        return (0.0, float(np.copysign(max_omega, self.turn))) if self.turn else (self.v, self.omega)
+        if self.turn:
+            return 0.0, float(np.copysign(max_omega, self.turn))
+        return self.v, self.omega
 
     def positions(self, pose: np.ndarray, max_omega: float, times: np.ndarray) -> np.ndarray:
         """(K, 2) world x, y at each of ``times`` (s) from ``pose`` (x, y, yaw)."""
         spin = abs(self.turn) / max_omega
-        turned = np.asarray(pose, float)[:3] + (0.0, 0.0, self.turn)
+        turned = np.asarray(pose, float)[:3] + np.array([0.0, 0.0, self.turn])
         return arc_positions(turned, self.v, self.omega, np.maximum(times - spin, 0.0))
 
 

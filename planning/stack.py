@@ -419,7 +419,7 @@ class NavigationStack:
             if ev.turn:  # a turn in place, then a drive where the cameras do not look yet:
                 # only the map can judge it (the safety layer does once the robot faces it)
                 spin = lim.max_omega if ev.turn > 0 else -lim.max_omega
-                turned = pose + (0.0, 0.0, ev.turn)
+                turned = pose + np.array([0.0, 0.0, ev.turn])
                 return sweep > 0 and (nav.sweep_blocked(pose, 0.0, spin, ev.turn / spin)
                                       or nav.sweep_blocked(turned, ev.v, ev.omega, sweep))
             v, omega = ev.v, ev.omega
