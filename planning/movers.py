@@ -227,11 +227,14 @@ class Evasion:
             return 0.0, float(np.copysign(max_omega, self.turn))
         return self.v, self.omega
 
+    def turned(self, pose: np.ndarray) -> np.ndarray:
+        """The pose (x, y, yaw) the turn in place ends at, where the drive starts."""
+        return np.asarray(pose, float)[:3] + np.array([0.0, 0.0, self.turn])
+
     def positions(self, pose: np.ndarray, max_omega: float, times: np.ndarray) -> np.ndarray:
         """(K, 2) world x, y at each of ``times`` (s) from ``pose`` (x, y, yaw)."""
         spin = abs(self.turn) / max_omega
-        turned = np.asarray(pose, float)[:3] + np.array([0.0, 0.0, self.turn])
-        return arc_positions(turned, self.v, self.omega, np.maximum(times - spin, 0.0))
+        return arc_positions(self.turned(pose), self.v, self.omega, np.maximum(times - spin, 0.0))
 
 
 def evasions(max_v: float, max_omega: float, max_turn: float) -> list[Evasion]:

@@ -418,10 +418,9 @@ class NavigationStack:
         def blocked(ev: Evasion) -> bool:
             if ev.turn:  # a turn in place, then a drive where the cameras do not look yet:
                 # only the map can judge it (the safety layer does once the robot faces it)
-                spin = lim.max_omega if ev.turn > 0 else -lim.max_omega
-                turned = pose + np.array([0.0, 0.0, ev.turn])
+                _, spin = ev.command(lim.max_omega)
                 return sweep > 0 and (nav.sweep_blocked(pose, 0.0, spin, ev.turn / spin)
-                                      or nav.sweep_blocked(turned, ev.v, ev.omega, sweep))
+                                      or nav.sweep_blocked(ev.turned(pose), ev.v, ev.omega, sweep))
             v, omega = ev.v, ev.omega
             if sweep > 0 and nav.sweep_blocked(pose, v, omega, sweep):
                 return True
