@@ -62,6 +62,18 @@ def _even_count(length: float, unit: float) -> int:
     return max(2, 2 * round(length / unit / 2))
 
 
+def _brick_index(u: np.ndarray, row: np.ndarray, ends: np.ndarray) -> np.ndarray:
+    """How many of its row's brick ends (``ends[row]``, ascending) each texel's position along
+    the row ``u`` has reached (``u >= end``): (H, W) int. Texel rows of one brick row are
+    contiguous, so each brick row is one binary search over its band of texels (comparing
+    every texel with every end would build an (H, W, bricks) array: 35 s at 2048 texels)."""
+    out = np.empty(u.shape, np.intp)
+    first = np.flatnonzero(np.diff(row[:, 0], prepend=-1))  # each band's first texel row
+    for lo, hi in zip(first, [*first[1:], len(row)], strict=True):
+        out[lo:hi] = np.searchsorted(ends[row[lo, 0]], u[lo:hi], side="right")
+    return out
+
+
 def noise_texture(colour, size, feature_texels, contrast, rng) -> np.ndarray:
     return _shade(colour, _noise_field(size, feature_texels, rng), contrast)
 
@@ -81,7 +93,7 @@ def bricks_texture(colour, size, brick_texels, contrast, rng) -> np.ndarray:
     yy, xx = np.mgrid[0:size, 0:size] + 0.5
     row = np.floor(yy / row_h).astype(int)
     u = (xx - offset[row]) % size  # position along the row, texels in [0, size)
-    col = np.minimum((u[..., None] >= edges[row, 1:]).sum(axis=-1), cols - 1)
+    col = np.minimum(_brick_index(u, row, edges[:, 1:]), cols - 1)
     along = np.minimum(u - edges[row, col], edges[row, col + 1] - u)  # to the nearer joint
     joint = ((yy - row * row_h) < mortar) | (along < mortar / 2)
     jitter = rng.uniform(0.0, 1.0, (rows, cols))
