@@ -15,7 +15,7 @@ from sim.world.meshes import box_mesh, cylinder_mesh
 from sim.world.mj import load_mujoco
 from sim.world.rig import SimStereoRig
 from sim.world.scene import calib_target_points, camera_intrinsics
-from sim.world.textures import make_texture
+from sim.world.textures import _brick_index, make_texture
 from sim.world.truth_map import truth_occupancy
 from stereo.chessboard import board_image
 from stereo.config import parse_config
@@ -150,6 +150,18 @@ def test_textures_are_seeded_tile_seamlessly_and_textureless_is_flat():
                 assert seam < 2.5 * inner.mean() + 1
         assert grey.std() > 10, kind
     assert make_texture(TextureSpec(kind="textureless"), (0.5, 0.5, 0.5), 64, rng()) is None
+
+
+@settings(deadline=None, max_examples=40)
+@given(st.integers(1, 12), st.integers(1, 9), st.integers(1, 40), st.integers(0, 2**31 - 1))
+def test_each_texel_finds_its_brick_as_a_comparison_with_every_brick_end_would(rows, cols, width,
+                                                                               seed):
+    rng = np.random.default_rng(seed)
+    ends = np.sort(rng.uniform(0.0, width, (rows, cols)), axis=1)
+    row = np.repeat(np.sort(rng.integers(0, rows, rows * 3))[:, None], width, axis=1)  # bands
+    u = rng.uniform(0.0, width, row.shape)
+    u[::4] = ends[row[::4, 0], 0][:, None]  # texels exactly on a brick end count it reached
+    assert np.array_equal(_brick_index(u, row, ends), (u[..., None] >= ends[row]).sum(axis=-1))
 
 
 def test_meshes_are_closed_and_outward():
