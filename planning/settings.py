@@ -202,7 +202,11 @@ class MoversConfig(Config):
     the view, half seen, has its centre off the obstacle's). It is *moving* when that speed
     lies in ``min_speed``..``max_speed`` m/s and at least ``min_fresh`` of the cells it hit
     over the window had been seen free before (a box that is only seen from a new side hits
-    cells that were unknown, not free). For ``horizon`` s ahead, a moving track's disc (its
+    cells that were unknown, not free), at least ``min_fresh_share`` of them (a box's face
+    seen from a changing angle slides its blob while depth noise lets a few of its cells read
+    free: a person walking into floor seen free hits a fifth to a half fresh), and one of its
+    views over the window held at least ``min_cells`` cells (a run of single free cells that
+    depth noise hits, each within the gate of the last, is no person). For ``horizon`` s ahead, a moving track's disc (its
     blob's radius plus ``margin`` m) swept along its velocity is an obstacle to the planner,
     and it is predicted so for ``memory`` s after it was last seen (a cart that leaves the
     60° view keeps coming into the robot's way), its disc grown by ``spread`` m per second
@@ -233,6 +237,8 @@ class MoversConfig(Config):
     min_speed: float = Field(0.15, ge=0)
     max_speed: float = Field(2.0, gt=0)
     min_fresh: int = Field(5, ge=0)
+    min_fresh_share: float = Field(0.0, ge=0, le=1)
+    min_cells: int = Field(1, ge=1)
     max_extent: float = Field(1.0, gt=0)
     max_range: float = Field(3.0, gt=0)
     partial: float = Field(0.7, ge=0, le=1)

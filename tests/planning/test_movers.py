@@ -70,6 +70,52 @@ def test_a_box_seen_from_new_sides_hits_no_free_cells_and_is_no_mover():
     assert not tracker.moving()
 
 
+def front_arc(centre, radius=0.2, camera=np.array([-1.0, 0.0])):
+    """The cells of a disc's near side, two cells deep, as the cameras at ``camera`` map it."""
+    away = (centre - camera) / np.hypot(*(centre - camera))
+    return disc(centre, radius) & ~disc(centre + away * 0.1, radius)
+
+
+#: What gen-moving-v7 asks of a mover (every field else its default).
+STRICT = MoversConfig(min_cells=8, min_fresh_share=0.1)
+
+
+@pytest.mark.parametrize("speed", [0.2, 0.4])
+def test_a_person_seen_as_its_front_arc_is_a_mover_under_the_strict_thresholds(speed):
+    v = np.array([0.0, -speed])
+    tracker = MoverTracker(GRID, STRICT)
+    drive(tracker, [front_arc(np.array([2.0, 0.6]) + v * k * DT) for k in range(15)])
+    (_, velocity, _, _), = tracker.moving()
+    assert np.hypot(*(velocity - v)) <= 0.05
+
+
+def test_a_run_of_single_cell_hits_is_a_mover_only_without_min_cells():
+    """Depth noise hits one free cell a frame, each within the gate of the last: a track that
+    moves, made of views no person gives (gen-moving-v6: 4 in 10 of the tracks that never lay
+    near a mover)."""
+    frames = [np.zeros(GRID.shape, bool) for _ in range(15)]
+    for k, frame in enumerate(frames):
+        frame[tuple(GRID.world_to_cell(np.array([1.5, 0.8 - 0.03 * k])))] = True
+    for config, moving in ((MoversConfig(), True), (STRICT, False)):
+        tracker = MoverTracker(GRID, config)
+        drive(tracker, frames)
+        assert bool(tracker.moving()) == moving
+
+
+def test_a_box_that_seems_to_slide_with_few_fresh_cells_is_no_mover_with_a_fresh_share():
+    """A box's face seen from a changing angle shifts its blob at 0.3 m/s while the cells it
+    hits were unknown or occupied before, bar one in twenty that read free through depth noise:
+    enough fresh cells in number, too few in share."""
+    rng = np.random.default_rng(1)
+    frames = [disc(np.array([1.5, 0.8 - 0.03 * k])) for k in range(15)]
+    fresh = [f & (rng.random(f.shape) < 0.05) for f in frames]
+    for config, moving in ((MoversConfig(), True), (STRICT, False)):
+        tracker = MoverTracker(GRID, config)
+        for k, (hits, new) in enumerate(zip(frames, fresh, strict=True)):
+            tracker.update(hits, new, k * DT, CAMERA)
+        assert bool(tracker.moving()) == moving
+
+
 def test_walls_and_blobs_beyond_range_are_not_tracked():
     wall = np.zeros(GRID.shape, bool)
     tracker = MoverTracker(GRID)
