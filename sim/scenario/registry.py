@@ -151,6 +151,7 @@ SCENARIOS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("gen-moving-v4", "gen_moving_v4.yaml", ("generated",)),
     ("gen-moving-v5", "gen_moving_v5.yaml", ("generated",)),
     ("gen-moving-v6", "gen_moving_v6.yaml", ("generated",)),
+    ("gen-moving-v7", "gen_moving_v7.yaml", ("generated",)),
 )
 
 for _id, _file, _tags in SCENARIOS:

@@ -34,7 +34,7 @@ def test_the_families_are_registered():
     assert set(FAMILIES) == {"gen-room-v0", "gen-corridor-v0", "gen-office-v0", "gen-room-v1",
                              "gen-corridor-v1", "gen-office-v1", "gen-moving-v0", "gen-moving-v1",
                              "gen-moving-v2", "gen-moving-v3", "gen-moving-v4", "gen-moving-v5",
-                             "gen-moving-v6"}
+                             "gen-moving-v6", "gen-moving-v7"}
 
 
 @pytest.mark.parametrize("family", ["gen-room", "gen-corridor", "gen-office"])
@@ -128,18 +128,20 @@ def test_every_member_is_a_valid_solvable_room(seed, family):
             assert float(footprint_distance(fp, goal)) > r
 
 
-@pytest.mark.parametrize("old, new, section, setting", [
-    ("gen-moving-v3", "gen-moving-v4", "occupancy", "near_memory"),  # obstacles too near to measure
-    ("gen-moving-v5", "gen-moving-v6", "movers", "evade_turn"),  # evasions that turn, then drive
+@pytest.mark.parametrize("old, new, section, settings", [
+    ("gen-moving-v3", "gen-moving-v4", "occupancy", {"near_memory": 0.5}),  # too near to measure
+    ("gen-moving-v5", "gen-moving-v6", "movers", {"evade_turn": 1.5708}),  # turn, then drive
+    ("gen-moving-v6", "gen-moving-v7", "movers",  # tracks that look like something walking
+     {"min_cells": 8, "min_fresh_share": 0.1}),
 ])
-def test_a_gen_moving_version_is_the_last_with_one_setting_turned_on(old, new, section, setting):
+def test_a_gen_moving_version_is_the_last_with_its_settings_changed(old, new, section, settings):
     for i in range(3):
         a, b = load_scenario(f"{old}:{i}"), load_scenario(f"{new}:{i}")
         assert a.obstacles == b.obstacles and a.rig == b.rig
         na, nb = a.agent.navigator, b.agent.navigator
-        was, now = getattr(getattr(na, section), setting), getattr(getattr(nb, section), setting)
-        assert was == 0 < now
-        changed = getattr(na, section).model_copy(update={setting: now})
+        was = getattr(na, section)
+        assert all(getattr(was, k) != v for k, v in settings.items())
+        changed = was.model_copy(update=settings)
         assert na.model_copy(update={section: changed}) == nb
 
 
@@ -159,7 +161,7 @@ def test_the_families_have_what_they_promise():
              for f, ss in by.items()}
     assert {"partition"} <= names["gen-corridor-v0"] and {"partition"} <= names["gen-office-v0"]
     assert {"table", "bench", "panel"} <= names["gen-office-v0"]
-    moving = {f"gen-moving-v{k}" for k in range(7)}
+    moving = {f for f in FAMILIES if f.startswith("gen-moving-")}
     assert all(any(o.path is not None for o in s.obstacles) for f in moving for s in by[f])
     assert not any(o.path is not None for f in FAMILIES if f not in moving
                    for s in by[f] for o in s.obstacles)
