@@ -1,7 +1,7 @@
 # Closed-loop navigation on 55 generated scenes (sim.scenario.generator): cluttered rooms,
 # corridors with doors, offices with tables, benches and panels (their v1s: the map's sweep
 # check and near memory, as gen-moving-v4 has them), rooms with people and carts
-# walking across the route (gen-moving-v6: the stack tracks movers and steps out of their way,
+# walking across the route (gen-moving-v7: the stack tracks what walks like a mover and steps out of its way,
 # turning first where no held command gets clear, through a 102° pair: a person on a collision course with the robot holds a bearing of up to
 # asin(u/v), 53° at the family's 0.4 m/s against the robot's 0.5 m/s, outside a 60° view;
 # 32 members, since 8 and then 16 understated how often a person walks into it; remembers
@@ -49,35 +49,35 @@ scenarios:
   - {scenario: "gen-office-v1:5"}
   - {scenario: "gen-office-v1:6"}
   - {scenario: "gen-office-v1:7"}
-  - {scenario: "gen-moving-v6:0"}
-  - {scenario: "gen-moving-v6:1"}
-  - {scenario: "gen-moving-v6:2"}
-  - {scenario: "gen-moving-v6:3"}
-  - {scenario: "gen-moving-v6:4"}
-  - {scenario: "gen-moving-v6:5"}
-  - {scenario: "gen-moving-v6:6"}
-  - {scenario: "gen-moving-v6:7"}
-  - {scenario: "gen-moving-v6:8"}
-  - {scenario: "gen-moving-v6:9"}
-  - {scenario: "gen-moving-v6:10"}
-  - {scenario: "gen-moving-v6:11"}
-  - {scenario: "gen-moving-v6:12"}
-  - {scenario: "gen-moving-v6:13"}
-  - {scenario: "gen-moving-v6:14"}
-  - {scenario: "gen-moving-v6:15"}
-  - {scenario: "gen-moving-v6:16"}
-  - {scenario: "gen-moving-v6:17"}
-  - {scenario: "gen-moving-v6:18"}
-  - {scenario: "gen-moving-v6:19"}
-  - {scenario: "gen-moving-v6:20"}
-  - {scenario: "gen-moving-v6:21"}
-  - {scenario: "gen-moving-v6:22"}
-  - {scenario: "gen-moving-v6:23"}
-  - {scenario: "gen-moving-v6:24"}
-  - {scenario: "gen-moving-v6:25"}
-  - {scenario: "gen-moving-v6:26"}
-  - {scenario: "gen-moving-v6:27"}
-  - {scenario: "gen-moving-v6:28"}
-  - {scenario: "gen-moving-v6:29"}
-  - {scenario: "gen-moving-v6:30"}
-  - {scenario: "gen-moving-v6:31"}
+  - {scenario: "gen-moving-v7:0"}
+  - {scenario: "gen-moving-v7:1"}
+  - {scenario: "gen-moving-v7:2"}
+  - {scenario: "gen-moving-v7:3"}
+  - {scenario: "gen-moving-v7:4"}
+  - {scenario: "gen-moving-v7:5"}
+  - {scenario: "gen-moving-v7:6"}
+  - {scenario: "gen-moving-v7:7"}
+  - {scenario: "gen-moving-v7:8"}
+  - {scenario: "gen-moving-v7:9"}
+  - {scenario: "gen-moving-v7:10"}
+  - {scenario: "gen-moving-v7:11"}
+  - {scenario: "gen-moving-v7:12"}
+  - {scenario: "gen-moving-v7:13"}
+  - {scenario: "gen-moving-v7:14"}
+  - {scenario: "gen-moving-v7:15"}
+  - {scenario: "gen-moving-v7:16"}
+  - {scenario: "gen-moving-v7:17"}
+  - {scenario: "gen-moving-v7:18"}
+  - {scenario: "gen-moving-v7:19"}
+  - {scenario: "gen-moving-v7:20"}
+  - {scenario: "gen-moving-v7:21"}
+  - {scenario: "gen-moving-v7:22"}
+  - {scenario: "gen-moving-v7:23"}
+  - {scenario: "gen-moving-v7:24"}
+  - {scenario: "gen-moving-v7:25"}
+  - {scenario: "gen-moving-v7:26"}
+  - {scenario: "gen-moving-v7:27"}
+  - {scenario: "gen-moving-v7:28"}
+  - {scenario: "gen-moving-v7:29"}
+  - {scenario: "gen-moving-v7:30"}
+  - {scenario: "gen-moving-v7:31"}
