@@ -206,11 +206,12 @@ class MoversConfig(Config):
     seen from a changing angle slides its blob while depth noise lets a few of its cells read
     free: a person walking into floor seen free hits a fifth to a half fresh), and one of its
     views over the window held at least ``min_cells`` cells (a run of single free cells that
-    depth noise hits, each within the gate of the last, is no person). For ``horizon`` s ahead, a moving track's disc (its
-    blob's radius plus ``margin`` m) swept along its velocity is an obstacle to the planner,
-    and it is predicted so for ``memory`` s after it was last seen (a cart that leaves the
-    60° view keeps coming into the robot's way), its disc grown by ``spread`` m per second
-    since then (where it is grows less certain: it may slow, turn or stop). The oracle keeps
+    depth noise hits, each within the gate of the last, is no person). For ``horizon`` s
+    ahead, a moving track's disc (its blob's radius plus ``margin`` m) swept along its
+    velocity is an obstacle to the planner, and it is predicted so for ``memory`` s after it
+    was last seen (a cart that leaves the 60° view keeps coming into the robot's way), its
+    disc grown by ``spread`` m per second since then (where it is grows less certain: it may
+    slow, turn or stop). The oracle keeps
     clear of the ground the movers' scripts will cover over the same horizon. ``enabled``:
     track (default off: on corridors' walls and door frames, seen piecemeal while the robot
     drives past, it reads static structure as movers at 0.15-0.3 m/s; a scenario with people

@@ -70,9 +70,9 @@ def test_a_box_seen_from_new_sides_hits_no_free_cells_and_is_no_mover():
     assert not tracker.moving()
 
 
-def front_arc(centre, radius=0.2, camera=np.array([-1.0, 0.0])):
+def front_arc(centre, radius=0.2, camera=(-1.0, 0.0)):
     """The cells of a disc's near side, two cells deep, as the cameras at ``camera`` map it."""
-    away = (centre - camera) / np.hypot(*(centre - camera))
+    away = (centre - camera) / np.hypot(*(centre - np.asarray(camera)))
     return disc(centre, radius) & ~disc(centre + away * 0.1, radius)
 
 
