@@ -86,13 +86,13 @@ class Track:
 
     def moving(self, config: MoversConfig) -> tuple[np.ndarray, np.ndarray] | None:
         """The fit, when the track moves (speed within bounds, enough fresh cells, and a view
-        large enough)."""
-        fit = self.fit(config)
-        if fit is None:
-            return None
+        large enough); the counts first, the fit only when they pass."""
         fresh, cells = sum(b.fresh for b in self.blobs), sum(b.cells for b in self.blobs)
         if (fresh < max(config.min_fresh, config.min_fresh_share * cells)
                 or max(b.cells for b in self.blobs) < config.min_cells):
+            return None
+        fit = self.fit(config)
+        if fit is None:
             return None
         speed = float(np.hypot(*fit[1]))
         return fit if config.min_speed <= speed <= config.max_speed else None

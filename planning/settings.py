@@ -211,11 +211,11 @@ class MoversConfig(Config):
     velocity is an obstacle to the planner, and it is predicted so for ``memory`` s after it
     was last seen (a cart that leaves the 60° view keeps coming into the robot's way), its
     disc grown by ``spread`` m per second since then (where it is grows less certain: it may
-    slow, turn or stop). The oracle keeps
-    clear of the ground the movers' scripts will cover over the same horizon. ``enabled``:
-    track (default off: on corridors' walls and door frames, seen piecemeal while the robot
-    drives past, it reads static structure as movers at 0.15-0.3 m/s; a scenario with people
-    turns it on, as ``gen-moving-v1`` and ``gen-moving-v2`` do).
+    slow, turn or stop). The oracle keeps clear of the ground the movers' scripts will cover
+    over the same horizon. ``enabled``: track (default off: on corridors' walls and door
+    frames, seen piecemeal while the robot drives past, it reads static structure as movers
+    at 0.15-0.3 m/s; a scenario with people turns it on, as ``gen-moving-v1`` and
+    ``gen-moving-v2`` do).
 
     ``evade``: when a moving track's disc would reach the robot (its turning radius) within this
     many s were the robot to stand still, the robot drives, before anything else (recoveries

@@ -72,7 +72,7 @@ def test_a_box_seen_from_new_sides_hits_no_free_cells_and_is_no_mover():
 
 def front_arc(centre, radius=0.2, camera=(-1.0, 0.0)):
     """The cells of a disc's near side, two cells deep, as the cameras at ``camera`` map it."""
-    away = (centre - camera) / np.hypot(*(centre - np.asarray(camera)))
+    away = (centre - np.asarray(camera)) / np.hypot(*(centre - np.asarray(camera)))
     return disc(centre, radius) & ~disc(centre + away * 0.1, radius)
 
 
@@ -91,8 +91,8 @@ def test_a_person_seen_as_its_front_arc_is_a_mover_under_the_strict_thresholds(s
 
 def test_a_run_of_single_cell_hits_is_a_mover_only_without_min_cells():
     """Depth noise hits one free cell a frame, each within the gate of the last: a track that
-    moves, made of views no person gives (gen-moving-v6: 4 in 10 of the tracks that never lay
-    near a mover)."""
+    moves, made of views no person gives (gen-moving-v6: 35 of the 95 moving tracks that lay
+    off every person and cart in the nav suite)."""
     frames = [np.zeros(GRID.shape, bool) for _ in range(15)]
     for k, frame in enumerate(frames):
         frame[tuple(GRID.world_to_cell(np.array([1.5, 0.8 - 0.03 * k])))] = True
